@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because idlc generates C for the DDS types.
+project(mrmp VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(MRMP_WERROR "Treat warnings as errors" OFF)
+option(MRMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MRMP_BUILD_TESTS "Build unit tests" ON)
+option(MRMP_BUILD_BENCH "Build Google Benchmarks" ON)
+
+set(MRMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-unused-parameter)
+if(MRMP_WERROR)
+  list(APPEND MRMP_WARNINGS -Werror)
+endif()
+if(MRMP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(assimp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+
+# Third-party headers are SYSTEM so that warnings-as-errors applies to our code only.
+add_library(mrmp_thirdparty INTERFACE)
+target_link_libraries(mrmp_thirdparty INTERFACE Eigen3::Eigen fcl nanoflann::nanoflann Threads::Threads)
+
+add_subdirectory(common)
+add_subdirectory(client)
+add_subdirectory(server)
+
+if(MRMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,125 @@
+// Collision checking with FCL: static obstacles in a broadphase manager, a
+// thread-safe validity checker per mounted robot, and a motion validator.
+#pragma once
+
+#include <fcl/fcl.h>
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "mrmp/core/robot_model.h"
+#include "mrmp/core/scenario.h"
+
+namespace mrmp {
+
+using FclGeometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+// FCL geometry of a shape (box, sphere, cylinder, or a mesh as an OBBRSS BVH).
+FclGeometry make_fcl_geometry(const Shape& shape);
+
+// Eigen isometry to FCL transform, after the finiteness gate.
+fcl::Transform3d to_fcl(const Transform& t);
+
+// The static obstacles of a workspace. Immutable after construction; queries are thread-safe.
+class CollisionWorld {
+ public:
+  explicit CollisionWorld(const Workspace& workspace);
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  const Workspace& workspace() const { return workspace_; }
+  // True if `object` (already placed) touches any obstacle. `object` is not
+  // modified, but FCL's API wants it non-const.
+  bool collides(fcl::CollisionObjectd* object) const;
+  // Smallest extent of any obstacle (infinity without obstacles).
+  double min_obstacle_extent() const;
+
+ private:
+  Workspace workspace_;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
+  std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager_;
+};
+
+// Why a configuration is invalid.
+enum class Validity { kValid, kNonFinite, kWrongDimension, kOutsideCspace, kOutsideBounds, kObstacle };
+const char* to_string(Validity v);
+
+// A robot model at a mounting, with its FCL geometries.
+class MountedRobot {
+ public:
+  MountedRobot(std::shared_ptr<const RobotModel> model, const Pose& base);
+
+  const RobotModel& model() const { return *model_; }
+  const std::shared_ptr<const RobotModel>& model_ptr() const { return model_; }
+  const Pose& base_pose() const { return base_pose_; }
+  const Transform& base() const { return base_; }
+  const std::vector<FclGeometry>& geometries() const { return geometries_; }
+  void transforms(const Config& q, std::vector<Transform>* out) const {
+    model_->shape_transforms(q, base_, out);
+  }
+
+ private:
+  std::shared_ptr<const RobotModel> model_;
+  Pose base_pose_;
+  Transform base_;
+  std::vector<FclGeometry> geometries_;
+};
+
+// True if robot a at qa touches robot b at qb. Both configurations must be finite.
+bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b, const Config& qb);
+
+// Validity of single configurations of one mounted robot: finiteness, C-space
+// bounds (joint limits), workspace bounds and obstacles. Thread-safe.
+class ValidityChecker {
+ public:
+  ValidityChecker(std::shared_ptr<const CollisionWorld> world, std::shared_ptr<const MountedRobot> robot);
+
+  Validity check(const Config& q) const;
+  bool is_valid(const Config& q) const { return check(q) == Validity::kValid; }
+
+  const MountedRobot& robot() const { return *robot_; }
+  const CollisionWorld& world() const { return *world_; }
+  const Config& lower() const { return lower_; }
+  const Config& upper() const { return upper_; }
+
+ private:
+  // FCL objects for one query: a pool, so that concurrent checks never share one.
+  struct Scratch {
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+    std::vector<Transform> transforms;
+  };
+  std::unique_ptr<Scratch> acquire() const;
+  void release(std::unique_ptr<Scratch> s) const;
+
+  std::shared_ptr<const CollisionWorld> world_;
+  std::shared_ptr<const MountedRobot> robot_;
+  Config lower_, upper_;
+  mutable std::mutex pool_mutex_;
+  mutable std::vector<std::unique_ptr<Scratch>> pool_;
+};
+
+// Checks straight C-space segments. The step is chosen so that no point of the
+// robot moves more than `resolution` metres between two checked configurations;
+// segments that take a whole number of time steps are also checked at every
+// tenth of a step, the instants at which plans are validated.
+class MotionValidator {
+ public:
+  MotionValidator(std::shared_ptr<const ValidityChecker> checker, double resolution);
+
+  // The endpoints are assumed valid. `steps` is the segment's duration in time
+  // steps (0 when not timed).
+  bool check_motion(const Config& a, const Config& b, int steps = 0) const;
+  double resolution() const { return resolution_; }
+  const ValidityChecker& checker() const { return *checker_; }
+
+ private:
+  std::shared_ptr<const ValidityChecker> checker_;
+  double resolution_;
+};
+
+// The default motion resolution: a quarter of the thinnest robot or obstacle
+// feature, so that no feature can be stepped over, capped at 5 cm.
+double default_motion_resolution(const RobotModel& model, const CollisionWorld& world);
+
+}  // namespace mrmp

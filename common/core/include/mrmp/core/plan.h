@@ -1,0 +1,56 @@
+// A team plan: per-agent timed waypoints, status and statistics (FORMATS.md "Plan").
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrmp/core/robot_model.h"
+#include "mrmp/core/scenario.h"
+
+namespace mrmp {
+
+// Outcome of a request. Values are part of the public contract (plan JSON, status topic).
+enum class Status { kSolved, kTimeout, kInfeasible, kInvalidRequest, kCancelled, kInternalError };
+
+const char* to_string(Status s);
+std::optional<Status> status_from_string(const std::string& s);
+
+struct PlanError {
+  std::string code;  // machine-readable, e.g. "infeasible", "invalid_start"
+  std::string message;
+  std::string agent;  // empty when not about one agent
+};
+
+struct Waypoint {
+  double t = 0.0;
+  Config q;
+};
+
+struct AgentPath {
+  std::string id;
+  std::vector<Waypoint> waypoints;
+  double arrival_time() const { return waypoints.empty() ? 0.0 : waypoints.back().t; }
+};
+
+struct PlanStats {
+  double planning_time_s = 0.0;
+  long conflict_tree_nodes = 0;
+  int roadmap_growths = 0;
+  std::map<std::string, long> roadmap_vertices;
+};
+
+struct Plan {
+  Status status = Status::kInternalError;
+  Algorithm algorithm = Algorithm::kCbsMp;
+  Objective objective = Objective::kSumOfCosts;
+  double time_step = 0.1;
+  double cost = 0.0;
+  double lower_bound = 0.0;
+  std::vector<AgentPath> agents;
+  std::optional<PlanError> error;
+  PlanStats stats;
+};
+
+}  // namespace mrmp

@@ -1,0 +1,110 @@
+// Per-agent probabilistic roadmaps. Edges carry their duration in whole time
+// steps, so that paths of different robots can be synchronized step by step.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mrmp/core/collision.h"
+#include "mrmp/core/robot_model.h"
+
+namespace mrmp {
+
+// Returns true when work must stop (deadline passed or request cancelled).
+using StopFn = std::function<bool()>;
+
+struct RoadmapEdge {
+  int to = -1;
+  int steps = 1;       // duration in time steps, at least 1
+  double time = 0.0;   // full-speed motion time in seconds (<= steps * time_step)
+};
+
+// k-nearest index over roadmap vertices (nanoflann), in a space where each
+// dimension is scaled by 1 / max_velocity and wrapped angles are embedded on a
+// circle, so that "near" means "quick to reach".
+class NearestNeighbors {
+ public:
+  explicit NearestNeighbors(const RobotModel& model);
+  ~NearestNeighbors();
+  NearestNeighbors(const NearestNeighbors&) = delete;
+  NearestNeighbors& operator=(const NearestNeighbors&) = delete;
+
+  void add(const Config& q);
+  // Up to k nearest vertex ids, nearest first.
+  std::vector<int> nearest(const Config& q, int k) const;
+  size_t size() const;
+
+ private:
+  struct Index;
+  std::vector<double> embed(const Config& q) const;
+  const RobotModel& model_;
+  std::unique_ptr<Index> index_;
+};
+
+class Roadmap {
+ public:
+  explicit Roadmap(const RobotModel& model) : nn_(model) {}
+
+  int add_vertex(const Config& q);
+  void add_edge(int a, int b, int steps, double time);
+
+  int num_vertices() const { return static_cast<int>(vertices_.size()); }
+  long num_edges() const { return num_edges_; }
+  const Config& vertex(int v) const { return vertices_[static_cast<size_t>(v)]; }
+  const std::vector<RoadmapEdge>& edges(int v) const { return adjacency_[static_cast<size_t>(v)]; }
+  bool has_edge(int a, int b) const;
+  int component(int v) const;
+  bool same_component(int a, int b) const { return component(a) == component(b); }
+  int num_components() const { return num_components_; }
+  std::vector<int> nearest(const Config& q, int k) const { return nn_.nearest(q, k); }
+
+ private:
+  std::vector<Config> vertices_;
+  std::vector<std::vector<RoadmapEdge>> adjacency_;
+  mutable std::vector<int> parent_;  // union-find
+  long num_edges_ = 0;
+  int num_components_ = 0;
+  NearestNeighbors nn_;
+};
+
+struct PrmOptions {
+  double time_step = 0.1;
+  int neighbors = 10;
+  uint64_t seed = 1;
+};
+
+// Seeded uniform-sampling PRM with k-nearest connection. Sample i is a pure
+// function of (seed, i), so a roadmap can be resumed from (seed, samples drawn).
+class Prm {
+ public:
+  Prm(std::shared_ptr<const MotionValidator> motion, PrmOptions options);
+
+  // Draws `samples` more samples; returns how many became vertices.
+  int grow(int samples, const StopFn& stop = nullptr);
+  // Grows until `seconds` have passed (or stop()); returns vertices added.
+  int grow_for(double seconds, const StopFn& stop = nullptr);
+  // Adds q as a vertex connected to its neighbours, or returns the existing
+  // vertex at q. std::nullopt if q is invalid.
+  std::optional<int> connect(const Config& q);
+
+  const Roadmap& roadmap() const { return roadmap_; }
+  const MotionValidator& motion() const { return *motion_; }
+  const RobotModel& model() const { return motion_->checker().robot().model(); }
+  const PrmOptions& options() const { return options_; }
+  uint64_t samples_drawn() const { return samples_drawn_; }
+  int steps_for(const Config& a, const Config& b) const;
+
+ private:
+  Config sample(uint64_t index) const;
+  void link(int v);
+
+  std::shared_ptr<const MotionValidator> motion_;
+  PrmOptions options_;
+  Roadmap roadmap_;
+  uint64_t samples_drawn_ = 0;
+};
+
+}  // namespace mrmp

@@ -1,0 +1,58 @@
+// The in-memory form of a scenario: workspace and robot models (configuration),
+// agents and planner options (per request). Parsing lives in mrmp_io.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrmp/core/geometry.h"
+#include "mrmp/core/robot_model.h"
+
+namespace mrmp {
+
+struct Workspace {
+  std::string name;
+  Aabb bounds{Vec3::Zero(), Vec3::Zero()};
+  std::vector<Shape> obstacles;
+};
+
+struct Agent {
+  std::string id;
+  std::string model;
+  Pose base;  // mounting; identity for mobile robots
+  Config start;
+  Config goal;
+};
+
+enum class Algorithm { kCbsMp, kCompositePrm, kDecoupledPrm };
+enum class Objective { kSumOfCosts, kMakespan };
+
+const char* to_string(Algorithm a);
+const char* to_string(Objective o);
+
+// Per-request options, in the spirit of rmf_traffic's Planner::Options.
+struct PlannerOptions {
+  Algorithm algorithm = Algorithm::kCbsMp;
+  Objective objective = Objective::kSumOfCosts;
+  double time_step = 0.1;
+  int conflict_tree_limit = 64;
+  double time_limit = 60.0;
+  bool allow_wait = false;
+  uint64_t seed = 1;
+  // Roadmap construction (optional fields beyond FORMATS.md).
+  int roadmap_samples = 200;  // initial samples per roadmap
+  int growth_samples = 200;   // samples added per growth round
+  int neighbors = 10;         // k of the k-nearest connection
+};
+
+struct Scenario {
+  std::string source;  // file name, for messages
+  Workspace workspace;
+  std::map<std::string, std::shared_ptr<const RobotModel>> robot_models;
+  std::vector<Agent> agents;
+  PlannerOptions planner;
+};
+
+}  // namespace mrmp

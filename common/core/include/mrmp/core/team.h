@@ -1,0 +1,118 @@
+// A team planning problem prepared for the planners: the collision world,
+// each agent's mounted robot, checkers and roadmap. Agents of the same robot
+// model and mounting share one roadmap.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mrmp/core/collision.h"
+#include "mrmp/core/plan.h"
+#include "mrmp/core/roadmap.h"
+#include "mrmp/core/scenario.h"
+
+namespace mrmp {
+
+// Limits a request must respect, else it is rejected as invalid_request.
+struct RequestLimits {
+  int max_agents = 128;
+  double max_time_limit = 3600.0;
+  double min_time_step = 1e-3;
+};
+
+// Deadline and cancellation, checked inside every planner loop.
+class Termination {
+ public:
+  Termination(double seconds, const std::atomic<bool>* cancel)
+      : deadline_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(seconds))),
+        cancel_(cancel) {}
+  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+  bool expired() const { return std::chrono::steady_clock::now() >= deadline_; }
+  bool stop() const { return cancelled() || expired(); }
+  StopFn fn() const {
+    return [this] { return stop(); };
+  }
+  Status stop_status() const { return cancelled() ? Status::kCancelled : Status::kTimeout; }
+
+ private:
+  std::chrono::steady_clock::time_point deadline_;
+  const std::atomic<bool>* cancel_;
+};
+
+struct TeamAgent {
+  const Agent* agent = nullptr;
+  std::shared_ptr<const MountedRobot> robot;
+  Prm* prm = nullptr;
+  int start = -1;  // roadmap vertex
+  int goal = -1;
+};
+
+class Team {
+ public:
+  // Checks the request (limits, dimensions, finiteness, valid and separated
+  // starts and goals) and builds nothing heavy; see prepare().
+  static std::optional<PlanError> check_request(const Scenario& scenario, const RequestLimits& limits = {});
+
+  explicit Team(const Scenario& scenario);
+
+  // Builds the initial roadmaps and connects starts and goals; when a start and
+  // goal lie in different components it grows that roadmap a few rounds, then
+  // reports infeasible naming the agent.
+  std::optional<PlanError> prepare(const Termination& stop, int connect_rounds = 3);
+
+  // Grows the roadmap of agent i by the scenario's growth_samples.
+  void grow(size_t i, const Termination& stop);
+
+  const Scenario& scenario() const { return scenario_; }
+  const PlannerOptions& options() const { return scenario_.planner; }
+  std::vector<TeamAgent>& agents() { return agents_; }
+  const std::vector<TeamAgent>& agents() const { return agents_; }
+  std::map<std::string, long> roadmap_sizes() const;
+
+ private:
+  Prm& roadmap_for(const Agent& agent, const std::shared_ptr<const MountedRobot>& robot);
+
+  const Scenario& scenario_;
+  std::shared_ptr<const CollisionWorld> world_;
+  std::map<std::string, std::unique_ptr<Prm>> roadmaps_;  // key: model and mounting
+  std::vector<TeamAgent> agents_;
+};
+
+// Timed paths of robots treated as moving obstacles, sampled at tenths of a
+// time step (the instants at which plans are validated). After its last sample
+// a robot stays where it is.
+class TimedObstacles {
+ public:
+  explicit TimedObstacles(int substeps_per_step = 10) : substeps_(substeps_per_step) {}
+  // `samples[k]` is the configuration at sub-step k.
+  void add(std::shared_ptr<const MountedRobot> robot, std::vector<Config> samples);
+  // True if `robot` at q touches any obstacle robot at sub-step k.
+  bool collides(const MountedRobot& robot, const Config& q, long substep) const;
+  // Last sub-step at which `robot` resting at q touches an obstacle robot, or -1.
+  long last_collision(const MountedRobot& robot, const Config& q) const;
+  int substeps() const { return substeps_; }
+  long horizon() const;  // last sub-step at which any obstacle still moves
+
+ private:
+  struct Entry {
+    std::shared_ptr<const MountedRobot> robot;
+    std::vector<Config> samples;
+  };
+  int substeps_;
+  std::vector<Entry> entries_;
+};
+
+// Configurations of a timed roadmap path at every sub-step up to its arrival.
+std::vector<Config> sample_path(const Prm& prm, const std::vector<struct TimedState>& path, int substeps);
+
+// Converts a timed roadmap path into plan waypoints.
+AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<struct TimedState>& path,
+                        double time_step);
+
+}  // namespace mrmp

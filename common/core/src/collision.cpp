@@ -1,0 +1,224 @@
+#include "mrmp/core/collision.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mrmp {
+
+FclGeometry make_fcl_geometry(const Shape& shape) {
+  switch (shape.kind) {
+    case ShapeKind::kBox:
+      return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
+    case ShapeKind::kSphere: return std::make_shared<fcl::Sphered>(shape.radius);
+    case ShapeKind::kCylinder: return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+    case ShapeKind::kMesh: {
+      if (!shape.mesh || shape.mesh->triangles.empty()) {
+        throw std::invalid_argument("[mrmp::make_fcl_geometry] mesh '" + shape.mesh_file +
+                                    "' has no triangles");
+      }
+      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      std::vector<fcl::Vector3d> vertices;
+      vertices.reserve(shape.mesh->vertices.size());
+      for (const Vec3& v : shape.mesh->vertices) vertices.push_back(v.cwiseProduct(shape.scale));
+      std::vector<fcl::Triangle> triangles;
+      triangles.reserve(shape.mesh->triangles.size());
+      for (const auto& t : shape.mesh->triangles) {
+        triangles.emplace_back(static_cast<size_t>(t[0]), static_cast<size_t>(t[1]),
+                               static_cast<size_t>(t[2]));
+      }
+      model->beginModel();
+      model->addSubModel(vertices, triangles);
+      model->endModel();
+      return model;
+    }
+  }
+  throw std::invalid_argument("[mrmp::make_fcl_geometry] unknown shape kind");
+}
+
+fcl::Transform3d to_fcl(const Transform& t) {
+  if (!all_finite(t)) throw std::invalid_argument("[mrmp::to_fcl] non-finite transform");
+  fcl::Transform3d f = fcl::Transform3d::Identity();
+  f.linear() = t.linear();
+  f.translation() = t.translation();
+  return f;
+}
+
+namespace {
+
+struct CollideData {
+  bool hit = false;
+};
+
+bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data) {
+  auto* d = static_cast<CollideData*>(data);
+  if (d->hit) return true;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(o1, o2, request, result);
+  d->hit = result.isCollision();
+  return d->hit;
+}
+
+}  // namespace
+
+CollisionWorld::CollisionWorld(const Workspace& workspace)
+    : workspace_(workspace), manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
+  for (const Shape& s : workspace_.obstacles) {
+    objects_.push_back(std::make_unique<fcl::CollisionObjectd>(make_fcl_geometry(s), to_fcl(s.pose.transform())));
+    manager_->registerObject(objects_.back().get());
+  }
+  manager_->setup();
+}
+
+bool CollisionWorld::collides(fcl::CollisionObjectd* object) const {
+  if (objects_.empty()) return false;
+  CollideData data;
+  manager_->collide(object, &data, collide_callback);
+  return data.hit;
+}
+
+double CollisionWorld::min_obstacle_extent() const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Shape& s : workspace_.obstacles) m = std::min(m, s.min_extent());
+  return m;
+}
+
+const char* to_string(Validity v) {
+  switch (v) {
+    case Validity::kValid: return "valid";
+    case Validity::kNonFinite: return "non_finite";
+    case Validity::kWrongDimension: return "wrong_dimension";
+    case Validity::kOutsideCspace: return "outside_cspace";
+    case Validity::kOutsideBounds: return "outside_bounds";
+    case Validity::kObstacle: return "obstacle";
+  }
+  return "?";
+}
+
+MountedRobot::MountedRobot(std::shared_ptr<const RobotModel> model, const Pose& base)
+    : model_(std::move(model)), base_pose_(base), base_(base.transform()) {
+  for (const AttachedShape& a : model_->shapes()) geometries_.push_back(make_fcl_geometry(a.shape));
+}
+
+bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b, const Config& qb) {
+  thread_local std::vector<Transform> ta, tb;
+  a.transforms(qa, &ta);
+  b.transforms(qb, &tb);
+  const auto& sa = a.model().shapes();
+  const auto& sb = b.model().shapes();
+  fcl::CollisionRequestd request;
+  for (size_t i = 0; i < sa.size(); ++i) {
+    const double ra = sa[i].shape.bounding_radius();
+    for (size_t j = 0; j < sb.size(); ++j) {
+      // Cheap sphere rejection before the narrow phase.
+      const double rb = sb[j].shape.bounding_radius();
+      if ((ta[i].translation() - tb[j].translation()).squaredNorm() > (ra + rb) * (ra + rb)) continue;
+      fcl::CollisionResultd result;
+      fcl::collide(a.geometries()[i].get(), to_fcl(ta[i]), b.geometries()[j].get(), to_fcl(tb[j]),
+                   request, result);
+      if (result.isCollision()) return true;
+    }
+  }
+  return false;
+}
+
+ValidityChecker::ValidityChecker(std::shared_ptr<const CollisionWorld> world,
+                                 std::shared_ptr<const MountedRobot> robot)
+    : world_(std::move(world)), robot_(std::move(robot)) {
+  robot_->model().cspace_bounds(world_->workspace().bounds, &lower_, &upper_);
+}
+
+std::unique_ptr<ValidityChecker::Scratch> ValidityChecker::acquire() const {
+  {
+    std::lock_guard<std::mutex> lock(pool_mutex_);
+    if (!pool_.empty()) {
+      auto s = std::move(pool_.back());
+      pool_.pop_back();
+      return s;
+    }
+  }
+  auto s = std::make_unique<Scratch>();
+  for (const FclGeometry& g : robot_->geometries()) s->objects.push_back(std::make_unique<fcl::CollisionObjectd>(g));
+  return s;
+}
+
+void ValidityChecker::release(std::unique_ptr<Scratch> s) const {
+  std::lock_guard<std::mutex> lock(pool_mutex_);
+  pool_.push_back(std::move(s));
+}
+
+Validity ValidityChecker::check(const Config& q) const {
+  const RobotModel& model = robot_->model();
+  if (q.size() != model.dof()) return Validity::kWrongDimension;
+  if (!q.allFinite()) return Validity::kNonFinite;
+  for (int i = 0; i < q.size(); ++i) {
+    if (model.is_wrapped(i)) continue;  // any angle is a valid yaw
+    if (q[i] < lower_[i] || q[i] > upper_[i]) return Validity::kOutsideCspace;
+  }
+  auto scratch = acquire();
+  robot_->transforms(q, &scratch->transforms);
+  const auto& shapes = model.shapes();
+  const Aabb& bounds = world_->workspace().bounds;
+  Validity result = Validity::kValid;
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    if (!bounds.contains(world_aabb(shapes[i].shape, scratch->transforms[i]))) {
+      result = Validity::kOutsideBounds;
+      break;
+    }
+  }
+  if (result == Validity::kValid) {
+    for (size_t i = 0; i < shapes.size(); ++i) {
+      fcl::CollisionObjectd* obj = scratch->objects[i].get();
+      obj->setTransform(to_fcl(scratch->transforms[i]));
+      obj->computeAABB();
+      if (world_->collides(obj)) {
+        result = Validity::kObstacle;
+        break;
+      }
+    }
+  }
+  release(std::move(scratch));
+  return result;
+}
+
+MotionValidator::MotionValidator(std::shared_ptr<const ValidityChecker> checker, double resolution)
+    : checker_(std::move(checker)), resolution_(resolution) {
+  if (!(resolution_ > 0) || !std::isfinite(resolution_)) {
+    throw std::invalid_argument("[mrmp::MotionValidator] resolution must be positive");
+  }
+}
+
+bool MotionValidator::check_motion(const Config& a, const Config& b, int steps) const {
+  const RobotModel& model = checker_->robot().model();
+  const double reach = model.max_displacement(a, b);
+  const long n = std::max<long>(1, static_cast<long>(std::ceil(reach / resolution_)));
+  std::vector<double> fractions;
+  for (long i = 1; i < n; ++i) fractions.push_back(static_cast<double>(i) / static_cast<double>(n));
+  const long sub = 10L * steps;
+  for (long i = 1; i < sub; ++i) fractions.push_back(static_cast<double>(i) / static_cast<double>(sub));
+  std::sort(fractions.begin(), fractions.end());
+  fractions.erase(std::unique(fractions.begin(), fractions.end()), fractions.end());
+  if (fractions.empty()) return true;
+  // Midpoints first: collisions are found sooner than by a sweep.
+  std::vector<std::pair<size_t, size_t>> queue{{0, fractions.size()}};
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const auto [lo, hi] = queue[head];
+    if (lo >= hi) continue;
+    const size_t mid = lo + (hi - lo) / 2;
+    if (!checker_->is_valid(model.interpolate(a, b, fractions[mid]))) return false;
+    queue.emplace_back(lo, mid);
+    queue.emplace_back(mid + 1, hi);
+  }
+  return true;
+}
+
+double default_motion_resolution(const RobotModel& model, const CollisionWorld& world) {
+  const double feature = std::min(model.min_extent(), world.min_obstacle_extent());
+  const double r = 0.25 * feature;
+  if (!std::isfinite(r) || r <= 0) return 0.05;
+  return std::min(r, 0.05);
+}
+
+}  // namespace mrmp

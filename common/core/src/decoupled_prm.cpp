@@ -1,0 +1,115 @@
+#include "mrmp/core/decoupled_prm.h"
+
+#include <chrono>
+
+#include "mrmp/core/space_time_search.h"
+
+namespace mrmp {
+
+namespace {
+
+Plan failed(Status status, PlanError error) {
+  Plan p;
+  p.status = status;
+  p.error = std::move(error);
+  return p;
+}
+
+Status status_for_code(const std::string& code) {
+  if (code == "infeasible" || code == "goal_collision") return Status::kInfeasible;
+  if (code == "timeout") return Status::kTimeout;
+  if (code == "cancelled") return Status::kCancelled;
+  if (code == "internal_error") return Status::kInternalError;
+  return Status::kInvalidRequest;
+}
+
+}  // namespace
+
+Plan query_decoupled_prm(Team& team, const Termination& stop) {
+  const PlannerOptions& o = team.options();
+  const int sub = 10;
+  TimedObstacles moving(sub);
+  Plan plan;
+  plan.status = Status::kSolved;
+  plan.algorithm = Algorithm::kDecoupledPrm;
+  plan.objective = o.objective;
+  plan.time_step = o.time_step;
+  int max_arrival = 0;
+  for (size_t i = 0; i < team.agents().size(); ++i) {
+    TeamAgent& ta = team.agents()[i];
+    for (;;) {
+      if (stop.stop()) return failed(stop.stop_status(), {to_string(stop.stop_status()), "deadline or cancel while planning", ta.agent->id});
+      const Roadmap& rm = ta.prm->roadmap();
+      const std::vector<int> h = steps_to_goal(rm, ta.goal);
+      const MountedRobot& robot = *ta.robot;
+      const Prm& prm = *ta.prm;
+      const long last = moving.last_collision(robot, rm.vertex(ta.goal));
+      SpaceTimeQuery q;
+      q.roadmap = &rm;
+      q.start = ta.start;
+      q.goal = ta.goal;
+      q.heuristic = &h;
+      q.allow_wait = o.allow_wait;
+      q.goal_hold_from = last < 0 ? 0 : static_cast<int>(last / sub) + 1;
+      q.max_step = std::max(max_arrival, q.goal_hold_from) + 4 * std::max(0, h[static_cast<size_t>(ta.start)]) + 20;
+      q.stop = stop.fn();
+      q.motion_ok = [&](int u, int v, int t0, int steps) {
+        const Config& a = rm.vertex(u);
+        const Config& b = rm.vertex(v);
+        const long n = static_cast<long>(steps) * sub;
+        for (long k = 0; k <= n; ++k) {
+          const Config c = prm.model().interpolate(a, b, static_cast<double>(k) / static_cast<double>(n));
+          if (moving.collides(robot, c, static_cast<long>(t0) * sub + k)) return false;
+        }
+        return true;
+      };
+      const SpaceTimeResult r = space_time_astar(q);
+      if (r.found) {
+        moving.add(ta.robot, sample_path(prm, r.path, sub));
+        plan.agents.push_back(to_agent_path(ta.agent->id, prm, r.path, o.time_step));
+        max_arrival = std::max(max_arrival, r.path.back().step);
+        plan.lower_bound += (o.objective == Objective::kSumOfCosts ? h[static_cast<size_t>(ta.start)] : 0) * o.time_step;
+        if (o.objective == Objective::kMakespan) {
+          plan.lower_bound = std::max(plan.lower_bound, h[static_cast<size_t>(ta.start)] * o.time_step);
+        }
+        break;
+      }
+      if (r.stopped && stop.stop()) continue;  // reported at the top of the loop
+      team.grow(i, stop);
+      ++plan.stats.roadmap_growths;
+    }
+  }
+  for (const AgentPath& ap : plan.agents) {
+    if (o.objective == Objective::kSumOfCosts) {
+      plan.cost += ap.arrival_time();
+    } else {
+      plan.cost = std::max(plan.cost, ap.arrival_time());
+    }
+  }
+  plan.stats.roadmap_vertices = team.roadmap_sizes();
+  return plan;
+}
+
+Plan plan_decoupled_prm(const Scenario& scenario, const std::atomic<bool>* cancel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto finish = [&](Plan p) {
+    p.algorithm = Algorithm::kDecoupledPrm;
+    p.objective = scenario.planner.objective;
+    p.time_step = scenario.planner.time_step;
+    p.stats.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return p;
+  };
+  if (auto err = Team::check_request(scenario)) return finish(failed(status_for_code(err->code), *err));
+  Termination stop(scenario.planner.time_limit, cancel);
+  Team team(scenario);
+  if (auto err = team.prepare(stop)) {
+    Plan p = failed(status_for_code(err->code), *err);
+    p.stats.roadmap_vertices = team.roadmap_sizes();
+    return finish(p);
+  }
+  Plan p = query_decoupled_prm(team, stop);
+  if (p.stats.roadmap_vertices.empty()) p.stats.roadmap_vertices = team.roadmap_sizes();
+  return finish(p);
+}
+
+}  // namespace mrmp

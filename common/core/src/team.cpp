@@ -1,0 +1,227 @@
+#include "mrmp/core/team.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "mrmp/core/space_time_search.h"
+
+namespace mrmp {
+
+namespace {
+
+std::string mounting_key(const Agent& agent, const RobotModel& model) {
+  std::ostringstream key;
+  key.precision(17);
+  key << model.name();
+  if (!model.is_mobile()) {
+    key << "@" << agent.base.xyz.transpose() << "/" << agent.base.rpy.transpose();
+  }
+  return key.str();
+}
+
+bool shape_ok(const Shape& s) {
+  if (!s.pose.xyz.allFinite() || !s.pose.rpy.allFinite()) return false;
+  switch (s.kind) {
+    case ShapeKind::kBox: return s.size.allFinite() && (s.size.array() > 0).all();
+    case ShapeKind::kSphere: return std::isfinite(s.radius) && s.radius > 0;
+    case ShapeKind::kCylinder:
+      return std::isfinite(s.radius) && s.radius > 0 && std::isfinite(s.length) && s.length > 0;
+    case ShapeKind::kMesh:
+      return s.mesh && !s.mesh->triangles.empty() && s.scale.allFinite() && (s.scale.array() > 0).all();
+  }
+  return false;
+}
+
+PlanError invalid(std::string code, std::string message, std::string agent = "") {
+  return PlanError{std::move(code), std::move(message), std::move(agent)};
+}
+
+}  // namespace
+
+std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLimits& limits) {
+  const PlannerOptions& o = sc.planner;
+  if (sc.agents.empty()) return invalid("invalid_request", "the team has no agents");
+  if (static_cast<int>(sc.agents.size()) > limits.max_agents) {
+    return invalid("team_too_large", "team of " + std::to_string(sc.agents.size()) + " agents exceeds the limit of " +
+                                         std::to_string(limits.max_agents));
+  }
+  if (!std::isfinite(o.time_step) || o.time_step < limits.min_time_step) {
+    return invalid("invalid_option", "planner.time_step must be at least " + std::to_string(limits.min_time_step));
+  }
+  if (!std::isfinite(o.time_limit) || o.time_limit <= 0 || o.time_limit > limits.max_time_limit) {
+    return invalid("time_limit_exceeded", "planner.time_limit must be in (0, " +
+                                              std::to_string(limits.max_time_limit) + "] seconds");
+  }
+  if (o.conflict_tree_limit < 1 || o.neighbors < 1 || o.roadmap_samples < 1 || o.growth_samples < 1) {
+    return invalid("invalid_option", "conflict_tree_limit, neighbors and sample counts must be positive");
+  }
+  const Workspace& ws = sc.workspace;
+  if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() || !(ws.bounds.min.array() < ws.bounds.max.array()).all()) {
+    return invalid("invalid_workspace", "workspace bounds must be finite with min < max");
+  }
+  for (const Shape& s : ws.obstacles) {
+    if (!shape_ok(s)) return invalid("invalid_workspace", std::string("invalid ") + to_string(s.kind) + " obstacle");
+  }
+  auto world = std::make_shared<const CollisionWorld>(ws);
+  std::vector<std::shared_ptr<const MountedRobot>> robots;
+  for (const Agent& a : sc.agents) {
+    auto it = sc.robot_models.find(a.model);
+    if (it == sc.robot_models.end()) return invalid("unknown_model", "unknown robot model '" + a.model + "'", a.id);
+    const RobotModel& m = *it->second;
+    for (const AttachedShape& s : m.shapes()) {
+      if (!shape_ok(s.shape)) return invalid("invalid_model", "model '" + m.name() + "' has an invalid shape", a.id);
+    }
+    if (a.start.size() != m.dof() || a.goal.size() != m.dof()) {
+      return invalid("wrong_dimension", "start and goal need " + std::to_string(m.dof()) + " values for model '" +
+                                            m.name() + "'", a.id);
+    }
+    if (!a.start.allFinite() || !a.goal.allFinite() || !a.base.xyz.allFinite() || !a.base.rpy.allFinite()) {
+      return invalid("non_finite", "start, goal and base must be finite", a.id);
+    }
+    auto robot = std::make_shared<const MountedRobot>(it->second, a.base);
+    ValidityChecker checker(world, robot);
+    if (Validity v = checker.check(a.start); v != Validity::kValid) {
+      return invalid("invalid_start", std::string("start is invalid: ") + to_string(v), a.id);
+    }
+    if (Validity v = checker.check(a.goal); v != Validity::kValid) {
+      return invalid("invalid_goal", std::string("goal is invalid: ") + to_string(v), a.id);
+    }
+    robots.push_back(robot);
+  }
+  for (size_t i = 0; i < sc.agents.size(); ++i) {
+    for (size_t j = i + 1; j < sc.agents.size(); ++j) {
+      if (sc.agents[i].id == sc.agents[j].id) return invalid("duplicate_agent", "agent id used twice", sc.agents[i].id);
+      if (robots_collide(*robots[i], sc.agents[i].start, *robots[j], sc.agents[j].start)) {
+        return invalid("start_collision", "starts of '" + sc.agents[i].id + "' and '" + sc.agents[j].id + "' overlap",
+                       sc.agents[i].id);
+      }
+      if (robots_collide(*robots[i], sc.agents[i].goal, *robots[j], sc.agents[j].goal)) {
+        return invalid("goal_collision", "goals of '" + sc.agents[i].id + "' and '" + sc.agents[j].id + "' overlap",
+                       sc.agents[i].id);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+Team::Team(const Scenario& scenario)
+    : scenario_(scenario), world_(std::make_shared<const CollisionWorld>(scenario.workspace)) {
+  for (const Agent& a : scenario_.agents) {
+    auto robot = std::make_shared<const MountedRobot>(scenario_.robot_models.at(a.model), a.base);
+    TeamAgent ta;
+    ta.agent = &a;
+    ta.robot = robot;
+    ta.prm = &roadmap_for(a, robot);
+    agents_.push_back(ta);
+  }
+}
+
+Prm& Team::roadmap_for(const Agent& agent, const std::shared_ptr<const MountedRobot>& robot) {
+  const std::string key = mounting_key(agent, robot->model());
+  auto it = roadmaps_.find(key);
+  if (it != roadmaps_.end()) return *it->second;
+  auto checker = std::make_shared<const ValidityChecker>(world_, robot);
+  auto motion = std::make_shared<const MotionValidator>(checker, default_motion_resolution(robot->model(), *world_));
+  PrmOptions po;
+  po.time_step = scenario_.planner.time_step;
+  po.neighbors = scenario_.planner.neighbors;
+  // Each roadmap draws its own sample sequence, derived from the request seed.
+  po.seed = scenario_.planner.seed * 1000003ULL + std::hash<std::string>{}(key);
+  auto prm = std::make_unique<Prm>(motion, po);
+  Prm& ref = *prm;
+  roadmaps_.emplace(key, std::move(prm));
+  return ref;
+}
+
+std::optional<PlanError> Team::prepare(const Termination& stop, int connect_rounds) {
+  const StopFn fn = stop.fn();
+  for (auto& [key, prm] : roadmaps_) {
+    if (prm->roadmap().num_vertices() == 0) prm->grow(scenario_.planner.roadmap_samples, fn);
+  }
+  for (TeamAgent& ta : agents_) {
+    ta.start = ta.prm->connect(ta.agent->start).value_or(-1);
+    ta.goal = ta.prm->connect(ta.agent->goal).value_or(-1);
+    if (ta.start < 0 || ta.goal < 0) {
+      return invalid("internal_error", "start or goal rejected by the roadmap", ta.agent->id);
+    }
+  }
+  for (size_t i = 0; i < agents_.size(); ++i) {
+    TeamAgent& ta = agents_[i];
+    for (int round = 0; !ta.prm->roadmap().same_component(ta.start, ta.goal); ++round) {
+      if (stop.stop()) return invalid(to_string(stop.stop_status()), "stopped while connecting roadmaps", ta.agent->id);
+      if (round == connect_rounds) {
+        return invalid("infeasible", "start and goal are in different roadmap components after " +
+                                         std::to_string(ta.prm->samples_drawn()) + " samples",
+                       ta.agent->id);
+      }
+      grow(i, stop);
+    }
+  }
+  return std::nullopt;
+}
+
+void Team::grow(size_t i, const Termination& stop) {
+  agents_[i].prm->grow(scenario_.planner.growth_samples, stop.fn());
+}
+
+std::map<std::string, long> Team::roadmap_sizes() const {
+  std::map<std::string, long> sizes;
+  for (const TeamAgent& ta : agents_) sizes[ta.agent->id] = ta.prm->roadmap().num_vertices();
+  return sizes;
+}
+
+void TimedObstacles::add(std::shared_ptr<const MountedRobot> robot, std::vector<Config> samples) {
+  entries_.push_back({std::move(robot), std::move(samples)});
+}
+
+bool TimedObstacles::collides(const MountedRobot& robot, const Config& q, long k) const {
+  for (const Entry& e : entries_) {
+    const size_t idx = std::min(static_cast<size_t>(k), e.samples.size() - 1);
+    if (robots_collide(robot, q, *e.robot, e.samples[idx])) return true;
+  }
+  return false;
+}
+
+long TimedObstacles::last_collision(const MountedRobot& robot, const Config& q) const {
+  long last = -1;
+  for (const Entry& e : entries_) {
+    for (long k = static_cast<long>(e.samples.size()) - 1; k > last; --k) {
+      if (robots_collide(robot, q, *e.robot, e.samples[static_cast<size_t>(k)])) {
+        last = k;
+        break;
+      }
+    }
+  }
+  return last;
+}
+
+long TimedObstacles::horizon() const {
+  long h = 0;
+  for (const Entry& e : entries_) h = std::max(h, static_cast<long>(e.samples.size()) - 1);
+  return h;
+}
+
+std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& path, int substeps) {
+  const Roadmap& rm = prm.roadmap();
+  std::vector<Config> out;
+  out.push_back(rm.vertex(path.front().vertex));
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Config& a = rm.vertex(path[i - 1].vertex);
+    const Config& b = rm.vertex(path[i].vertex);
+    const long n = static_cast<long>(path[i].step - path[i - 1].step) * substeps;
+    for (long k = 1; k <= n; ++k) {
+      out.push_back(prm.model().interpolate(a, b, static_cast<double>(k) / static_cast<double>(n)));
+    }
+  }
+  return out;
+}
+
+AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<TimedState>& path,
+                        double time_step) {
+  AgentPath ap;
+  ap.id = id;
+  for (const TimedState& s : path) ap.waypoints.push_back({s.step * time_step, prm.roadmap().vertex(s.vertex)});
+  return ap;
+}
+
+}  // namespace mrmp

@@ -1,0 +1,35 @@
+// Reads scenario files (FORMATS.md "Scenario") into mrmp::Scenario.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "mrmp/core/scenario.h"
+
+namespace mrmp::io {
+
+// A malformed scenario: names the file, the field (a path such as
+// "agents[1].start") and the problem, with a line number where known.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, int line, std::string field, std::string problem);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  // 1-based, 0 when unknown
+  const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string field_;
+  std::string problem_;
+};
+
+// Loads and checks a scenario file; relative mesh and URDF paths resolve
+// against the file's directory. Throws ScenarioError.
+Scenario load_scenario(const std::string& path);
+
+// Same, from text. `source` names it in messages; `base_dir` resolves files.
+Scenario parse_scenario(const std::string& text, const std::string& source, const std::string& base_dir);
+
+}  // namespace mrmp::io

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package mrmp needs to build, test and run.
+# README.md, .ci/run and deploy/Dockerfile all call this one script.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config clang-format
+  # planning core
+  libeigen3-dev libfcl-dev libccd-dev libnanoflann-dev
+  # robot descriptions and meshes
+  liburdfdom-dev liburdfdom-headers-dev libassimp-dev
+  # formats, CLI, logging
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  # storage and transport
+  libprotobuf-dev protobuf-compiler cyclonedds-dev cyclonedds-tools
+  # tests and benchmarks
+  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${packages[@]}"

@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+
+add_executable(mrmp_unit_tests
+  unit/robot_model_test.cpp
+  unit/collision_test.cpp
+  unit/roadmap_test.cpp
+  unit/scenario_loader_test.cpp
+  unit/plan_validator_test.cpp
+  unit/decoupled_prm_test.cpp
+)
+target_link_libraries(mrmp_unit_tests PRIVATE mrmp_core mrmp_io GTest::gtest GTest::gtest_main rapidcheck)
+target_compile_options(mrmp_unit_tests PRIVATE ${MRMP_WARNINGS})
+target_compile_definitions(mrmp_unit_tests PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(mrmp_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The CLI end to end: plan every bundled example, then validate the plan.
+foreach(example demo crossing-8 two-arms heterogeneous)
+  add_test(NAME cli.plan_and_validate.${example}
+    COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/${example}.yaml
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${example}.plan.json -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_and_validate.cmake)
+  set_tests_properties(cli.plan_and_validate.${example} PROPERTIES TIMEOUT 300)
+endforeach()
+
+if(MRMP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(mrmp_core_bench bench/core_bench.cpp)
+  target_link_libraries(mrmp_core_bench PRIVATE mrmp_core mrmp_io benchmark::benchmark)
+  target_compile_options(mrmp_core_bench PRIVATE ${MRMP_WARNINGS})
+  target_compile_definitions(mrmp_core_bench PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
