@@ -32,6 +32,7 @@ NearestNeighbors::NearestNeighbors(const RobotModel& model) : model_(model), ind
 }
 
 NearestNeighbors::~NearestNeighbors() = default;
+NearestNeighbors::NearestNeighbors(NearestNeighbors&&) noexcept = default;
 
 std::vector<double> NearestNeighbors::embed(const Config& q) const {
   std::vector<double> e;

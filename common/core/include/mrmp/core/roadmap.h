@@ -31,6 +31,7 @@ class NearestNeighbors {
   ~NearestNeighbors();
   NearestNeighbors(const NearestNeighbors&) = delete;
   NearestNeighbors& operator=(const NearestNeighbors&) = delete;
+  NearestNeighbors(NearestNeighbors&&) noexcept;
 
   void add(const Config& q);
   // Up to k nearest vertex ids, nearest first.

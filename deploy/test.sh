@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The test command (README.md): builds with warnings as errors and runs every
+# test, then builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs
+# the unit tests again under them. Assumes deploy/install-deps.sh has run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="${MRMP_JOBS:-2}"
+
+cmake -S . -B build -G Ninja -DMRMP_WERROR=ON
+cmake --build build -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
+  cmake --build build-asan -j"$jobs" --target mrmp_unit_tests
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E '^cli\.'
+fi

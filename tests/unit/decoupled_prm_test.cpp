@@ -1,0 +1,258 @@
+// The prioritized (DecoupledPRM) planner and the space-time search under it.
+// Every plan produced here goes through the independent validator.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include <atomic>
+
+#include "mrmp/core/decoupled_prm.h"
+#include "mrmp/core/plan_validator.h"
+#include "mrmp/core/space_time_search.h"
+#include "mrmp/io/scenario_loader.h"
+
+namespace mrmp {
+namespace {
+
+std::string example(const std::string& name) { return std::string(MRMP_SOURCE_DIR) + "/examples/" + name; }
+
+void expect_valid(const Scenario& sc, const Plan& plan) {
+  ASSERT_EQ(plan.status, Status::kSolved) << (plan.error ? plan.error->message : "");
+  const ValidationReport report = validate_plan(sc, plan);
+  EXPECT_FALSE(report.violation.has_value()) << report.violation->message;
+  EXPECT_GT(report.samples, 0);
+}
+
+class ExamplePlans : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExamplePlans, SolvesAndValidates) {
+  const Scenario sc = io::load_scenario(example(GetParam()));
+  const Plan plan = plan_decoupled_prm(sc);
+  expect_valid(sc, plan);
+  ASSERT_EQ(plan.agents.size(), sc.agents.size());
+  EXPECT_GE(plan.cost + 1e-9, plan.lower_bound);
+  double sum = 0;
+  for (const AgentPath& p : plan.agents) sum += p.arrival_time();
+  EXPECT_NEAR(plan.cost, sum, 1e-9);
+  for (const Agent& a : sc.agents) EXPECT_GT(plan.stats.roadmap_vertices.at(a.id), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExamplePlans,
+                         ::testing::Values("demo.yaml", "crossing-8.yaml", "two-arms.yaml", "heterogeneous.yaml"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.substr(0, param_info.param.find('.'));
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
+
+TEST(DecoupledPrm, SameSeedSamePlan) {
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  const Plan a = plan_decoupled_prm(sc);
+  const Plan b = plan_decoupled_prm(sc);
+  ASSERT_EQ(a.status, Status::kSolved);
+  ASSERT_EQ(a.agents.size(), b.agents.size());
+  for (size_t i = 0; i < a.agents.size(); ++i) {
+    ASSERT_EQ(a.agents[i].waypoints.size(), b.agents[i].waypoints.size());
+    for (size_t k = 0; k < a.agents[i].waypoints.size(); ++k) {
+      EXPECT_EQ(a.agents[i].waypoints[k].t, b.agents[i].waypoints[k].t);
+      EXPECT_EQ(a.agents[i].waypoints[k].q, b.agents[i].waypoints[k].q);
+    }
+  }
+  EXPECT_EQ(a.cost, b.cost);
+}
+
+TEST(DecoupledPrm, MakespanObjective) {
+  Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  sc.planner.objective = Objective::kMakespan;
+  const Plan plan = plan_decoupled_prm(sc);
+  expect_valid(sc, plan);
+  double makespan = 0;
+  for (const AgentPath& p : plan.agents) makespan = std::max(makespan, p.arrival_time());
+  EXPECT_DOUBLE_EQ(plan.cost, makespan);
+}
+
+// Two shuttles in a corridor split by a wall: the second one cannot reach its goal.
+Scenario walled(double wall_gap) {
+  const std::string text = R"(
+workspace:
+  name: walled
+  bounds: {min: [0, 0, 0], max: [10, 4, 1]}
+  obstacles:
+    - {shape: box, size: [0.4, )" + std::to_string(4.0 - wall_gap) + R"(, 1], pose: {xyz: [5, )" +
+                           std::to_string((4.0 + wall_gap) / 2.0) + R"(, 0.5]}}
+robot_models:
+  shuttle:
+    kind: holonomic_2d
+    geometry: [{shape: box, size: [0.5, 0.5, 0.5], pose: {xyz: [0, 0, 0.25]}}]
+    max_velocity: [1.0, 1.0]
+agents:
+  - {id: stays-left, model: shuttle, start: [1, 1], goal: [2, 3]}
+  - {id: crosses, model: shuttle, start: [1, 3], goal: [9, 2]}
+planner: {time_limit: 30, roadmap_samples: 100, growth_samples: 100}
+)";
+  return io::parse_scenario(text, "walled.yaml", ".");
+}
+
+TEST(DecoupledPrm, DisconnectedGoalIsInfeasibleNamingTheAgent) {
+  const Scenario sc = walled(0.0);
+  const Plan plan = plan_decoupled_prm(sc);
+  EXPECT_EQ(plan.status, Status::kInfeasible);
+  ASSERT_TRUE(plan.error.has_value());
+  EXPECT_EQ(plan.error->code, "infeasible");
+  EXPECT_EQ(plan.error->agent, "crosses");
+  EXPECT_NE(plan.error->message.find("components"), std::string::npos);
+}
+
+TEST(DecoupledPrm, GapInTheWallIsFound) {
+  const Scenario sc = walled(1.2);
+  expect_valid(sc, plan_decoupled_prm(sc));
+}
+
+TEST(DecoupledPrm, StartInsideObstacleIsInvalidRequest) {
+  Scenario sc = walled(1.2);
+  sc.agents[1].start = Config::Constant(2, 0.0);
+  sc.agents[1].start << 5.0, 0.2;
+  const Plan plan = plan_decoupled_prm(sc);
+  EXPECT_EQ(plan.status, Status::kInvalidRequest);
+  ASSERT_TRUE(plan.error.has_value());
+  EXPECT_EQ(plan.error->code, "invalid_start");
+  EXPECT_EQ(plan.error->agent, "crosses");
+}
+
+TEST(DecoupledPrm, NonFiniteGoalIsRejectedBeforeCollisionChecks) {
+  Scenario sc = walled(1.2);
+  sc.agents[0].goal[0] = std::nan("");
+  const Plan plan = plan_decoupled_prm(sc);
+  EXPECT_EQ(plan.status, Status::kInvalidRequest);
+  EXPECT_EQ(plan.error->code, "non_finite");
+  EXPECT_EQ(plan.error->agent, "stays-left");
+}
+
+TEST(DecoupledPrm, OverlappingGoalsAreInfeasible) {
+  Scenario sc = walled(1.2);
+  sc.agents[1].goal = sc.agents[0].goal;
+  sc.agents[1].goal[0] += 0.3;
+  const Plan plan = plan_decoupled_prm(sc);
+  EXPECT_EQ(plan.status, Status::kInfeasible);
+  EXPECT_EQ(plan.error->code, "goal_collision");
+}
+
+TEST(DecoupledPrm, RequestsOverLimitsAreRejected) {
+  Scenario sc = walled(1.2);
+  sc.planner.time_limit = 1e6;
+  Plan plan = plan_decoupled_prm(sc);
+  EXPECT_EQ(plan.status, Status::kInvalidRequest);
+  EXPECT_EQ(plan.error->code, "time_limit_exceeded");
+  RequestLimits limits;
+  limits.max_agents = 1;
+  sc.planner.time_limit = 10;
+  auto err = Team::check_request(sc, limits);
+  ASSERT_TRUE(err.has_value());
+  EXPECT_EQ(err->code, "team_too_large");
+}
+
+TEST(DecoupledPrm, CancelledBeforeStart) {
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  std::atomic<bool> cancel{true};
+  const Plan plan = plan_decoupled_prm(sc, &cancel);
+  EXPECT_EQ(plan.status, Status::kCancelled);
+}
+
+// A line roadmap 0 - 1 - 2 - 3 with unit-step edges.
+Roadmap line_roadmap(const RobotModel& model) {
+  Roadmap rm(model);
+  for (int i = 0; i < 4; ++i) rm.add_vertex(Config::Constant(2, static_cast<double>(i)));
+  for (int i = 0; i < 3; ++i) rm.add_edge(i, i + 1, 1, 1.0);
+  return rm;
+}
+
+RobotModel point_model() {
+  Shape s;
+  s.kind = ShapeKind::kSphere;
+  s.radius = 0.1;
+  return RobotModel("point", RobotKind::kHolonomic2d, {s}, {}, Eigen::Vector2d(1, 1));
+}
+
+TEST(SpaceTimeSearch, LaterArrivalAvoidsAConstraint) {
+  const RobotModel model = point_model();
+  const Roadmap rm = line_roadmap(model);
+  const std::vector<int> h = steps_to_goal(rm, 3);
+  EXPECT_EQ(h, (std::vector<int>{3, 2, 1, 0}));
+  SpaceTimeQuery q;
+  q.roadmap = &rm;
+  q.start = 0;
+  q.goal = 3;
+  q.heuristic = &h;
+  q.max_step = 20;
+  // Vertex 2 is taken at step 2: without waiting the walk must go back and forth.
+  q.motion_ok = [](int, int v, int t0, int steps) { return !(v == 2 && t0 + steps == 2); };
+  SpaceTimeResult r = space_time_astar(q);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.path.back().step, 5);  // 0-1-0-1-2-3 or similar: two steps lost
+  q.allow_wait = true;
+  r = space_time_astar(q);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.path.back().step, 4);  // one wait
+}
+
+TEST(SpaceTimeSearch, GoalHoldingDelaysArrival) {
+  const RobotModel model = point_model();
+  const Roadmap rm = line_roadmap(model);
+  const std::vector<int> h = steps_to_goal(rm, 3);
+  SpaceTimeQuery q;
+  q.roadmap = &rm;
+  q.start = 0;
+  q.goal = 3;
+  q.heuristic = &h;
+  q.max_step = 20;
+  q.allow_wait = true;
+  q.goal_hold_from = 6;
+  q.motion_ok = [](int, int, int, int) { return true; };
+  const SpaceTimeResult r = space_time_astar(q);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.path.back().step, 6);
+  EXPECT_EQ(r.path.back().vertex, 3);
+}
+
+TEST(SpaceTimeSearch, HorizonBoundsTheSearch) {
+  const RobotModel model = point_model();
+  const Roadmap rm = line_roadmap(model);
+  const std::vector<int> h = steps_to_goal(rm, 3);
+  SpaceTimeQuery q;
+  q.roadmap = &rm;
+  q.start = 0;
+  q.goal = 3;
+  q.heuristic = &h;
+  q.max_step = 2;
+  q.motion_ok = [](int, int, int, int) { return true; };
+  EXPECT_FALSE(space_time_astar(q).found);
+}
+
+// Random small teams of box robots in an open room: whatever is solved must validate.
+TEST(DecoupledPrmProperty, SolvedPlansValidate) {
+  const Scenario base = io::load_scenario(example("crossing-8.yaml"));
+  const bool ok = rc::check("random 2-3 robot teams", [&] {
+    Scenario sc = base;
+    const int n = *rc::gen::inRange(2, 4);
+    sc.agents.resize(static_cast<size_t>(n));
+    sc.planner.seed = *rc::gen::inRange<uint64_t>(1, 1000);
+    sc.planner.roadmap_samples = 80;
+    sc.planner.time_limit = 10;
+    for (int i = 0; i < n; ++i) {
+      Agent& a = sc.agents[static_cast<size_t>(i)];
+      a.start = Config(2);
+      a.goal = Config(2);
+      // Distinct lanes keep starts and goals apart; the crossing is random.
+      a.start << 0.5 + 3.0 * i, 0.5 + 0.1 * *rc::gen::inRange(0, 10);
+      a.goal << 0.5 + 0.1 * *rc::gen::inRange(0, 90), 9.5 - 1.0 * i;
+    }
+    if (Team::check_request(sc)) RC_DISCARD("overlapping starts or goals");
+    const Plan plan = plan_decoupled_prm(sc);
+    RC_PRE(plan.status == Status::kSolved);
+    const ValidationReport report = validate_plan(sc, plan);
+    RC_ASSERT(!report.violation.has_value());
+  });
+  EXPECT_TRUE(ok);
+}
+
+}  // namespace
+}  // namespace mrmp
