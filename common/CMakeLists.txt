@@ -9,6 +9,10 @@ add_library(mrmp_core
   core/src/space_time_search.cpp
   core/src/team.cpp
   core/src/decoupled_prm.cpp
+  core/src/conflict_detection.cpp
+  core/src/cbs_mp.cpp
+  core/src/composite_prm.cpp
+  core/src/planner.cpp
   core/src/plan_validator.cpp
 )
 target_include_directories(mrmp_core PUBLIC core/include)

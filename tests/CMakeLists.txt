@@ -8,6 +8,7 @@ add_executable(mrmp_unit_tests
   unit/scenario_loader_test.cpp
   unit/plan_validator_test.cpp
   unit/decoupled_prm_test.cpp
+  unit/cbs_mp_exhaustive_test.cpp
 )
 target_link_libraries(mrmp_unit_tests PRIVATE mrmp_core mrmp_io GTest::gtest GTest::gtest_main rapidcheck)
 target_compile_options(mrmp_unit_tests PRIVATE ${MRMP_WARNINGS})

@@ -8,7 +8,8 @@ int main(int argc, char** argv) {
   CLI::App app{"mrmp: multi-robot motion planning (CBS-MP) client"};
   app.require_subcommand(1);
   std::string log_level = "warn";
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
+      ->capture_default_str();
   int exit_code = 0;
   mrmp::cli::add_plan_command(app, &exit_code);
   mrmp::cli::add_validate_command(app, &exit_code);

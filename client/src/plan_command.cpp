@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "commands.h"
-#include "mrmp/core/decoupled_prm.h"
+#include "mrmp/core/planner.h"
 #include "mrmp/io/plan_json.h"
 #include "mrmp/io/scenario_loader.h"
 
@@ -23,8 +23,8 @@ struct PlanArgs {
 };
 
 void print_summary(const Scenario& sc, const Plan& plan) {
-  std::printf("status: %s   algorithm: %s   objective: %s\n", to_string(plan.status), to_string(plan.algorithm),
-              to_string(plan.objective));
+  std::printf("status: %s   algorithm: %s   objective: %s\n", to_string(plan.status),
+              to_string(plan.algorithm), to_string(plan.objective));
   if (plan.error) {
     std::printf("error: %s: %s%s%s\n", plan.error->code.c_str(), plan.error->message.c_str(),
                 plan.error->agent.empty() ? "" : "  agent: ", plan.error->agent.c_str());
@@ -36,7 +36,8 @@ void print_summary(const Scenario& sc, const Plan& plan) {
     for (const AgentPath& p : plan.agents) {
       if (p.id == a.id) arrival = p.arrival_time();
     }
-    std::printf("%-16s %-14s %-14s %10ld ", a.id.c_str(), a.model.c_str(), to_string(sc.robot_models.at(a.model)->kind()),
+    std::printf("%-16s %-14s %-14s %10ld ", a.id.c_str(), a.model.c_str(),
+                to_string(sc.robot_models.at(a.model)->kind()),
                 v == plan.stats.roadmap_vertices.end() ? 0L : v->second);
     if (arrival >= 0) {
       std::printf("%12.2f\n", arrival);
@@ -44,13 +45,17 @@ void print_summary(const Scenario& sc, const Plan& plan) {
       std::printf("%12s\n", "-");
     }
   }
-  std::printf("cost: %.3f   lower bound: %.3f   planning time: %.3f s   roadmap growths: %d\n", plan.cost,
-              plan.lower_bound, plan.stats.planning_time_s, plan.stats.roadmap_growths);
+  std::printf(
+      "cost: %.3f   lower bound: %.3f   planning time: %.3f s   roadmap growths: %d   "
+      "conflict-tree nodes: %ld\n",
+      plan.cost, plan.lower_bound, plan.stats.planning_time_s, plan.stats.roadmap_growths,
+      plan.stats.conflict_tree_nodes);
 }
 
 int run_plan(const PlanArgs& args) {
   if (!args.local) {
-    std::cerr << "mrmp plan: only in-process planning (--local) is available in this build; the mrmpd transport is not built yet\n";
+    std::cerr << "mrmp plan: only in-process planning (--local) is available in this build; the "
+                 "mrmpd transport is not built yet\n";
     return 2;
   }
   Scenario sc;
@@ -63,12 +68,23 @@ int run_plan(const PlanArgs& args) {
   }
   if (args.seed) sc.planner.seed = *args.seed;
   if (args.time_limit) sc.planner.time_limit = *args.time_limit;
-  if (sc.planner.algorithm != Algorithm::kDecoupledPrm) {
-    spdlog::warn("{} is not available yet; planning with decoupled-prm", to_string(sc.planner.algorithm));
-    std::cerr << "note: " << to_string(sc.planner.algorithm)
-              << " is not available in this build; planned with decoupled-prm\n";
+  if (!args.algorithm.empty()) {
+    bool known = false;
+    for (Algorithm a : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
+      if (args.algorithm == to_string(a)) {
+        sc.planner.algorithm = a;
+        known = true;
+      }
+    }
+    if (!known) {
+      std::cerr << "mrmp plan: unknown algorithm '" << args.algorithm
+                << "' (cbs-mp, composite-prm, decoupled-prm)\n";
+      return 2;
+    }
   }
-  const Plan plan = plan_decoupled_prm(sc);
+  spdlog::info("planning {} agents with {} (seed {})", sc.agents.size(),
+               to_string(sc.planner.algorithm), sc.planner.seed);
+  const Plan plan = plan_team(sc);
   print_summary(sc, plan);
   if (!args.out.empty()) {
     try {
@@ -88,11 +104,16 @@ int run_plan(const PlanArgs& args) {
 void add_plan_command(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan a team from a scenario file");
-  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "write the plan JSON here");
   cmd->add_flag("--local", args->local, "plan in this process, without a daemon");
   cmd->add_option("--seed", args->seed, "override planner.seed");
-  cmd->add_option("--time-limit", args->time_limit, "override planner.time_limit (seconds)")->check(CLI::PositiveNumber);
+  cmd->add_option("--algorithm", args->algorithm,
+                  "override planner.algorithm: cbs-mp, composite-prm, decoupled-prm");
+  cmd->add_option("--time-limit", args->time_limit, "override planner.time_limit (seconds)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([args, exit_code] { *exit_code = run_plan(*args); });
 }
 

@@ -38,8 +38,8 @@ int run_validate(const ValidateArgs& args) {
                 v.other.empty() ? "" : " other=", v.other.c_str(), v.message.c_str());
     return 1;
   }
-  std::printf("OK: %zu agents, %ld samples, %ld robot-pair checks\n", plan.agents.size(), report.samples,
-              report.pair_checks);
+  std::printf("OK: %zu agents, %ld samples, %ld robot-pair checks\n", plan.agents.size(),
+              report.samples, report.pair_checks);
   return 0;
 }
 
@@ -47,10 +47,14 @@ int run_validate(const ValidateArgs& args) {
 
 void add_validate_command(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<ValidateArgs>();
-  CLI::App* cmd = app.add_subcommand("validate", "Check a plan against its scenario, independently of the planner");
-  cmd->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "Check a plan against its scenario, independently of the planner");
+  cmd->add_option("scenario", args->scenario, "scenario YAML file")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("plan", args->plan, "plan JSON file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--sample-dt", args->sample_dt, "sampling interval in seconds (default: time_step / 10)");
+  cmd->add_option("--sample-dt", args->sample_dt,
+                  "sampling interval in seconds (default: time_step / 10)");
   cmd->callback([args, exit_code] { *exit_code = run_validate(*args); });
 }
 

@@ -24,13 +24,14 @@ struct Fixture {
     world = std::make_shared<const CollisionWorld>(scenario.workspace);
     auto robot = std::make_shared<const MountedRobot>(scenario.robot_models.at(a.model), a.base);
     checker = std::make_shared<const ValidityChecker>(world, robot);
-    motion = std::make_shared<const MotionValidator>(checker, default_motion_resolution(robot->model(), *world));
+    motion = std::make_shared<const MotionValidator>(
+        checker, default_motion_resolution(robot->model(), *world));
   }
 };
 
 // (example, agent index) pairs: a box among boxes, a planar AGV near a mesh, a 2-joint crane.
-const std::pair<const char*, size_t> kCases[] = {{"demo.yaml", 0}, {"demo.yaml", 2}, {"heterogeneous.yaml", 0},
-                                                 {"heterogeneous.yaml", 2}};
+const std::pair<const char*, size_t> kCases[] = {
+    {"demo.yaml", 0}, {"demo.yaml", 2}, {"heterogeneous.yaml", 0}, {"heterogeneous.yaml", 2}};
 
 void BM_ValidityCheck(benchmark::State& state) {
   const auto& [file, agent] = kCases[state.range(0)];
@@ -53,7 +54,8 @@ void BM_ValidityCheck(benchmark::State& state) {
     valid += f.checker->is_valid(samples[i++ & 4095]) ? 1 : 0;
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
-  state.counters["valid_fraction"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+  state.counters["valid_fraction"] =
+      static_cast<double>(valid) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_ValidityCheck)->DenseRange(0, 3)->Unit(benchmark::kNanosecond);
 
@@ -72,10 +74,12 @@ void BM_PrmBuild(benchmark::State& state) {
   }
   state.counters["vertices"] = static_cast<double>(vertices);
   state.counters["edges"] = static_cast<double>(edges);
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(samples) * static_cast<double>(state.iterations()),
-                                                       benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(samples) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
   state.counters["edges_per_s"] =
-      benchmark::Counter(static_cast<double>(edges) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(edges) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PrmBuild)->ArgsProduct({{0, 1, 2, 3}, {500, 2000}})->Unit(benchmark::kMillisecond);
 

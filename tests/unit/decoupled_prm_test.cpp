@@ -1,11 +1,12 @@
 // The prioritized (DecoupledPRM) planner and the space-time search under it.
 // Every plan produced here goes through the independent validator.
+#include "mrmp/core/decoupled_prm.h"
+
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 
 #include <atomic>
 
-#include "mrmp/core/decoupled_prm.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/space_time_search.h"
 #include "mrmp/io/scenario_loader.h"
@@ -13,7 +14,9 @@
 namespace mrmp {
 namespace {
 
-std::string example(const std::string& name) { return std::string(MRMP_SOURCE_DIR) + "/examples/" + name; }
+std::string example(const std::string& name) {
+  return std::string(MRMP_SOURCE_DIR) + "/examples/" + name;
+}
 
 void expect_valid(const Scenario& sc, const Plan& plan) {
   ASSERT_EQ(plan.status, Status::kSolved) << (plan.error ? plan.error->message : "");
@@ -37,7 +40,8 @@ TEST_P(ExamplePlans, SolvesAndValidates) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExamplePlans,
-                         ::testing::Values("demo.yaml", "crossing-8.yaml", "two-arms.yaml", "heterogeneous.yaml"),
+                         ::testing::Values("demo.yaml", "crossing-8.yaml", "two-arms.yaml",
+                                           "heterogeneous.yaml"),
                          [](const auto& param_info) {
                            std::string n = param_info.param.substr(0, param_info.param.find('.'));
                            for (char& c : n) c = c == '-' ? '_' : c;
@@ -77,7 +81,8 @@ workspace:
   name: walled
   bounds: {min: [0, 0, 0], max: [10, 4, 1]}
   obstacles:
-    - {shape: box, size: [0.4, )" + std::to_string(4.0 - wall_gap) + R"(, 1], pose: {xyz: [5, )" +
+    - {shape: box, size: [0.4, )" +
+                           std::to_string(4.0 - wall_gap) + R"(, 1], pose: {xyz: [5, )" +
                            std::to_string((4.0 + wall_gap) / 2.0) + R"(, 0.5]}}
 robot_models:
   shuttle:

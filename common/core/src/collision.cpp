@@ -11,8 +11,10 @@ FclGeometry make_fcl_geometry(const Shape& shape) {
   switch (shape.kind) {
     case ShapeKind::kBox:
       return std::make_shared<fcl::Boxd>(shape.size.x(), shape.size.y(), shape.size.z());
-    case ShapeKind::kSphere: return std::make_shared<fcl::Sphered>(shape.radius);
-    case ShapeKind::kCylinder: return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+    case ShapeKind::kSphere:
+      return std::make_shared<fcl::Sphered>(shape.radius);
+    case ShapeKind::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
     case ShapeKind::kMesh: {
       if (!shape.mesh || shape.mesh->triangles.empty()) {
         throw std::invalid_argument("[mrmp::make_fcl_geometry] mesh '" + shape.mesh_file +
@@ -66,7 +68,8 @@ bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
 CollisionWorld::CollisionWorld(const Workspace& workspace)
     : workspace_(workspace), manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
   for (const Shape& s : workspace_.obstacles) {
-    objects_.push_back(std::make_unique<fcl::CollisionObjectd>(make_fcl_geometry(s), to_fcl(s.pose.transform())));
+    objects_.push_back(
+        std::make_unique<fcl::CollisionObjectd>(make_fcl_geometry(s), to_fcl(s.pose.transform())));
     manager_->registerObject(objects_.back().get());
   }
   manager_->setup();
@@ -87,12 +90,18 @@ double CollisionWorld::min_obstacle_extent() const {
 
 const char* to_string(Validity v) {
   switch (v) {
-    case Validity::kValid: return "valid";
-    case Validity::kNonFinite: return "non_finite";
-    case Validity::kWrongDimension: return "wrong_dimension";
-    case Validity::kOutsideCspace: return "outside_cspace";
-    case Validity::kOutsideBounds: return "outside_bounds";
-    case Validity::kObstacle: return "obstacle";
+    case Validity::kValid:
+      return "valid";
+    case Validity::kNonFinite:
+      return "non_finite";
+    case Validity::kWrongDimension:
+      return "wrong_dimension";
+    case Validity::kOutsideCspace:
+      return "outside_cspace";
+    case Validity::kOutsideBounds:
+      return "outside_bounds";
+    case Validity::kObstacle:
+      return "obstacle";
   }
   return "?";
 }
@@ -102,7 +111,8 @@ MountedRobot::MountedRobot(std::shared_ptr<const RobotModel> model, const Pose& 
   for (const AttachedShape& a : model_->shapes()) geometries_.push_back(make_fcl_geometry(a.shape));
 }
 
-bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b, const Config& qb) {
+bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b,
+                    const Config& qb) {
   thread_local std::vector<Transform> ta, tb;
   a.transforms(qa, &ta);
   b.transforms(qb, &tb);
@@ -114,7 +124,8 @@ bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot&
     for (size_t j = 0; j < sb.size(); ++j) {
       // Cheap sphere rejection before the narrow phase.
       const double rb = sb[j].shape.bounding_radius();
-      if ((ta[i].translation() - tb[j].translation()).squaredNorm() > (ra + rb) * (ra + rb)) continue;
+      if ((ta[i].translation() - tb[j].translation()).squaredNorm() > (ra + rb) * (ra + rb))
+        continue;
       fcl::CollisionResultd result;
       fcl::collide(a.geometries()[i].get(), to_fcl(ta[i]), b.geometries()[j].get(), to_fcl(tb[j]),
                    request, result);
@@ -140,7 +151,8 @@ std::unique_ptr<ValidityChecker::Scratch> ValidityChecker::acquire() const {
     }
   }
   auto s = std::make_unique<Scratch>();
-  for (const FclGeometry& g : robot_->geometries()) s->objects.push_back(std::make_unique<fcl::CollisionObjectd>(g));
+  for (const FclGeometry& g : robot_->geometries())
+    s->objects.push_back(std::make_unique<fcl::CollisionObjectd>(g));
   return s;
 }
 
@@ -197,7 +209,8 @@ bool MotionValidator::check_motion(const Config& a, const Config& b, int steps) 
   std::vector<double> fractions;
   for (long i = 1; i < n; ++i) fractions.push_back(static_cast<double>(i) / static_cast<double>(n));
   const long sub = 10L * steps;
-  for (long i = 1; i < sub; ++i) fractions.push_back(static_cast<double>(i) / static_cast<double>(sub));
+  for (long i = 1; i < sub; ++i)
+    fractions.push_back(static_cast<double>(i) / static_cast<double>(sub));
   std::sort(fractions.begin(), fractions.end());
   fractions.erase(std::unique(fractions.begin(), fractions.end()), fractions.end());
   if (fractions.empty()) return true;

@@ -15,14 +15,6 @@ Plan failed(Status status, PlanError error) {
   return p;
 }
 
-Status status_for_code(const std::string& code) {
-  if (code == "infeasible" || code == "goal_collision") return Status::kInfeasible;
-  if (code == "timeout") return Status::kTimeout;
-  if (code == "cancelled") return Status::kCancelled;
-  if (code == "internal_error") return Status::kInternalError;
-  return Status::kInvalidRequest;
-}
-
 }  // namespace
 
 Plan query_decoupled_prm(Team& team, const Termination& stop) {
@@ -38,7 +30,9 @@ Plan query_decoupled_prm(Team& team, const Termination& stop) {
   for (size_t i = 0; i < team.agents().size(); ++i) {
     TeamAgent& ta = team.agents()[i];
     for (;;) {
-      if (stop.stop()) return failed(stop.stop_status(), {to_string(stop.stop_status()), "deadline or cancel while planning", ta.agent->id});
+      if (stop.stop())
+        return failed(stop.stop_status(), {to_string(stop.stop_status()),
+                                           "deadline or cancel while planning", ta.agent->id});
       const Roadmap& rm = ta.prm->roadmap();
       const std::vector<int> h = steps_to_goal(rm, ta.goal);
       const MountedRobot& robot = *ta.robot;
@@ -51,14 +45,16 @@ Plan query_decoupled_prm(Team& team, const Termination& stop) {
       q.heuristic = &h;
       q.allow_wait = o.allow_wait;
       q.goal_hold_from = last < 0 ? 0 : static_cast<int>(last / sub) + 1;
-      q.max_step = std::max(max_arrival, q.goal_hold_from) + 4 * std::max(0, h[static_cast<size_t>(ta.start)]) + 20;
+      q.max_step = std::max(max_arrival, q.goal_hold_from) +
+                   4 * std::max(0, h[static_cast<size_t>(ta.start)]) + 20;
       q.stop = stop.fn();
       q.motion_ok = [&](int u, int v, int t0, int steps) {
         const Config& a = rm.vertex(u);
         const Config& b = rm.vertex(v);
         const long n = static_cast<long>(steps) * sub;
         for (long k = 0; k <= n; ++k) {
-          const Config c = prm.model().interpolate(a, b, static_cast<double>(k) / static_cast<double>(n));
+          const Config c =
+              prm.model().interpolate(a, b, static_cast<double>(k) / static_cast<double>(n));
           if (moving.collides(robot, c, static_cast<long>(t0) * sub + k)) return false;
         }
         return true;
@@ -68,9 +64,12 @@ Plan query_decoupled_prm(Team& team, const Termination& stop) {
         moving.add(ta.robot, sample_path(prm, r.path, sub));
         plan.agents.push_back(to_agent_path(ta.agent->id, prm, r.path, o.time_step));
         max_arrival = std::max(max_arrival, r.path.back().step);
-        plan.lower_bound += (o.objective == Objective::kSumOfCosts ? h[static_cast<size_t>(ta.start)] : 0) * o.time_step;
+        plan.lower_bound +=
+            (o.objective == Objective::kSumOfCosts ? h[static_cast<size_t>(ta.start)] : 0) *
+            o.time_step;
         if (o.objective == Objective::kMakespan) {
-          plan.lower_bound = std::max(plan.lower_bound, h[static_cast<size_t>(ta.start)] * o.time_step);
+          plan.lower_bound =
+              std::max(plan.lower_bound, h[static_cast<size_t>(ta.start)] * o.time_step);
         }
         break;
       }
@@ -96,14 +95,16 @@ Plan plan_decoupled_prm(const Scenario& scenario, const std::atomic<bool>* cance
     p.algorithm = Algorithm::kDecoupledPrm;
     p.objective = scenario.planner.objective;
     p.time_step = scenario.planner.time_step;
-    p.stats.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    p.stats.planning_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return p;
   };
-  if (auto err = Team::check_request(scenario)) return finish(failed(status_for_code(err->code), *err));
+  if (auto err = Team::check_request(scenario))
+    return finish(failed(status_for_error(err->code), *err));
   Termination stop(scenario.planner.time_limit, cancel);
   Team team(scenario);
   if (auto err = team.prepare(stop)) {
-    Plan p = failed(status_for_code(err->code), *err);
+    Plan p = failed(status_for_error(err->code), *err);
     p.stats.roadmap_vertices = team.roadmap_sizes();
     return finish(p);
   }

@@ -8,27 +8,35 @@ namespace mrmp {
 Transform Pose::transform() const {
   Transform t = Transform::Identity();
   t.translation() = xyz;
-  t.linear() = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-                   .toRotationMatrix();
+  t.linear() =
+      (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+       Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+          .toRotationMatrix();
   return t;
 }
 
 const char* to_string(ShapeKind kind) {
   switch (kind) {
-    case ShapeKind::kBox: return "box";
-    case ShapeKind::kSphere: return "sphere";
-    case ShapeKind::kCylinder: return "cylinder";
-    case ShapeKind::kMesh: return "mesh";
+    case ShapeKind::kBox:
+      return "box";
+    case ShapeKind::kSphere:
+      return "sphere";
+    case ShapeKind::kCylinder:
+      return "cylinder";
+    case ShapeKind::kMesh:
+      return "mesh";
   }
   return "?";
 }
 
 double Shape::bounding_radius() const {
   switch (kind) {
-    case ShapeKind::kBox: return 0.5 * size.norm();
-    case ShapeKind::kSphere: return radius;
-    case ShapeKind::kCylinder: return std::hypot(radius, 0.5 * length);
+    case ShapeKind::kBox:
+      return 0.5 * size.norm();
+    case ShapeKind::kSphere:
+      return radius;
+    case ShapeKind::kCylinder:
+      return std::hypot(radius, 0.5 * length);
     case ShapeKind::kMesh: {
       double r = 0.0;
       if (mesh) {
@@ -42,9 +50,12 @@ double Shape::bounding_radius() const {
 
 double Shape::min_extent() const {
   switch (kind) {
-    case ShapeKind::kBox: return size.minCoeff();
-    case ShapeKind::kSphere: return 2.0 * radius;
-    case ShapeKind::kCylinder: return std::min(2.0 * radius, length);
+    case ShapeKind::kBox:
+      return size.minCoeff();
+    case ShapeKind::kSphere:
+      return 2.0 * radius;
+    case ShapeKind::kCylinder:
+      return std::min(2.0 * radius, length);
     case ShapeKind::kMesh: {
       if (!mesh || mesh->vertices.empty()) return 0.0;
       Vec3 lo = mesh->vertices.front().cwiseProduct(scale), hi = lo;
@@ -58,9 +69,13 @@ double Shape::min_extent() const {
   return 0.0;
 }
 
-bool all_finite(const Eigen::Ref<const Eigen::VectorXd>& v) { return v.allFinite(); }
+bool all_finite(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  return v.allFinite();
+}
 
-bool all_finite(const Transform& t) { return t.matrix().allFinite(); }
+bool all_finite(const Transform& t) {
+  return t.matrix().allFinite();
+}
 
 double wrap_angle(double a) {
   double w = std::fmod(a + M_PI, 2.0 * M_PI);

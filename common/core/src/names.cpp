@@ -5,9 +5,12 @@ namespace mrmp {
 
 const char* to_string(Algorithm a) {
   switch (a) {
-    case Algorithm::kCbsMp: return "cbs-mp";
-    case Algorithm::kCompositePrm: return "composite-prm";
-    case Algorithm::kDecoupledPrm: return "decoupled-prm";
+    case Algorithm::kCbsMp:
+      return "cbs-mp";
+    case Algorithm::kCompositePrm:
+      return "composite-prm";
+    case Algorithm::kDecoupledPrm:
+      return "decoupled-prm";
   }
   return "?";
 }
@@ -18,12 +21,18 @@ const char* to_string(Objective o) {
 
 const char* to_string(Status s) {
   switch (s) {
-    case Status::kSolved: return "solved";
-    case Status::kTimeout: return "timeout";
-    case Status::kInfeasible: return "infeasible";
-    case Status::kInvalidRequest: return "invalid_request";
-    case Status::kCancelled: return "cancelled";
-    case Status::kInternalError: return "internal_error";
+    case Status::kSolved:
+      return "solved";
+    case Status::kTimeout:
+      return "timeout";
+    case Status::kInfeasible:
+      return "infeasible";
+    case Status::kInvalidRequest:
+      return "invalid_request";
+    case Status::kCancelled:
+      return "cancelled";
+    case Status::kInternalError:
+      return "internal_error";
   }
   return "?";
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nanoflann.hpp>
 
+#include "mrmp/core/space_time_search.h"
+
 namespace mrmp {
 
 struct NearestNeighbors::Index {
@@ -17,15 +19,24 @@ struct NearestNeighbors::Index {
       return false;
     }
   };
-  using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>,
-                                                          Points, -1, size_t>;
+  using Tree =
+      nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>,
+                                                 Points, -1, size_t>;
   Points points;
   std::unique_ptr<Tree> tree;
 };
 
-NearestNeighbors::NearestNeighbors(const RobotModel& model) : model_(model), index_(std::make_unique<Index>()) {
+std::vector<NearestNeighbors::Dimension> NearestNeighbors::dimensions_of(const RobotModel& model) {
+  std::vector<Dimension> dims;
+  for (int i = 0; i < model.dof(); ++i)
+    dims.push_back({1.0 / model.max_velocity()[i], model.is_wrapped(i)});
+  return dims;
+}
+
+NearestNeighbors::NearestNeighbors(std::vector<Dimension> dimensions)
+    : dims_(std::move(dimensions)), index_(std::make_unique<Index>()) {
   size_t dim = 0;
-  for (int i = 0; i < model.dof(); ++i) dim += model.is_wrapped(i) ? 2 : 1;
+  for (const Dimension& d : dims_) dim += d.wrapped ? 2 : 1;
   index_->points.dim = dim;
   index_->tree = std::make_unique<Index::Tree>(static_cast<int>(dim), index_->points,
                                                nanoflann::KDTreeSingleIndexAdaptorParams(10));
@@ -37,13 +48,13 @@ NearestNeighbors::NearestNeighbors(NearestNeighbors&&) noexcept = default;
 std::vector<double> NearestNeighbors::embed(const Config& q) const {
   std::vector<double> e;
   e.reserve(index_->points.dim);
-  const Eigen::VectorXd& v = model_.max_velocity();
-  for (int i = 0; i < q.size(); ++i) {
-    if (model_.is_wrapped(i)) {
-      e.push_back(std::cos(q[i]) / v[i]);
-      e.push_back(std::sin(q[i]) / v[i]);
+  for (size_t i = 0; i < dims_.size(); ++i) {
+    const double x = q[static_cast<Eigen::Index>(i)];
+    if (dims_[i].wrapped) {
+      e.push_back(std::cos(x) * dims_[i].scale);
+      e.push_back(std::sin(x) * dims_[i].scale);
     } else {
-      e.push_back(q[i] / v[i]);
+      e.push_back(x * dims_[i].scale);
     }
   }
   return e;
@@ -56,7 +67,9 @@ void NearestNeighbors::add(const Config& q) {
   index_->tree->addPoints(n - 1, n - 1);
 }
 
-size_t NearestNeighbors::size() const { return index_->points.kdtree_get_point_count(); }
+size_t NearestNeighbors::size() const {
+  return index_->points.kdtree_get_point_count();
+}
 
 std::vector<int> NearestNeighbors::nearest(const Config& q, int k) const {
   const size_t n = std::min(size(), static_cast<size_t>(std::max(k, 0)));
@@ -120,20 +133,25 @@ uint64_t splitmix64(uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-double unit(uint64_t& state) { return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53; }
+double unit(uint64_t& state) {
+  return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
+}
 
 }  // namespace
 
 Prm::Prm(std::shared_ptr<const MotionValidator> motion, PrmOptions options)
     : motion_(std::move(motion)), options_(options), roadmap_(motion_->checker().robot().model()) {}
 
-Config Prm::sample(uint64_t index) const {
-  uint64_t state = options_.seed * 0xD1B54A32D192ED03ULL + index * 0x8CB92BA72F3D8DD7ULL;
-  const Config& lo = motion_->checker().lower();
-  const Config& hi = motion_->checker().upper();
+Config uniform_sample(uint64_t seed, uint64_t index, const Config& lo, const Config& hi) {
+  uint64_t state = seed * 0xD1B54A32D192ED03ULL + index * 0x8CB92BA72F3D8DD7ULL;
   Config q(lo.size());
   for (int i = 0; i < q.size(); ++i) q[i] = lo[i] + unit(state) * (hi[i] - lo[i]);
   return q;
+}
+
+Config Prm::sample(uint64_t index) const {
+  return uniform_sample(options_.seed, index, motion_->checker().lower(),
+                        motion_->checker().upper());
 }
 
 int Prm::steps_for(const Config& a, const Config& b) const {
@@ -147,7 +165,8 @@ void Prm::link(int v) {
     if (u == v || roadmap_.has_edge(u, v)) continue;
     const Config& p = roadmap_.vertex(u);
     const int steps = steps_for(p, q);
-    if (motion_->check_motion(p, q, steps)) roadmap_.add_edge(u, v, steps, model().motion_time(p, q));
+    if (motion_->check_motion(p, q, steps))
+      roadmap_.add_edge(u, v, steps, model().motion_time(p, q));
   }
 }
 
@@ -171,6 +190,7 @@ int Prm::grow_for(double seconds, const StopFn& stop) {
 }
 
 std::optional<int> Prm::connect(const Config& q_in) {
+  if (q_in.size() != model().dof()) return std::nullopt;
   const Config q = model().normalize(q_in);
   if (!motion_->checker().is_valid(q)) return std::nullopt;
   for (int u : roadmap_.nearest(q, 1)) {
@@ -179,6 +199,27 @@ std::optional<int> Prm::connect(const Config& q_in) {
   const int v = roadmap_.add_vertex(q);
   link(v);
   return v;
+}
+
+}  // namespace mrmp
+
+namespace mrmp {
+
+std::shared_ptr<const StepsToGoal> Prm::steps_to(int goal) const {
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  const std::pair<int, long> version{roadmap_.num_vertices(), roadmap_.num_edges()};
+  if (version != cache_version_) {
+    cache_.clear();
+    cache_version_ = version;
+  }
+  auto& entry = cache_[goal];
+  if (!entry) {
+    auto table = std::make_shared<StepsToGoal>();
+    table->steps = steps_to_goal(roadmap_, goal);
+    for (int s : table->steps) table->max_steps = std::max(table->max_steps, s);
+    entry = std::move(table);
+  }
+  return entry;
 }
 
 }  // namespace mrmp

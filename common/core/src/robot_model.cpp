@@ -8,27 +8,37 @@ namespace mrmp {
 
 const char* to_string(RobotKind kind) {
   switch (kind) {
-    case RobotKind::kHolonomic2d: return "holonomic_2d";
-    case RobotKind::kPlanar: return "planar";
-    case RobotKind::kFreeFlyer: return "free_flyer";
-    case RobotKind::kSerialChain: return "serial_chain";
+    case RobotKind::kHolonomic2d:
+      return "holonomic_2d";
+    case RobotKind::kPlanar:
+      return "planar";
+    case RobotKind::kFreeFlyer:
+      return "free_flyer";
+    case RobotKind::kSerialChain:
+      return "serial_chain";
   }
   return "?";
 }
 
 int mobile_dof(RobotKind kind) {
   switch (kind) {
-    case RobotKind::kHolonomic2d: return 2;
-    case RobotKind::kPlanar: return 3;
-    case RobotKind::kFreeFlyer: return 4;
-    case RobotKind::kSerialChain: return -1;
+    case RobotKind::kHolonomic2d:
+      return 2;
+    case RobotKind::kPlanar:
+      return 3;
+    case RobotKind::kFreeFlyer:
+      return 4;
+    case RobotKind::kSerialChain:
+      return -1;
   }
   return -1;
 }
 
 RobotModel::RobotModel(std::string name, RobotKind kind, std::vector<Shape> geometry,
                        std::vector<Joint> joints, Eigen::VectorXd max_velocity)
-    : name_(std::move(name)), kind_(kind), joints_(std::move(joints)),
+    : name_(std::move(name)),
+      kind_(kind),
+      joints_(std::move(joints)),
       max_velocity_(std::move(max_velocity)) {
   const int n = is_mobile() ? mobile_dof(kind_) : static_cast<int>(joints_.size());
   if (max_velocity_.size() != n) {
@@ -61,7 +71,8 @@ RobotModel::RobotModel(std::string name, RobotKind kind, std::vector<Shape> geom
     for (size_t k = j; k < joints_.size(); ++k) {
       if (k > j) offset += joints_[k].origin.xyz.norm();
       for (const Shape& s : joints_[k].link) {
-        joint_reach_[j] = std::max(joint_reach_[j], offset + s.pose.xyz.norm() + s.bounding_radius());
+        joint_reach_[j] =
+            std::max(joint_reach_[j], offset + s.pose.xyz.norm() + s.bounding_radius());
       }
     }
   }
@@ -116,9 +127,12 @@ double RobotModel::motion_time(const Config& a, const Config& b) const {
 double RobotModel::max_displacement(const Config& a, const Config& b) const {
   const Config d = difference(a, b).cwiseAbs();
   switch (kind_) {
-    case RobotKind::kHolonomic2d: return d.head<2>().norm();
-    case RobotKind::kPlanar: return d.head<2>().norm() + mobile_reach_ * d[2];
-    case RobotKind::kFreeFlyer: return d.head<3>().norm() + mobile_reach_ * d[3];
+    case RobotKind::kHolonomic2d:
+      return d.head<2>().norm();
+    case RobotKind::kPlanar:
+      return d.head<2>().norm() + mobile_reach_ * d[2];
+    case RobotKind::kFreeFlyer:
+      return d.head<3>().norm() + mobile_reach_ * d[3];
     case RobotKind::kSerialChain: {
       double m = 0.0;
       for (int j = 0; j < d.size(); ++j) m += joint_reach_[static_cast<size_t>(j)] * d[j];
@@ -153,9 +167,11 @@ void RobotModel::shape_transforms(const Config& q, const Transform& base,
         frame.translate(Vec3(q[0], q[1], q[2]));
         frame.rotate(Eigen::AngleAxisd(q[3], Vec3::UnitZ()));
         break;
-      case RobotKind::kSerialChain: break;
+      case RobotKind::kSerialChain:
+        break;
     }
-    for (size_t i = 0; i < shapes_.size(); ++i) (*out)[i] = frame * shapes_[i].shape.pose.transform();
+    for (size_t i = 0; i < shapes_.size(); ++i)
+      (*out)[i] = frame * shapes_[i].shape.pose.transform();
     return;
   }
   // Serial chain: frames[j] is joint j's frame after its rotation.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <queue>
 #include <tuple>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace mrmp {
@@ -11,17 +12,18 @@ namespace {
 
 struct Node {
   int f;
+  int conflicts;  // with other agents' current paths: a tie-breaker only
   int g;
   int vertex;
   int parent;  // index into the node store
 };
 
-// Lowest f first; among equal f the later arrival (deeper node), then the
-// smaller vertex id: a deterministic order.
+// Lowest f first; among equal f the fewest conflicts, then the later arrival
+// (deeper node), then the smaller vertex id: a deterministic order.
 struct NodeOrder {
   bool operator()(const std::pair<Node, int>& a, const std::pair<Node, int>& b) const {
-    return std::make_tuple(a.first.f, -a.first.g, a.first.vertex) >
-           std::make_tuple(b.first.f, -b.first.g, b.first.vertex);
+    return std::make_tuple(a.first.f, a.first.conflicts, -a.first.g, a.first.vertex) >
+           std::make_tuple(b.first.f, b.first.conflicts, -b.first.g, b.first.vertex);
   }
 };
 
@@ -58,20 +60,31 @@ SpaceTimeResult space_time_astar(const SpaceTimeQuery& q) {
   if (h[static_cast<size_t>(q.start)] < 0) return result;
   std::vector<Node> store;
   std::priority_queue<std::pair<Node, int>, std::vector<std::pair<Node, int>>, NodeOrder> open;
-  std::unordered_set<uint64_t> closed;
+  // g is the step, so every path to (vertex, step) has the same g: a state is
+  // pushed again only with fewer conflicts, and expanded once.
+  std::unordered_map<uint64_t, int> best_conflicts;
+  std::unordered_set<uint64_t> expanded;
 
-  auto push = [&](int vertex, int g, int parent) {
+  auto known_at_least_as_good = [&](int vertex, int g, int conflicts) {
+    auto it = best_conflicts.find(key(vertex, g));
+    return it != best_conflicts.end() && it->second <= conflicts;
+  };
+  auto push = [&](int vertex, int g, int conflicts, int parent) {
     const int hv = h[static_cast<size_t>(vertex)];
     if (hv < 0 || g > q.max_step) return;
-    if (!closed.insert(key(vertex, g)).second) return;  // generated once per (vertex, step)
+    if (known_at_least_as_good(vertex, g, conflicts)) return;
+    best_conflicts[key(vertex, g)] = conflicts;
     // Arriving at the goal before goal_hold_from means it must still move on.
     const int f = g + std::max(hv, vertex == q.goal ? std::max(0, q.goal_hold_from - g) : 0);
-    Node n{f, g, vertex, parent};
+    Node n{f, conflicts, g, vertex, parent};
     store.push_back(n);
     open.push({n, static_cast<int>(store.size()) - 1});
   };
+  auto conflicts_of = [&](int u, int v, int t0, int steps) {
+    return q.conflicts ? q.conflicts(u, v, t0, steps) : 0;
+  };
 
-  push(q.start, 0, -1);
+  push(q.start, 0, 0, -1);
   while (!open.empty()) {
     if ((result.expansions & 255) == 0 && q.stop && q.stop()) {
       result.stopped = true;
@@ -83,24 +96,28 @@ SpaceTimeResult space_time_astar(const SpaceTimeQuery& q) {
     }
     const auto [node, index] = open.top();
     open.pop();
+    if (!expanded.insert(key(node.vertex, node.g)).second) continue;
     ++result.expansions;
     if (node.vertex == q.goal && node.g >= q.goal_hold_from) {
       for (int i = index; i >= 0; i = store[static_cast<size_t>(i)].parent) {
-        result.path.push_back({store[static_cast<size_t>(i)].vertex, store[static_cast<size_t>(i)].g});
+        result.path.push_back(
+            {store[static_cast<size_t>(i)].vertex, store[static_cast<size_t>(i)].g});
       }
       std::reverse(result.path.begin(), result.path.end());
       result.found = true;
+      result.conflicts = node.conflicts;
       return result;
     }
-    if (q.allow_wait && node.g + 1 <= q.max_step && q.motion_ok(node.vertex, node.vertex, node.g, 1)) {
-      push(node.vertex, node.g + 1, index);
-    }
-    for (const RoadmapEdge& e : q.roadmap->edges(node.vertex)) {
-      const int g = node.g + e.steps;
-      if (g > q.max_step || closed.count(key(e.to, g))) continue;
-      if (!q.motion_ok(node.vertex, e.to, node.g, e.steps)) continue;
-      push(e.to, g, index);
-    }
+    auto try_move = [&](int to, int steps) {
+      const int g = node.g + steps;
+      if (g > q.max_step || expanded.count(key(to, g)) ||
+          known_at_least_as_good(to, g, node.conflicts))
+        return;
+      if (!q.motion_ok(node.vertex, to, node.g, steps)) return;
+      push(to, g, node.conflicts + conflicts_of(node.vertex, to, node.g, steps), index);
+    };
+    if (q.allow_wait) try_move(node.vertex, 1);
+    for (const RoadmapEdge& e : q.roadmap->edges(node.vertex)) try_move(e.to, e.steps);
   }
   return result;
 }

@@ -22,12 +22,15 @@ std::string mounting_key(const Agent& agent, const RobotModel& model) {
 bool shape_ok(const Shape& s) {
   if (!s.pose.xyz.allFinite() || !s.pose.rpy.allFinite()) return false;
   switch (s.kind) {
-    case ShapeKind::kBox: return s.size.allFinite() && (s.size.array() > 0).all();
-    case ShapeKind::kSphere: return std::isfinite(s.radius) && s.radius > 0;
+    case ShapeKind::kBox:
+      return s.size.allFinite() && (s.size.array() > 0).all();
+    case ShapeKind::kSphere:
+      return std::isfinite(s.radius) && s.radius > 0;
     case ShapeKind::kCylinder:
       return std::isfinite(s.radius) && s.radius > 0 && std::isfinite(s.length) && s.length > 0;
     case ShapeKind::kMesh:
-      return s.mesh && !s.mesh->triangles.empty() && s.scale.allFinite() && (s.scale.array() > 0).all();
+      return s.mesh && !s.mesh->triangles.empty() && s.scale.allFinite() &&
+             (s.scale.array() > 0).all();
   }
   return false;
 }
@@ -38,44 +41,65 @@ PlanError invalid(std::string code, std::string message, std::string agent = "")
 
 }  // namespace
 
+Status status_for_error(const std::string& code) {
+  if (code == "infeasible" || code == "goal_collision" || code == "goal_in_collision")
+    return Status::kInfeasible;
+  if (code == "timeout") return Status::kTimeout;
+  if (code == "cancelled") return Status::kCancelled;
+  if (code == "internal_error") return Status::kInternalError;
+  return Status::kInvalidRequest;
+}
+
 std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLimits& limits) {
   const PlannerOptions& o = sc.planner;
   if (sc.agents.empty()) return invalid("invalid_request", "the team has no agents");
   if (static_cast<int>(sc.agents.size()) > limits.max_agents) {
-    return invalid("team_too_large", "team of " + std::to_string(sc.agents.size()) + " agents exceeds the limit of " +
+    return invalid("team_too_large", "team of " + std::to_string(sc.agents.size()) +
+                                         " agents exceeds the limit of " +
                                          std::to_string(limits.max_agents));
   }
   if (!std::isfinite(o.time_step) || o.time_step < limits.min_time_step) {
-    return invalid("invalid_option", "planner.time_step must be at least " + std::to_string(limits.min_time_step));
+    return invalid("invalid_option",
+                   "planner.time_step must be at least " + std::to_string(limits.min_time_step));
   }
   if (!std::isfinite(o.time_limit) || o.time_limit <= 0 || o.time_limit > limits.max_time_limit) {
     return invalid("time_limit_exceeded", "planner.time_limit must be in (0, " +
                                               std::to_string(limits.max_time_limit) + "] seconds");
   }
-  if (o.conflict_tree_limit < 1 || o.neighbors < 1 || o.roadmap_samples < 1 || o.growth_samples < 1) {
-    return invalid("invalid_option", "conflict_tree_limit, neighbors and sample counts must be positive");
+  if (o.conflict_tree_limit < 1 || o.neighbors < 1 || o.roadmap_samples < 1 ||
+      o.growth_samples < 1) {
+    return invalid("invalid_option",
+                   "conflict_tree_limit, neighbors and sample counts must be positive");
   }
   const Workspace& ws = sc.workspace;
-  if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() || !(ws.bounds.min.array() < ws.bounds.max.array()).all()) {
+  if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() ||
+      !(ws.bounds.min.array() < ws.bounds.max.array()).all()) {
     return invalid("invalid_workspace", "workspace bounds must be finite with min < max");
   }
   for (const Shape& s : ws.obstacles) {
-    if (!shape_ok(s)) return invalid("invalid_workspace", std::string("invalid ") + to_string(s.kind) + " obstacle");
+    if (!shape_ok(s))
+      return invalid("invalid_workspace",
+                     std::string("invalid ") + to_string(s.kind) + " obstacle");
   }
   auto world = std::make_shared<const CollisionWorld>(ws);
   std::vector<std::shared_ptr<const MountedRobot>> robots;
   for (const Agent& a : sc.agents) {
     auto it = sc.robot_models.find(a.model);
-    if (it == sc.robot_models.end()) return invalid("unknown_model", "unknown robot model '" + a.model + "'", a.id);
+    if (it == sc.robot_models.end())
+      return invalid("unknown_model", "unknown robot model '" + a.model + "'", a.id);
     const RobotModel& m = *it->second;
     for (const AttachedShape& s : m.shapes()) {
-      if (!shape_ok(s.shape)) return invalid("invalid_model", "model '" + m.name() + "' has an invalid shape", a.id);
+      if (!shape_ok(s.shape))
+        return invalid("invalid_model", "model '" + m.name() + "' has an invalid shape", a.id);
     }
     if (a.start.size() != m.dof() || a.goal.size() != m.dof()) {
-      return invalid("wrong_dimension", "start and goal need " + std::to_string(m.dof()) + " values for model '" +
-                                            m.name() + "'", a.id);
+      return invalid(
+          "wrong_dimension",
+          "start and goal need " + std::to_string(m.dof()) + " values for model '" + m.name() + "'",
+          a.id);
     }
-    if (!a.start.allFinite() || !a.goal.allFinite() || !a.base.xyz.allFinite() || !a.base.rpy.allFinite()) {
+    if (!a.start.allFinite() || !a.goal.allFinite() || !a.base.xyz.allFinite() ||
+        !a.base.rpy.allFinite()) {
       return invalid("non_finite", "start, goal and base must be finite", a.id);
     }
     auto robot = std::make_shared<const MountedRobot>(it->second, a.base);
@@ -83,20 +107,26 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
     if (Validity v = checker.check(a.start); v != Validity::kValid) {
       return invalid("invalid_start", std::string("start is invalid: ") + to_string(v), a.id);
     }
-    if (Validity v = checker.check(a.goal); v != Validity::kValid) {
+    if (Validity v = checker.check(a.goal); v == Validity::kObstacle) {
+      // A well-formed request that simply cannot be achieved.
+      return invalid("goal_in_collision", "goal collides with an obstacle", a.id);
+    } else if (v != Validity::kValid) {
       return invalid("invalid_goal", std::string("goal is invalid: ") + to_string(v), a.id);
     }
     robots.push_back(robot);
   }
   for (size_t i = 0; i < sc.agents.size(); ++i) {
     for (size_t j = i + 1; j < sc.agents.size(); ++j) {
-      if (sc.agents[i].id == sc.agents[j].id) return invalid("duplicate_agent", "agent id used twice", sc.agents[i].id);
+      if (sc.agents[i].id == sc.agents[j].id)
+        return invalid("duplicate_agent", "agent id used twice", sc.agents[i].id);
       if (robots_collide(*robots[i], sc.agents[i].start, *robots[j], sc.agents[j].start)) {
-        return invalid("start_collision", "starts of '" + sc.agents[i].id + "' and '" + sc.agents[j].id + "' overlap",
+        return invalid("start_collision",
+                       "starts of '" + sc.agents[i].id + "' and '" + sc.agents[j].id + "' overlap",
                        sc.agents[i].id);
       }
       if (robots_collide(*robots[i], sc.agents[i].goal, *robots[j], sc.agents[j].goal)) {
-        return invalid("goal_collision", "goals of '" + sc.agents[i].id + "' and '" + sc.agents[j].id + "' overlap",
+        return invalid("goal_collision",
+                       "goals of '" + sc.agents[i].id + "' and '" + sc.agents[j].id + "' overlap",
                        sc.agents[i].id);
       }
     }
@@ -121,7 +151,8 @@ Prm& Team::roadmap_for(const Agent& agent, const std::shared_ptr<const MountedRo
   auto it = roadmaps_.find(key);
   if (it != roadmaps_.end()) return *it->second;
   auto checker = std::make_shared<const ValidityChecker>(world_, robot);
-  auto motion = std::make_shared<const MotionValidator>(checker, default_motion_resolution(robot->model(), *world_));
+  auto motion = std::make_shared<const MotionValidator>(
+      checker, default_motion_resolution(robot->model(), *world_));
   PrmOptions po;
   po.time_step = scenario_.planner.time_step;
   po.neighbors = scenario_.planner.neighbors;
@@ -148,10 +179,13 @@ std::optional<PlanError> Team::prepare(const Termination& stop, int connect_roun
   for (size_t i = 0; i < agents_.size(); ++i) {
     TeamAgent& ta = agents_[i];
     for (int round = 0; !ta.prm->roadmap().same_component(ta.start, ta.goal); ++round) {
-      if (stop.stop()) return invalid(to_string(stop.stop_status()), "stopped while connecting roadmaps", ta.agent->id);
+      if (stop.stop())
+        return invalid(to_string(stop.stop_status()), "stopped while connecting roadmaps",
+                       ta.agent->id);
       if (round == connect_rounds) {
-        return invalid("infeasible", "start and goal are in different roadmap components after " +
-                                         std::to_string(ta.prm->samples_drawn()) + " samples",
+        return invalid("infeasible",
+                       "start and goal are in different roadmap components after " +
+                           std::to_string(ta.prm->samples_drawn()) + " samples",
                        ta.agent->id);
       }
       grow(i, stop);
@@ -220,7 +254,8 @@ AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector
                         double time_step) {
   AgentPath ap;
   ap.id = id;
-  for (const TimedState& s : path) ap.waypoints.push_back({s.step * time_step, prm.roadmap().vertex(s.vertex)});
+  for (const TimedState& s : path)
+    ap.waypoints.push_back({s.step * time_step, prm.roadmap().vertex(s.vertex)});
   return ap;
 }
 

@@ -23,7 +23,8 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;
-      out->triangles.push_back({offset + static_cast<int>(face.mIndices[0]), offset + static_cast<int>(face.mIndices[1]),
+      out->triangles.push_back({offset + static_cast<int>(face.mIndices[0]),
+                                offset + static_cast<int>(face.mIndices[1]),
                                 offset + static_cast<int>(face.mIndices[2])});
     }
   }
@@ -33,7 +34,8 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 }  // namespace
 
 std::shared_ptr<const MeshData> load_mesh(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("mesh file not found: " + path);
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error("mesh file not found: " + path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);

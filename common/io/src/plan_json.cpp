@@ -31,14 +31,20 @@ json plan_to_json(const Plan& plan) {
   j["stats"] = {{"planning_time_s", plan.stats.planning_time_s},
                 {"conflict_tree_nodes", plan.stats.conflict_tree_nodes},
                 {"roadmap_growths", plan.stats.roadmap_growths},
-                {"roadmap_vertices", plan.stats.roadmap_vertices}};
+                {"roadmap_vertices", plan.stats.roadmap_vertices},
+                {"conflict_tree_generated", plan.stats.conflict_tree_generated},
+                {"low_level_expansions", plan.stats.low_level_expansions},
+                {"low_level_s", plan.stats.low_level_s},
+                {"conflict_detection_s", plan.stats.conflict_detection_s},
+                {"roadmap_growth_s", plan.stats.roadmap_growth_s}};
   return j;
 }
 
 namespace {
 
 const json& field(const json& j, const char* name, const std::string& where) {
-  if (!j.is_object() || !j.contains(name)) throw std::runtime_error(where + ": missing field '" + name + "'");
+  if (!j.is_object() || !j.contains(name))
+    throw std::runtime_error(where + ": missing field '" + name + "'");
   return j.at(name);
 }
 
@@ -60,12 +66,14 @@ Plan plan_from_json(const json& j) {
   for (Algorithm a : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
     if (alg == to_string(a)) p.algorithm = a;
   }
-  p.objective = j.value("objective", "sum_of_costs") == "makespan" ? Objective::kMakespan : Objective::kSumOfCosts;
+  p.objective = j.value("objective", "sum_of_costs") == "makespan" ? Objective::kMakespan
+                                                                   : Objective::kSumOfCosts;
   p.time_step = number(j, "time_step", "plan");
   p.cost = j.contains("cost") ? number(j, "cost", "plan") : 0.0;
   p.lower_bound = j.contains("lower_bound") ? number(j, "lower_bound", "plan") : 0.0;
   if (j.contains("error") && j["error"].is_object()) {
-    p.error = PlanError{j["error"].value("code", ""), j["error"].value("message", ""), j["error"].value("agent", "")};
+    p.error = PlanError{j["error"].value("code", ""), j["error"].value("message", ""),
+                        j["error"].value("agent", "")};
   }
   const json& agents = j.contains("agents") ? j.at("agents") : json::array();
   if (!agents.is_array()) throw std::runtime_error("plan.agents: expected a list");
@@ -83,7 +91,8 @@ Plan plan_from_json(const json& j) {
       if (!q.is_array()) throw std::runtime_error(w + ".q: expected a list of numbers");
       wp.q.resize(static_cast<Eigen::Index>(q.size()));
       for (size_t d = 0; d < q.size(); ++d) {
-        // JSON has no NaN: nlohmann writes null for it, which we read back as NaN for the validator to report.
+        // JSON has no NaN: nlohmann writes null for it, which we read back as NaN for the validator
+        // to report.
         wp.q[static_cast<Eigen::Index>(d)] = q[d].is_number() ? q[d].get<double>() : std::nan("");
       }
       ap.waypoints.push_back(std::move(wp));
@@ -95,7 +104,13 @@ Plan plan_from_json(const json& j) {
     p.stats.planning_time_s = s.value("planning_time_s", 0.0);
     p.stats.conflict_tree_nodes = s.value("conflict_tree_nodes", 0L);
     p.stats.roadmap_growths = s.value("roadmap_growths", 0);
-    if (s.contains("roadmap_vertices")) p.stats.roadmap_vertices = s["roadmap_vertices"].get<std::map<std::string, long>>();
+    p.stats.conflict_tree_generated = s.value("conflict_tree_generated", 0L);
+    p.stats.low_level_expansions = s.value("low_level_expansions", 0L);
+    p.stats.low_level_s = s.value("low_level_s", 0.0);
+    p.stats.conflict_detection_s = s.value("conflict_detection_s", 0.0);
+    p.stats.roadmap_growth_s = s.value("roadmap_growth_s", 0.0);
+    if (s.contains("roadmap_vertices"))
+      p.stats.roadmap_vertices = s["roadmap_vertices"].get<std::map<std::string, long>>();
   }
   return p;
 }

@@ -15,7 +15,8 @@ namespace mrmp::io {
 
 namespace {
 
-std::string describe(const std::string& file, int line, const std::string& field, const std::string& problem) {
+std::string describe(const std::string& file, int line, const std::string& field,
+                     const std::string& problem) {
   std::ostringstream s;
   s << file;
   if (line > 0) s << ":" << line;
@@ -27,9 +28,11 @@ std::string describe(const std::string& file, int line, const std::string& field
 // the file, the line and the field.
 class Reader {
  public:
-  Reader(std::string file, std::filesystem::path dir) : file_(std::move(file)), dir_(std::move(dir)) {}
+  Reader(std::string file, std::filesystem::path dir)
+      : file_(std::move(file)), dir_(std::move(dir)) {}
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& problem) const {
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& field,
+                         const std::string& problem) const {
     const int line = at.IsDefined() && at.Mark().line >= 0 ? at.Mark().line + 1 : 0;
     throw ScenarioError(file_, line, field, problem);
   }
@@ -40,7 +43,8 @@ class Reader {
     return v;
   }
 
-  void only_keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& path) const {
+  void only_keys(const YAML::Node& map, const std::set<std::string>& allowed,
+                 const std::string& path) const {
     if (!map.IsMap()) fail(map, path, "expected a mapping");
     for (const auto& kv : map) {
       const std::string k = kv.first.as<std::string>();
@@ -95,11 +99,13 @@ class Reader {
                          const std::string& why = "") const {
     if (!n.IsSequence()) fail(n, path, "expected a list of numbers");
     if (expected >= 0 && static_cast<int>(n.size()) != expected) {
-      fail(n, path, "expected " + std::to_string(expected) + " values" + (why.empty() ? "" : " (" + why + ")") +
-                        ", got " + std::to_string(n.size()));
+      fail(n, path,
+           "expected " + std::to_string(expected) + " values" +
+               (why.empty() ? "" : " (" + why + ")") + ", got " + std::to_string(n.size()));
     }
     Eigen::VectorXd v(static_cast<Eigen::Index>(n.size()));
-    for (size_t i = 0; i < n.size(); ++i) v[static_cast<Eigen::Index>(i)] = number(n[i], index(path, i));
+    for (size_t i = 0; i < n.size(); ++i)
+      v[static_cast<Eigen::Index>(i)] = number(n[i], index(path, i));
     return v;
   }
 
@@ -123,7 +129,8 @@ class Reader {
       s.kind = ShapeKind::kBox;
       const YAML::Node size = require(n, "size", path);
       s.size = vec3(size, join(path, "size"));
-      for (int i = 0; i < 3; ++i) positive(size[static_cast<size_t>(i)], index(join(path, "size"), static_cast<size_t>(i)));
+      for (int i = 0; i < 3; ++i)
+        positive(size[static_cast<size_t>(i)], index(join(path, "size"), static_cast<size_t>(i)));
     } else if (kind == "sphere") {
       only_keys(n, {"shape", "radius", "pose"}, path);
       s.kind = ShapeKind::kSphere;
@@ -140,16 +147,20 @@ class Reader {
       s.mesh_file = resolve(text(file, join(path, "file")));
       if (n["scale"]) {
         s.scale = vec3(n["scale"], join(path, "scale"));
-        for (int i = 0; i < 3; ++i) positive(n["scale"][static_cast<size_t>(i)], index(join(path, "scale"), static_cast<size_t>(i)));
+        for (int i = 0; i < 3; ++i)
+          positive(n["scale"][static_cast<size_t>(i)],
+                   index(join(path, "scale"), static_cast<size_t>(i)));
       }
-      if (!std::filesystem::is_regular_file(s.mesh_file)) fail(file, join(path, "file"), "mesh file not found: " + s.mesh_file);
+      if (!std::filesystem::is_regular_file(s.mesh_file))
+        fail(file, join(path, "file"), "mesh file not found: " + s.mesh_file);
       try {
         s.mesh = load_mesh(s.mesh_file);
       } catch (const std::exception& e) {
         fail(file, join(path, "file"), e.what());
       }
     } else {
-      fail(n["shape"], join(path, "shape"), "unknown shape '" + kind + "' (expected box, sphere, cylinder or mesh)");
+      fail(n["shape"], join(path, "shape"),
+           "unknown shape '" + kind + "' (expected box, sphere, cylinder or mesh)");
     }
     s.pose = pose(n["pose"], join(path, "pose"));
     return s;
@@ -170,7 +181,9 @@ class Reader {
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }
-  static std::string index(const std::string& path, size_t i) { return path + "[" + std::to_string(i) + "]"; }
+  static std::string index(const std::string& path, size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
 
  private:
   std::string file_;
@@ -188,21 +201,26 @@ Workspace read_workspace(const Reader& r, const YAML::Node& n) {
   ws.bounds.min = r.vec3(r.require(b, "min", "workspace.bounds"), "workspace.bounds.min");
   ws.bounds.max = r.vec3(r.require(b, "max", "workspace.bounds"), "workspace.bounds.max");
   for (int i = 0; i < 3; ++i) {
-    if (!(ws.bounds.min[i] < ws.bounds.max[i])) r.fail(b, "workspace.bounds", "min must be below max on every axis");
+    if (!(ws.bounds.min[i] < ws.bounds.max[i]))
+      r.fail(b, "workspace.bounds", "min must be below max on every axis");
   }
-  if (n["obstacles"] && !n["obstacles"].IsNull()) ws.obstacles = r.shapes(n["obstacles"], "workspace.obstacles");
+  if (n["obstacles"] && !n["obstacles"].IsNull())
+    ws.obstacles = r.shapes(n["obstacles"], "workspace.obstacles");
   return ws;
 }
 
 RobotKind parse_kind(const Reader& r, const YAML::Node& n, const std::string& path) {
   const std::string k = r.text(n, path);
-  for (RobotKind kind : {RobotKind::kHolonomic2d, RobotKind::kPlanar, RobotKind::kFreeFlyer, RobotKind::kSerialChain}) {
+  for (RobotKind kind : {RobotKind::kHolonomic2d, RobotKind::kPlanar, RobotKind::kFreeFlyer,
+                         RobotKind::kSerialChain}) {
     if (k == to_string(kind)) return kind;
   }
-  r.fail(n, path, "unknown kind '" + k + "' (expected holonomic_2d, planar, free_flyer or serial_chain)");
+  r.fail(n, path,
+         "unknown kind '" + k + "' (expected holonomic_2d, planar, free_flyer or serial_chain)");
 }
 
-std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string& name, const YAML::Node& n) {
+std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string& name,
+                                             const YAML::Node& n) {
   const std::string p = "robot_models." + name;
   if (!n.IsMap()) r.fail(n, p, "expected a mapping");
   const RobotKind kind = parse_kind(r, r.require(n, "kind", p), p + ".kind");
@@ -211,11 +229,16 @@ std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string&
       r.only_keys(n, {"kind", "geometry", "max_velocity"}, p);
       const int dof = mobile_dof(kind);
       std::vector<Shape> geometry = r.shapes(r.require(n, "geometry", p), p + ".geometry");
-      if (geometry.empty()) r.fail(n["geometry"], p + ".geometry", "a robot needs at least one shape");
+      if (geometry.empty())
+        r.fail(n["geometry"], p + ".geometry", "a robot needs at least one shape");
       const YAML::Node mv = r.require(n, "max_velocity", p);
-      Eigen::VectorXd v = r.vector(mv, p + ".max_velocity", dof, std::string("one per degree of freedom of ") + to_string(kind));
-      for (int i = 0; i < dof; ++i) r.positive(mv[static_cast<size_t>(i)], Reader::index(p + ".max_velocity", static_cast<size_t>(i)));
-      return std::make_shared<const RobotModel>(name, kind, std::move(geometry), std::vector<Joint>{}, v);
+      Eigen::VectorXd v = r.vector(mv, p + ".max_velocity", dof,
+                                   std::string("one per degree of freedom of ") + to_string(kind));
+      for (int i = 0; i < dof; ++i)
+        r.positive(mv[static_cast<size_t>(i)],
+                   Reader::index(p + ".max_velocity", static_cast<size_t>(i)));
+      return std::make_shared<const RobotModel>(name, kind, std::move(geometry),
+                                                std::vector<Joint>{}, v);
     }
     r.only_keys(n, {"kind", "joints", "urdf", "base_link", "tip_link", "max_velocity"}, p);
     std::vector<Joint> joints;
@@ -223,7 +246,8 @@ std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string&
     if (n["urdf"] && n["joints"]) r.fail(n, p, "give either joints or urdf, not both");
     if (n["urdf"]) {
       const std::string file = r.resolve(r.text(n["urdf"], p + ".urdf"));
-      if (!std::filesystem::is_regular_file(file)) r.fail(n["urdf"], p + ".urdf", "URDF file not found: " + file);
+      if (!std::filesystem::is_regular_file(file))
+        r.fail(n["urdf"], p + ".urdf", "URDF file not found: " + file);
       const std::string base = r.text(r.require(n, "base_link", p), p + ".base_link");
       const std::string tip = r.text(r.require(n, "tip_link", p), p + ".tip_link");
       try {
@@ -234,17 +258,22 @@ std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string&
         r.fail(n["urdf"], p + ".urdf", e.what());
       }
       if (n["max_velocity"]) {
-        const Eigen::VectorXd v = r.vector(n["max_velocity"], p + ".max_velocity", static_cast<int>(joints.size()), "one per joint");
+        const Eigen::VectorXd v = r.vector(n["max_velocity"], p + ".max_velocity",
+                                           static_cast<int>(joints.size()), "one per joint");
         for (size_t j = 0; j < joints.size(); ++j) {
-          joints[j].max_velocity = r.positive(n["max_velocity"][j], Reader::index(p + ".max_velocity", j));
+          joints[j].max_velocity =
+              r.positive(n["max_velocity"][j], Reader::index(p + ".max_velocity", j));
         }
       }
       for (const Joint& j : joints) {
-        if (j.max_velocity <= 0) r.fail(n["urdf"], p + ".urdf", "joint '" + j.name + "' has no velocity limit; set max_velocity");
+        if (j.max_velocity <= 0)
+          r.fail(n["urdf"], p + ".urdf",
+                 "joint '" + j.name + "' has no velocity limit; set max_velocity");
       }
     } else {
       const YAML::Node js = r.require(n, "joints", p);
-      if (!js.IsSequence() || js.size() == 0) r.fail(js, p + ".joints", "expected a non-empty list of joints");
+      if (!js.IsSequence() || js.size() == 0)
+        r.fail(js, p + ".joints", "expected a non-empty list of joints");
       for (size_t i = 0; i < js.size(); ++i) {
         const std::string jp = Reader::index(p + ".joints", i);
         const YAML::Node jn = js[i];
@@ -254,18 +283,22 @@ std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string&
         j.origin = r.pose(jn["origin"], jp + ".origin");
         j.axis = r.vec3(r.require(jn, "axis", jp), jp + ".axis");
         if (j.axis.norm() < 1e-9) r.fail(jn["axis"], jp + ".axis", "axis must not be zero");
-        const Eigen::VectorXd lim = r.vector(r.require(jn, "limits", jp), jp + ".limits", 2, "lower and upper");
+        const Eigen::VectorXd lim =
+            r.vector(r.require(jn, "limits", jp), jp + ".limits", 2, "lower and upper");
         j.lower = lim[0];
         j.upper = lim[1];
-        if (!(j.lower < j.upper)) r.fail(jn["limits"], jp + ".limits", "lower limit must be below upper");
+        if (!(j.lower < j.upper))
+          r.fail(jn["limits"], jp + ".limits", "lower limit must be below upper");
         j.max_velocity = r.positive(r.require(jn, "max_velocity", jp), jp + ".max_velocity");
         if (jn["link"]) j.link = r.shapes(jn["link"], jp + ".link");
         joints.push_back(std::move(j));
       }
     }
     Eigen::VectorXd v(static_cast<Eigen::Index>(joints.size()));
-    for (size_t j = 0; j < joints.size(); ++j) v[static_cast<Eigen::Index>(j)] = joints[j].max_velocity;
-    return std::make_shared<const RobotModel>(name, kind, std::move(base_shapes), std::move(joints), v);
+    for (size_t j = 0; j < joints.size(); ++j)
+      v[static_cast<Eigen::Index>(j)] = joints[j].max_velocity;
+    return std::make_shared<const RobotModel>(name, kind, std::move(base_shapes), std::move(joints),
+                                              v);
   } catch (const std::invalid_argument& e) {
     r.fail(n, p, e.what());
   }
@@ -282,12 +315,13 @@ Agent read_agent(const Reader& r, const YAML::Node& n, size_t i,
   auto it = models.find(a.model);
   if (it == models.end()) r.fail(n["model"], p + ".model", "unknown model '" + a.model + "'");
   const RobotModel& m = *it->second;
-  const std::string why = std::string("model '") + m.name() + "' is " + to_string(m.kind()) + " with " +
-                          std::to_string(m.dof()) + " degrees of freedom";
+  const std::string why = std::string("model '") + m.name() + "' is " + to_string(m.kind()) +
+                          " with " + std::to_string(m.dof()) + " degrees of freedom";
   a.start = r.vector(r.require(n, "start", p), p + ".start", m.dof(), why);
   a.goal = r.vector(r.require(n, "goal", p), p + ".goal", m.dof(), why);
   if (n["base"]) {
-    if (m.is_mobile()) r.fail(n["base"], p + ".base", "only serial_chain agents are mounted on a base");
+    if (m.is_mobile())
+      r.fail(n["base"], p + ".base", "only serial_chain agents are mounted on a base");
     a.base = r.pose(n["base"], p + ".base");
   }
   return a;
@@ -297,8 +331,9 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   PlannerOptions o;
   if (!n.IsDefined() || n.IsNull()) return o;
   const std::string p = "planner";
-  r.only_keys(n, {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit", "allow_wait", "seed",
-                  "roadmap_samples", "growth_samples", "neighbors"},
+  r.only_keys(n,
+              {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit",
+               "allow_wait", "seed", "roadmap_samples", "growth_samples", "neighbors"},
               p);
   if (n["algorithm"]) {
     const std::string a = r.text(n["algorithm"], "planner.algorithm");
@@ -309,7 +344,9 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
         found = true;
       }
     }
-    if (!found) r.fail(n["algorithm"], "planner.algorithm", "unknown algorithm '" + a + "' (expected cbs-mp, composite-prm or decoupled-prm)");
+    if (!found)
+      r.fail(n["algorithm"], "planner.algorithm",
+             "unknown algorithm '" + a + "' (expected cbs-mp, composite-prm or decoupled-prm)");
   }
   if (n["objective"]) {
     const std::string ob = r.text(n["objective"], "planner.objective");
@@ -318,17 +355,25 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
     } else if (ob == "makespan") {
       o.objective = Objective::kMakespan;
     } else {
-      r.fail(n["objective"], "planner.objective", "unknown objective '" + ob + "' (expected sum_of_costs or makespan)");
+      r.fail(n["objective"], "planner.objective",
+             "unknown objective '" + ob + "' (expected sum_of_costs or makespan)");
     }
   }
   if (n["time_step"]) o.time_step = r.positive(n["time_step"], "planner.time_step");
   if (n["time_limit"]) o.time_limit = r.positive(n["time_limit"], "planner.time_limit");
-  if (n["conflict_tree_limit"]) o.conflict_tree_limit = static_cast<int>(r.integer(n["conflict_tree_limit"], "planner.conflict_tree_limit", 1));
+  if (n["conflict_tree_limit"])
+    o.conflict_tree_limit =
+        static_cast<int>(r.integer(n["conflict_tree_limit"], "planner.conflict_tree_limit", 1));
   if (n["allow_wait"]) o.allow_wait = r.boolean(n["allow_wait"], "planner.allow_wait");
   if (n["seed"]) o.seed = static_cast<uint64_t>(r.integer(n["seed"], "planner.seed", 0));
-  if (n["roadmap_samples"]) o.roadmap_samples = static_cast<int>(r.integer(n["roadmap_samples"], "planner.roadmap_samples", 1));
-  if (n["growth_samples"]) o.growth_samples = static_cast<int>(r.integer(n["growth_samples"], "planner.growth_samples", 1));
-  if (n["neighbors"]) o.neighbors = static_cast<int>(r.integer(n["neighbors"], "planner.neighbors", 1));
+  if (n["roadmap_samples"])
+    o.roadmap_samples =
+        static_cast<int>(r.integer(n["roadmap_samples"], "planner.roadmap_samples", 1));
+  if (n["growth_samples"])
+    o.growth_samples =
+        static_cast<int>(r.integer(n["growth_samples"], "planner.growth_samples", 1));
+  if (n["neighbors"])
+    o.neighbors = static_cast<int>(r.integer(n["neighbors"], "planner.neighbors", 1));
   return o;
 }
 
@@ -341,7 +386,8 @@ ScenarioError::ScenarioError(std::string file, int line, std::string field, std:
       field_(std::move(field)),
       problem_(std::move(problem)) {}
 
-Scenario parse_scenario(const std::string& text, const std::string& source, const std::string& base_dir) {
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::string& base_dir) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -349,23 +395,29 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
     throw ScenarioError(source, e.mark.line + 1, "(document)", "YAML syntax error: " + e.msg);
   }
   Reader r(source, base_dir);
-  if (!root.IsMap()) throw ScenarioError(source, 0, "(document)", "expected a mapping with workspace, robot_models and agents");
+  if (!root.IsMap())
+    throw ScenarioError(source, 0, "(document)",
+                        "expected a mapping with workspace, robot_models and agents");
   r.only_keys(root, {"workspace", "robot_models", "agents", "planner"}, "");
   Scenario sc;
   sc.source = source;
   sc.workspace = read_workspace(r, r.require(root, "workspace", ""));
   const YAML::Node models = r.require(root, "robot_models", "");
-  if (!models.IsMap()) r.fail(models, "robot_models", "expected a mapping from model name to model");
+  if (!models.IsMap())
+    r.fail(models, "robot_models", "expected a mapping from model name to model");
   for (const auto& kv : models) {
     const std::string name = kv.first.as<std::string>();
     sc.robot_models[name] = read_model(r, name, kv.second);
   }
   const YAML::Node agents = r.require(root, "agents", "");
-  if (!agents.IsSequence() || agents.size() == 0) r.fail(agents, "agents", "expected a non-empty list of agents");
+  if (!agents.IsSequence() || agents.size() == 0)
+    r.fail(agents, "agents", "expected a non-empty list of agents");
   std::set<std::string> ids;
   for (size_t i = 0; i < agents.size(); ++i) {
     Agent a = read_agent(r, agents[i], i, sc.robot_models);
-    if (!ids.insert(a.id).second) r.fail(agents[i]["id"], Reader::index("agents", i) + ".id", "duplicate agent id '" + a.id + "'");
+    if (!ids.insert(a.id).second)
+      r.fail(agents[i]["id"], Reader::index("agents", i) + ".id",
+             "duplicate agent id '" + a.id + "'");
     sc.agents.push_back(std::move(a));
   }
   sc.planner = read_planner(r, root["planner"]);

@@ -14,7 +14,8 @@ namespace {
 Transform to_transform(const urdf::Pose& p) {
   Transform t = Transform::Identity();
   t.translation() = Vec3(p.position.x, p.position.y, p.position.z);
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
   return t;
 }
 
@@ -26,7 +27,8 @@ Pose to_pose(const Transform& t) {
   return p;
 }
 
-std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame, const std::filesystem::path& dir) {
+std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame,
+                               const std::filesystem::path& dir) {
   std::vector<Shape> shapes;
   for (const urdf::CollisionSharedPtr& c : link.collision_array) {
     if (!c || !c->geometry) continue;
@@ -58,7 +60,8 @@ std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame, c
           throw std::runtime_error("link '" + link.name + "': mesh URI '" + m.filename +
                                    "' is not supported (use a path relative to the URDF file)");
         }
-        const std::filesystem::path p = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : dir / file;
+        const std::filesystem::path p =
+            std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : dir / file;
         s.kind = ShapeKind::kMesh;
         s.mesh_file = p.string();
         s.scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
@@ -74,8 +77,10 @@ std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame, c
 
 }  // namespace
 
-UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link, const std::string& tip_link) {
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("URDF file not found: " + path);
+UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
+                          const std::string& tip_link) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error("URDF file not found: " + path);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
   if (!model) throw std::runtime_error("cannot parse URDF " + path);
   urdf::LinkConstSharedPtr base = model->getLink(base_link);
@@ -84,10 +89,14 @@ UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
   if (!tip) throw std::runtime_error("URDF " + path + ": no link named '" + tip_link + "'");
 
   std::vector<urdf::LinkConstSharedPtr> chain;  // tip back to the base
-  for (urdf::LinkConstSharedPtr l = tip; l && l->name != base_link; l = l->getParent()) chain.push_back(l);
-  if (chain.empty() && base_link != tip_link) throw std::runtime_error("URDF " + path + ": empty chain");
-  if (!chain.empty() && (!chain.back()->getParent() || chain.back()->getParent()->name != base_link)) {
-    throw std::runtime_error("URDF " + path + ": '" + tip_link + "' does not descend from '" + base_link + "'");
+  for (urdf::LinkConstSharedPtr l = tip; l && l->name != base_link; l = l->getParent())
+    chain.push_back(l);
+  if (chain.empty() && base_link != tip_link)
+    throw std::runtime_error("URDF " + path + ": empty chain");
+  if (!chain.empty() &&
+      (!chain.back()->getParent() || chain.back()->getParent()->name != base_link)) {
+    throw std::runtime_error("URDF " + path + ": '" + tip_link + "' does not descend from '" +
+                             base_link + "'");
   }
   std::reverse(chain.begin(), chain.end());
 
@@ -105,7 +114,9 @@ UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
       continue;
     }
     if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS) {
-      throw std::runtime_error("URDF " + path + ": joint '" + j.name + "' is not revolute (only revolute and continuous joints are supported)");
+      throw std::runtime_error(
+          "URDF " + path + ": joint '" + j.name +
+          "' is not revolute (only revolute and continuous joints are supported)");
     }
     Joint joint;
     joint.name = j.name;
@@ -120,7 +131,8 @@ UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
     out.joints.push_back(std::move(joint));
     pending = Transform::Identity();
   }
-  if (out.joints.empty()) throw std::runtime_error("URDF " + path + ": no revolute joint between the links");
+  if (out.joints.empty())
+    throw std::runtime_error("URDF " + path + ": no revolute joint between the links");
   return out;
 }
 

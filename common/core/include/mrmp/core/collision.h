@@ -42,7 +42,14 @@ class CollisionWorld {
 };
 
 // Why a configuration is invalid.
-enum class Validity { kValid, kNonFinite, kWrongDimension, kOutsideCspace, kOutsideBounds, kObstacle };
+enum class Validity {
+  kValid,
+  kNonFinite,
+  kWrongDimension,
+  kOutsideCspace,
+  kOutsideBounds,
+  kObstacle
+};
 const char* to_string(Validity v);
 
 // A robot model at a mounting, with its FCL geometries.
@@ -67,13 +74,15 @@ class MountedRobot {
 };
 
 // True if robot a at qa touches robot b at qb. Both configurations must be finite.
-bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b, const Config& qb);
+bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b,
+                    const Config& qb);
 
 // Validity of single configurations of one mounted robot: finiteness, C-space
 // bounds (joint limits), workspace bounds and obstacles. Thread-safe.
 class ValidityChecker {
  public:
-  ValidityChecker(std::shared_ptr<const CollisionWorld> world, std::shared_ptr<const MountedRobot> robot);
+  ValidityChecker(std::shared_ptr<const CollisionWorld> world,
+                  std::shared_ptr<const MountedRobot> robot);
 
   Validity check(const Config& q) const;
   bool is_valid(const Config& q) const { return check(q) == Validity::kValid; }

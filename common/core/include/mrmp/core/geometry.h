@@ -34,9 +34,9 @@ const char* to_string(ShapeKind kind);
 
 struct Shape {
   ShapeKind kind = ShapeKind::kBox;
-  Vec3 size = Vec3::Zero();  // box: full side lengths
-  double radius = 0.0;       // sphere, cylinder
-  double length = 0.0;       // cylinder, along its local z axis
+  Vec3 size = Vec3::Zero();   // box: full side lengths
+  double radius = 0.0;        // sphere, cylinder
+  double length = 0.0;        // cylinder, along its local z axis
   Vec3 scale = Vec3::Ones();  // mesh
   std::shared_ptr<const MeshData> mesh;
   std::string mesh_file;  // for messages and signatures only

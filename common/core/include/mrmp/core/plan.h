@@ -39,6 +39,12 @@ struct PlanStats {
   long conflict_tree_nodes = 0;
   int roadmap_growths = 0;
   std::map<std::string, long> roadmap_vertices;
+  // Beyond FORMATS.md's fields: where the time went.
+  long conflict_tree_generated = 0;
+  long low_level_expansions = 0;
+  double low_level_s = 0.0;
+  double conflict_detection_s = 0.0;
+  double roadmap_growth_s = 0.0;
 };
 
 struct Plan {

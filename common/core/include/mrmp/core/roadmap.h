@@ -4,7 +4,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -18,8 +20,8 @@ using StopFn = std::function<bool()>;
 
 struct RoadmapEdge {
   int to = -1;
-  int steps = 1;       // duration in time steps, at least 1
-  double time = 0.0;   // full-speed motion time in seconds (<= steps * time_step)
+  int steps = 1;      // duration in time steps, at least 1
+  double time = 0.0;  // full-speed motion time in seconds (<= steps * time_step)
 };
 
 // k-nearest index over roadmap vertices (nanoflann), in a space where each
@@ -27,7 +29,13 @@ struct RoadmapEdge {
 // circle, so that "near" means "quick to reach".
 class NearestNeighbors {
  public:
-  explicit NearestNeighbors(const RobotModel& model);
+  struct Dimension {
+    double scale = 1.0;  // 1 / max_velocity
+    bool wrapped = false;
+  };
+  static std::vector<Dimension> dimensions_of(const RobotModel& model);
+
+  explicit NearestNeighbors(std::vector<Dimension> dimensions);
   ~NearestNeighbors();
   NearestNeighbors(const NearestNeighbors&) = delete;
   NearestNeighbors& operator=(const NearestNeighbors&) = delete;
@@ -41,13 +49,13 @@ class NearestNeighbors {
  private:
   struct Index;
   std::vector<double> embed(const Config& q) const;
-  const RobotModel& model_;
+  std::vector<Dimension> dims_;
   std::unique_ptr<Index> index_;
 };
 
 class Roadmap {
  public:
-  explicit Roadmap(const RobotModel& model) : nn_(model) {}
+  explicit Roadmap(const RobotModel& model) : nn_(NearestNeighbors::dimensions_of(model)) {}
 
   int add_vertex(const Config& q);
   void add_edge(int a, int b, int steps, double time);
@@ -71,10 +79,21 @@ class Roadmap {
   NearestNeighbors nn_;
 };
 
+// Sample `index` of the uniform sequence `seed` in the box [lo, hi]: a pure
+// function of its arguments, the same on every platform.
+Config uniform_sample(uint64_t seed, uint64_t index, const Config& lo, const Config& hi);
+
 struct PrmOptions {
   double time_step = 0.1;
   int neighbors = 10;
   uint64_t seed = 1;
+};
+
+// Fewest steps from every vertex to one goal vertex (-1 where unreachable):
+// the low level's admissible heuristic.
+struct StepsToGoal {
+  std::vector<int> steps;
+  int max_steps = 0;  // over reachable vertices
 };
 
 // Seeded uniform-sampling PRM with k-nearest connection. Sample i is a pure
@@ -97,6 +116,9 @@ class Prm {
   const PrmOptions& options() const { return options_; }
   uint64_t samples_drawn() const { return samples_drawn_; }
   int steps_for(const Config& a, const Config& b) const;
+  // Reverse Dijkstra from `goal`, cached per goal until the roadmap changes, so
+  // that conflict-tree nodes, re-runs and later requests share it. Thread-safe.
+  std::shared_ptr<const StepsToGoal> steps_to(int goal) const;
 
  private:
   Config sample(uint64_t index) const;
@@ -106,6 +128,9 @@ class Prm {
   PrmOptions options_;
   Roadmap roadmap_;
   uint64_t samples_drawn_ = 0;
+  mutable std::mutex cache_mutex_;
+  mutable std::pair<int, long> cache_version_{0, 0};  // (vertices, edges) the cache was built for
+  mutable std::map<int, std::shared_ptr<const StepsToGoal>> cache_;
 };
 
 }  // namespace mrmp

@@ -39,8 +39,8 @@ class RobotModel {
  public:
   // Mobile kinds: `geometry` in the robot frame at q. Serial chains: `joints`,
   // and optional `base_geometry` fixed at the mounting (a URDF base link).
-  RobotModel(std::string name, RobotKind kind, std::vector<Shape> geometry, std::vector<Joint> joints,
-             Eigen::VectorXd max_velocity);
+  RobotModel(std::string name, RobotKind kind, std::vector<Shape> geometry,
+             std::vector<Joint> joints, Eigen::VectorXd max_velocity);
 
   const std::string& name() const { return name_; }
   RobotKind kind() const { return kind_; }
@@ -81,7 +81,7 @@ class RobotModel {
   Eigen::VectorXd max_velocity_;
   std::vector<AttachedShape> shapes_;
   std::vector<bool> wrapped_;
-  double mobile_reach_ = 0.0;         // furthest shape point from the robot frame's z axis
+  double mobile_reach_ = 0.0;        // furthest shape point from the robot frame's z axis
   std::vector<double> joint_reach_;  // furthest point moved by joint j from its axis origin
 };
 

@@ -24,13 +24,18 @@ struct SpaceTimeQuery {
   const Roadmap* roadmap = nullptr;
   int start = -1;
   int goal = -1;
-  // Steps to the goal per vertex (reverse Dijkstra), -1 where unreachable: the admissible heuristic.
+  // Steps to the goal per vertex (reverse Dijkstra), -1 where unreachable: the admissible
+  // heuristic.
   const std::vector<int>* heuristic = nullptr;
-  int max_step = 1000;       // horizon: states later than this are not expanded
-  bool allow_wait = false;   // wait actions of one step
-  int goal_hold_from = 0;    // earliest arrival step after which staying at the goal is safe
+  int max_step = 1000;      // horizon: states later than this are not expanded
+  bool allow_wait = false;  // wait actions of one step
+  int goal_hold_from = 0;   // earliest arrival step after which staying at the goal is safe
   // Motion u -> v departing at step t0 and taking `steps` (u == v: a wait of one step).
   std::function<bool(int u, int v, int t0, int steps)> motion_ok;
+  // Optional: how many conflicts with other agents' current paths the motion
+  // has. Among walks of equal length the search prefers fewer; it never
+  // trades length for it.
+  std::function<int(int u, int v, int t0, int steps)> conflicts;
   StopFn stop;
   long max_expansions = 2'000'000;
 };
@@ -40,6 +45,7 @@ struct SpaceTimeResult {
   bool stopped = false;  // stop() fired or the expansion cap was hit
   std::vector<TimedState> path;
   long expansions = 0;
+  int conflicts = 0;
 };
 
 SpaceTimeResult space_time_astar(const SpaceTimeQuery& query);

@@ -18,6 +18,9 @@
 
 namespace mrmp {
 
+// The status that goes with an error code of check_request() or prepare().
+Status status_for_error(const std::string& code);
+
 // Limits a request must respect, else it is rejected as invalid_request.
 struct RequestLimits {
   int max_agents = 128;
@@ -29,8 +32,9 @@ struct RequestLimits {
 class Termination {
  public:
   Termination(double seconds, const std::atomic<bool>* cancel)
-      : deadline_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                          std::chrono::duration<double>(seconds))),
+      : deadline_(std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(seconds))),
         cancel_(cancel) {}
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   bool expired() const { return std::chrono::steady_clock::now() >= deadline_; }
@@ -57,7 +61,8 @@ class Team {
  public:
   // Checks the request (limits, dimensions, finiteness, valid and separated
   // starts and goals) and builds nothing heavy; see prepare().
-  static std::optional<PlanError> check_request(const Scenario& scenario, const RequestLimits& limits = {});
+  static std::optional<PlanError> check_request(const Scenario& scenario,
+                                                const RequestLimits& limits = {});
 
   explicit Team(const Scenario& scenario);
 
@@ -109,10 +114,11 @@ class TimedObstacles {
 };
 
 // Configurations of a timed roadmap path at every sub-step up to its arrival.
-std::vector<Config> sample_path(const Prm& prm, const std::vector<struct TimedState>& path, int substeps);
+std::vector<Config> sample_path(const Prm& prm, const std::vector<struct TimedState>& path,
+                                int substeps);
 
 // Converts a timed roadmap path into plan waypoints.
-AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<struct TimedState>& path,
-                        double time_step);
+AgentPath to_agent_path(const std::string& id, const Prm& prm,
+                        const std::vector<struct TimedState>& path, double time_step);
 
 }  // namespace mrmp

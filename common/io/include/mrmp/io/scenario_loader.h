@@ -30,6 +30,7 @@ class ScenarioError : public std::runtime_error {
 Scenario load_scenario(const std::string& path);
 
 // Same, from text. `source` names it in messages; `base_dir` resolves files.
-Scenario parse_scenario(const std::string& text, const std::string& source, const std::string& base_dir);
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::string& base_dir);
 
 }  // namespace mrmp::io

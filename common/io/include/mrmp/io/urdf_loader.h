@@ -15,6 +15,7 @@ struct UrdfChain {
 
 // Throws std::runtime_error with a clear message (missing file, unknown link,
 // no path between the links, a prismatic joint, a missing mesh).
-UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link, const std::string& tip_link);
+UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
+                          const std::string& tip_link);
 
 }  // namespace mrmp::io

@@ -1,0 +1,236 @@
+// Conflict-Based Search, the high level: a best-first search over a conflict
+// tree, generic over the domain. The same search runs CBS-MP on per-agent
+// roadmaps and classic CBS on a grid shared by all agents.
+//
+// Environment contract (every member is required):
+//
+//   using Path = ...;        // one agent's timed path
+//   using Conflict = ...;    // a conflict between two agents' paths
+//   using Constraint = ...;  // a constraint on one agent
+//
+//   size_t num_agents() const;
+//   // Plans agent `agent` obeying every constraint in `constraints` (all are
+//   // on that agent). `paths` are the node's current paths (entries not yet
+//   // planned are empty), which the environment may use to break ties between
+//   // equally short paths. Returns false when no path exists within the
+//   // search's bounds, or when stop() fired (the search then checks stop()).
+//   bool low_level(size_t agent, const std::vector<Constraint>& constraints,
+//                  const std::vector<Path>& paths, Path* path);
+//   // The agent's cost in integer units (time steps). Non-decreasing as
+//   // constraints are added, which makes a node's cost a lower bound of its subtree.
+//   long path_cost(const Path& path) const;
+//   // The earliest conflict among `paths`, if any, and in `num_conflicts` how
+//   // many agent pairs are in conflict (for tie-breaking).
+//   std::optional<Conflict> first_conflict(const std::vector<Path>& paths, long* num_conflicts);
+//   // The children of a conflict: each adds its (agent, constraint) pairs.
+//   // A `lazy` child is planned only when the search reaches it (its parent's
+//   // cost is its key until then): for children that are rarely useful but
+//   // needed for completeness.
+//   std::vector<CbsChild<Constraint>> constraints_from_conflict(const Conflict& conflict) const;
+//   // The two agents of a conflict.
+//   std::pair<size_t, size_t> conflict_agents(const Conflict& conflict) const;
+//   // Deadline or cancellation.
+//   bool stop() const;
+//
+// The conflict tree is explored lowest cost first; among equal costs the node
+// with fewer conflicting pairs goes first (ties broken this way keep the
+// answer optimal and shrink the tree), then the node generated first, so the
+// search is deterministic for a deterministic environment. Conflicts are found
+// when a node is generated. The team cost is the sum of the agents' costs or
+// the largest.
+//
+// Bypass (as in ICBS): a child whose new path keeps the parent's cost and has
+// fewer conflicting pairs replaces the parent's path instead of branching. Its
+// path obeys all of the parent's constraints, so no solution is lost.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace mrmp {
+
+enum class CbsCost { kSumOfCosts, kMakespan };
+
+enum class CbsOutcome {
+  kSolved,      // a conflict-free set of paths, optimal for the environment
+  kNoSolution,  // the tree was exhausted: no conflict-free set of paths exists
+  kNodeLimit,   // `node_limit` nodes expanded without a solution
+  kStopped,     // stop() fired
+};
+
+template <class Constraint>
+struct CbsChild {
+  std::vector<std::pair<size_t, Constraint>> constraints;
+  bool lazy = false;
+};
+
+template <class Path>
+struct CbsResult {
+  CbsOutcome outcome = CbsOutcome::kNoSolution;
+  std::vector<Path> paths;
+  long cost = 0;
+  long lower_bound = 0;  // smallest cost left open when the search ended (== cost when solved)
+  long expanded = 0;
+  long generated = 0;
+  std::set<size_t> involved;  // agents that took part in a conflict
+};
+
+template <class Environment>
+class Cbs {
+ public:
+  using Path = typename Environment::Path;
+  using Constraint = typename Environment::Constraint;
+
+  Cbs(Environment& env, CbsCost cost, long node_limit)
+      : env_(env), cost_kind_(cost), node_limit_(node_limit) {}
+
+  CbsResult<Path> search() {
+    CbsResult<Path> result;
+    const size_t n = env_.num_agents();
+    auto root = std::make_shared<Node>();
+    root->constraints.resize(n);
+    root->paths.resize(n);
+    root->costs.resize(n);
+    for (size_t a = 0; a < n; ++a) {
+      if (!env_.low_level(a, root->constraints[a], root->paths, &root->paths[a])) {
+        result.outcome = env_.stop() ? CbsOutcome::kStopped : CbsOutcome::kNoSolution;
+        return result;
+      }
+      root->costs[a] = env_.path_cost(root->paths[a]);
+    }
+    root->cost = team_cost(root->costs);
+    root->conflict = env_.first_conflict(root->paths, &root->num_conflicts);
+    root->id = result.generated++;
+    std::priority_queue<std::shared_ptr<Node>, std::vector<std::shared_ptr<Node>>, Order> open;
+    open.push(root);
+    while (!open.empty()) {
+      result.lower_bound = open.top()->cost;
+      if (env_.stop()) {
+        result.outcome = CbsOutcome::kStopped;
+        return result;
+      }
+      if (result.expanded >= node_limit_) {
+        result.outcome = CbsOutcome::kNodeLimit;
+        return result;
+      }
+      std::shared_ptr<Node> node = open.top();
+      open.pop();
+      if (!node->planned) {
+        // A lazy child reached at its parent's cost: plan it now, and put it
+        // back under its real cost.
+        if (plan_child(*node)) {
+          node->planned = true;
+          node->id = result.generated++;
+          open.push(std::move(node));
+        }
+        continue;
+      }
+      ++result.expanded;
+      const auto& conflict = node->conflict;
+      if (!conflict) {
+        result.outcome = CbsOutcome::kSolved;
+        result.paths = std::move(node->paths);
+        result.cost = node->cost;
+        result.lower_bound = node->cost;
+        return result;
+      }
+      const auto [i, j] = env_.conflict_agents(*conflict);
+      result.involved.insert(i);
+      result.involved.insert(j);
+      std::vector<std::shared_ptr<Node>> children;
+      bool bypassed = false;
+      for (auto& spec : env_.constraints_from_conflict(*conflict)) {
+        auto child = std::make_shared<Node>(*node);
+        child->replan.clear();
+        for (auto& [agent, constraint] : spec.constraints) {
+          child->constraints[agent].push_back(std::move(constraint));
+          if (std::find(child->replan.begin(), child->replan.end(), agent) == child->replan.end()) {
+            child->replan.push_back(agent);
+          }
+        }
+        if (spec.lazy) {
+          child->planned = false;
+          child->num_conflicts =
+              std::numeric_limits<long>::max();  // after planned nodes of equal cost
+          children.push_back(std::move(child));
+          continue;
+        }
+        if (!plan_child(*child)) {
+          if (env_.stop()) break;
+          continue;  // this branch has no solution
+        }
+        if (child->replan.size() == 1 && child->cost == node->cost &&
+            child->num_conflicts < node->num_conflicts) {
+          const size_t agent = child->replan.front();
+          node->paths[agent] = std::move(child->paths[agent]);
+          node->costs[agent] = child->costs[agent];
+          node->conflict = std::move(child->conflict);
+          node->num_conflicts = child->num_conflicts;
+          open.push(node);
+          --result.expanded;  // the node goes back to the open list
+          bypassed = true;
+          break;
+        }
+        children.push_back(std::move(child));
+      }
+      if (bypassed) continue;
+      for (auto& child : children) {
+        child->id = result.generated++;
+        open.push(std::move(child));
+      }
+    }
+    result.outcome = env_.stop() ? CbsOutcome::kStopped : CbsOutcome::kNoSolution;
+    return result;
+  }
+
+ private:
+  struct Node {
+    std::vector<std::vector<Constraint>> constraints;  // per agent
+    std::vector<Path> paths;
+    std::vector<long> costs;
+    long cost = 0;
+    std::optional<typename Environment::Conflict> conflict;
+    long num_conflicts = 0;
+    long id = 0;
+    bool planned = true;
+    std::vector<size_t> replan;  // agents whose constraints this node added
+  };
+
+  // Replans the agents a child constrained; false if one has no path.
+  bool plan_child(Node& child) {
+    for (size_t agent : child.replan) {
+      if (!env_.low_level(agent, child.constraints[agent], child.paths, &child.paths[agent]))
+        return false;
+      child.costs[agent] = env_.path_cost(child.paths[agent]);
+    }
+    child.cost = team_cost(child.costs);
+    child.conflict = env_.first_conflict(child.paths, &child.num_conflicts);
+    return true;
+  }
+  struct Order {
+    bool operator()(const std::shared_ptr<Node>& a, const std::shared_ptr<Node>& b) const {
+      if (a->cost != b->cost) return a->cost > b->cost;
+      if (a->num_conflicts != b->num_conflicts) return a->num_conflicts > b->num_conflicts;
+      return a->id > b->id;
+    }
+  };
+
+  long team_cost(const std::vector<long>& costs) const {
+    long c = 0;
+    for (long x : costs) c = cost_kind_ == CbsCost::kSumOfCosts ? c + x : std::max(c, x);
+    return c;
+  }
+
+  Environment& env_;
+  CbsCost cost_kind_;
+  long node_limit_;
+};
+
+}  // namespace mrmp

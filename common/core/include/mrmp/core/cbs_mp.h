@@ -1,0 +1,57 @@
+// CBS-MP (Solis, Sandström, Motes, Amato): Conflict-Based Search on per-agent
+// roadmaps, with a size-limited conflict tree that triggers roadmap growth.
+//
+// What the answer is optimal over. For the current roadmaps, the set of team
+// plans in which every agent follows a timed roadmap walk from its start vertex
+// at step 0 (edges take their whole number of steps; vertices may be revisited;
+// one-step waits in place only when allow_wait is set), ends at its goal vertex
+// and stays there, and no two robots touch at any tenth of a time step. The
+// low level returns, per agent, the earliest-arriving walk that obeys its
+// constraints; the high level explores the conflict tree lowest cost first.
+//
+// The size-limited conflict tree: a query that expands conflict_tree_limit
+// nodes stops, the roadmaps of the agents in conflict grow, and the query runs
+// again with twice the limit (see query_cbs_mp).
+//
+// Conflicts and constraints follow the paper, at sub-step resolution: a
+// conflict is two agents whose configurations p_i, p_j collide at the same
+// sub-step k (a tenth of a time step), and it yields the constraints
+// (i, k, p_j) and (j, k, p_i): agent i must not touch agent j's configuration
+// at k. The low level checks a constraint only on the edges that span k. Those
+// two children alone can miss the optimum (a plan where, at k, i touches p_j
+// and j touches p_i while the two robots are apart lies in neither), so a
+// third child holds exactly those plans; it is planned lazily, only when the
+// search reaches its parent's cost. Checking at tenths of a step, the instants
+// at which plans are validated, is how a solved plan is guaranteed to pass
+// `mrmp validate` (edges are checked against obstacles at those instants too).
+#pragma once
+
+#include <atomic>
+#include <memory>
+
+#include "mrmp/core/plan.h"
+#include "mrmp/core/scenario.h"
+#include "mrmp/core/team.h"
+
+namespace mrmp {
+
+struct CbsMpStats {
+  long ct_expanded = 0;
+  long ct_generated = 0;
+  long low_level_expansions = 0;
+  long low_level_calls = 0;
+  double low_level_s = 0;
+  double conflict_detection_s = 0;
+  double roadmap_growth_s = 0;
+  int roadmap_growths = 0;
+  int queries = 0;
+};
+
+Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr,
+                 CbsMpStats* stats = nullptr);
+
+// The query on prepared roadmaps; grows them on conflict-tree overflow when
+// `grow` is set, else returns the single query's outcome.
+Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats);
+
+}  // namespace mrmp

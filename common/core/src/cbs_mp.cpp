@@ -1,0 +1,314 @@
+#include "mrmp/core/cbs_mp.h"
+
+#include <chrono>
+#include <set>
+
+#include "mrmp/core/cbs.h"
+#include "mrmp/core/conflict_detection.h"
+#include "mrmp/core/space_time_search.h"
+
+namespace mrmp {
+
+namespace {
+
+constexpr int kSubsteps = 10;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Aabb robot_box(const MountedRobot& robot, const Config& q, std::vector<Transform>* tf) {
+  robot.transforms(q, tf);
+  Aabb box{Vec3::Constant(std::numeric_limits<double>::infinity()),
+           Vec3::Constant(-std::numeric_limits<double>::infinity())};
+  for (size_t s = 0; s < tf->size(); ++s) {
+    const Aabb b = world_aabb(robot.model().shapes()[s].shape, (*tf)[s]);
+    box.min = box.min.cwiseMin(b.min);
+    box.max = box.max.cwiseMax(b.max);
+  }
+  return box;
+}
+
+const Config& at(const std::vector<Config>& samples, long k) {
+  return samples[std::min(static_cast<size_t>(k), samples.size() - 1)];
+}
+
+// The CBS environment on per-agent roadmaps (see cbs.h for the contract).
+class RoadmapEnvironment {
+ public:
+  struct Path {
+    std::vector<TimedState> states;
+    std::vector<Config> samples;   // at every sub-step up to the arrival
+    std::vector<Aabb> step_boxes;  // the robot's bounds at every whole step, for tie-breaking
+  };
+  // A constraint on one agent at one sub-step k. kAvoid is the paper's: do
+  // not touch the other robot at configuration q. kTouch and kNotAt make the
+  // third child that keeps the split complete (see constraints_from_conflict).
+  struct Constraint {
+    enum class Kind { kAvoid, kTouch, kNotAt };
+    Kind kind = Kind::kAvoid;
+    long substep = 0;
+    Config q;  // the other robot's (kAvoid, kTouch) or this agent's own (kNotAt)
+    const MountedRobot* robot = nullptr;  // the other robot (kAvoid, kTouch)
+  };
+  struct Conflict {
+    TeamConflict at;
+    Config qi, qj;  // both agents at the conflict's sub-step
+  };
+
+  RoadmapEnvironment(Team& team, const Termination& stop, CbsMpStats& stats)
+      : team_(team), stop_(stop), stats_(stats), detector_(robots(team)) {}
+
+  size_t num_agents() const { return team_.agents().size(); }
+  bool stop() const { return stop_.stop(); }
+  long path_cost(const Path& p) const { return p.states.back().step; }
+
+  bool low_level(size_t agent, const std::vector<Constraint>& constraints_in,
+                 const std::vector<Path>& current, Path* path) {
+    const auto t0 = Clock::now();
+    const TeamAgent& ta = team_.agents()[agent];
+    const Roadmap& rm = ta.prm->roadmap();
+    const auto h = ta.prm->steps_to(ta.goal);
+    std::vector<const Constraint*> cs;
+    for (const Constraint& c : constraints_in) cs.push_back(&c);
+    std::sort(cs.begin(), cs.end(),
+              [](const Constraint* a, const Constraint* b) { return a->substep < b->substep; });
+    const MountedRobot& robot = *ta.robot;
+    const RobotModel& model = robot.model();
+    auto violates = [&](const Constraint& c, const Config& mine) {
+      switch (c.kind) {
+        case Constraint::Kind::kAvoid:
+          return robots_collide(robot, mine, *c.robot, c.q);
+        case Constraint::Kind::kTouch:
+          return !robots_collide(robot, mine, *c.robot, c.q);
+        case Constraint::Kind::kNotAt:
+          return model.difference(mine, c.q).cwiseAbs().maxCoeff() < 1e-9;
+      }
+      return false;
+    };
+    // Resting at the goal from arrival on must obey every later constraint.
+    long last_goal_violation = -1;
+    const Config& goal = rm.vertex(ta.goal);
+    for (const Constraint* c : cs) {
+      if (c->substep > last_goal_violation && violates(*c, goal)) last_goal_violation = c->substep;
+    }
+    const long last_constraint = cs.empty() ? 0 : cs.back()->substep;
+    SpaceTimeQuery q;
+    q.roadmap = &rm;
+    q.start = ta.start;
+    q.goal = ta.goal;
+    q.heuristic = &h->steps;
+    q.allow_wait = team_.options().allow_wait;
+    q.goal_hold_from =
+        last_goal_violation < 0 ? 0 : static_cast<int>(last_goal_violation / kSubsteps) + 1;
+    const int last_constraint_step = static_cast<int>(last_constraint / kSubsteps) + 1;
+    // After the last constraint an agent can take its shortest way home, so no
+    // earliest arrival lies beyond this horizon.
+    q.max_step = std::max(q.goal_hold_from, last_constraint_step) + h->max_steps + 1;
+    q.stop = [this] { return stop_.stop(); };
+    q.motion_ok = [&](int u, int v, int t0_step, int steps) {
+      if (cs.empty()) return true;
+      const long k0 = static_cast<long>(t0_step) * kSubsteps;
+      const long k1 = k0 + static_cast<long>(steps) * kSubsteps;
+      auto it = std::lower_bound(cs.begin(), cs.end(), k0,
+                                 [](const Constraint* c, long k) { return c->substep < k; });
+      for (; it != cs.end() && (*it)->substep <= k1; ++it) {
+        const double s = static_cast<double>((*it)->substep - k0) / static_cast<double>(k1 - k0);
+        const Config mine =
+            u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s);
+        if (violates(**it, mine)) return false;
+      }
+      return true;
+    };
+    // Tie-breaking: among equally short walks, prefer those whose robot bounds
+    // overlap fewer other agents' bounds at whole steps.
+    std::vector<const Path*> others;
+    for (size_t a = 0; a < current.size(); ++a) {
+      if (a != agent && !current[a].step_boxes.empty()) others.push_back(&current[a]);
+    }
+    std::vector<Transform> tf;
+    q.conflicts = [&](int u, int v, int t0_step, int steps) {
+      if (others.empty()) return 0;
+      int n = 0;
+      for (int t = 1; t <= steps; ++t) {
+        const Config c =
+            model.interpolate(rm.vertex(u), rm.vertex(v), static_cast<double>(t) / steps);
+        const Aabb box = robot_box(robot, c, &tf);
+        const size_t step = static_cast<size_t>(t0_step + t);
+        for (const Path* o : others) {
+          const Aabb& ob = o->step_boxes[std::min(step, o->step_boxes.size() - 1)];
+          if ((box.min.array() <= ob.max.array()).all() &&
+              (ob.min.array() <= box.max.array()).all())
+            ++n;
+        }
+      }
+      return n;
+    };
+    const SpaceTimeResult r = space_time_astar(q);
+    stats_.low_level_expansions += r.expansions;
+    ++stats_.low_level_calls;
+    if (r.found) {
+      path->states = r.path;
+      path->samples = sample_path(*ta.prm, r.path, kSubsteps);
+      path->step_boxes.clear();
+      for (size_t k = 0; k < path->samples.size(); k += kSubsteps) {
+        path->step_boxes.push_back(robot_box(robot, path->samples[k], &tf));
+      }
+    }
+    stats_.low_level_s += seconds_since(t0);
+    return r.found;
+  }
+
+  std::optional<Conflict> first_conflict(const std::vector<Path>& paths, long* num_conflicts) {
+    const auto t0 = Clock::now();
+    std::vector<const std::vector<Config>*> samples;
+    for (const Path& p : paths) samples.push_back(&p.samples);
+    const auto c = detector_.first_conflict(samples, num_conflicts);
+    stats_.conflict_detection_s += seconds_since(t0);
+    if (!c) return std::nullopt;
+    return Conflict{*c, at(paths[c->i].samples, c->substep), at(paths[c->j].samples, c->substep)};
+  }
+
+  std::pair<size_t, size_t> conflict_agents(const Conflict& c) const { return {c.at.i, c.at.j}; }
+
+  // Agents i and j collide at sub-step k, at configurations p_i and p_j.
+  // The paper's two children: i avoids p_j at k; j avoids p_i at k. They miss
+  // the plans where, at k, i touches p_j and j touches p_i while the two are
+  // apart, so a third child, planned only when the search reaches it, holds
+  // exactly those: i touches p_j, j touches p_i, neither at its own p. Every
+  // conflict-free plan lies in one of the three, so no optimum is lost.
+  std::vector<CbsChild<Constraint>> constraints_from_conflict(const Conflict& c) const {
+    using Kind = Constraint::Kind;
+    const auto& agents = team_.agents();
+    const MountedRobot* ri = agents[c.at.i].robot.get();
+    const MountedRobot* rj = agents[c.at.j].robot.get();
+    const long k = c.at.substep;
+    CbsChild<Constraint> avoid_i{{{c.at.i, Constraint{Kind::kAvoid, k, c.qj, rj}}}, false};
+    CbsChild<Constraint> avoid_j{{{c.at.j, Constraint{Kind::kAvoid, k, c.qi, ri}}}, false};
+    CbsChild<Constraint> both{{{c.at.i, Constraint{Kind::kTouch, k, c.qj, rj}},
+                               {c.at.i, Constraint{Kind::kNotAt, k, c.qi, nullptr}},
+                               {c.at.j, Constraint{Kind::kTouch, k, c.qi, ri}},
+                               {c.at.j, Constraint{Kind::kNotAt, k, c.qj, nullptr}}},
+                              true};
+    return {avoid_i, avoid_j, both};
+  }
+
+ private:
+  static std::vector<std::shared_ptr<const MountedRobot>> robots(const Team& team) {
+    std::vector<std::shared_ptr<const MountedRobot>> r;
+    for (const TeamAgent& a : team.agents()) r.push_back(a.robot);
+    return r;
+  }
+
+  Team& team_;
+  const Termination& stop_;
+  CbsMpStats& stats_;
+  ConflictDetector detector_;
+};
+
+Plan failed(Status status, PlanError error) {
+  Plan p;
+  p.status = status;
+  p.error = std::move(error);
+  return p;
+}
+
+}  // namespace
+
+Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats_out) {
+  CbsMpStats local;
+  CbsMpStats& stats = stats_out ? *stats_out : local;
+  const PlannerOptions& o = team.options();
+  const CbsCost cost =
+      o.objective == Objective::kSumOfCosts ? CbsCost::kSumOfCosts : CbsCost::kMakespan;
+  // The first query gets conflict_tree_limit nodes; each query after a growth
+  // gets twice as many as the one before. Growth alone can make the tree
+  // harder (a denser roadmap offers more near-identical alternatives to each
+  // conflict), and a growing limit keeps the query complete on any roadmap.
+  long limit = o.conflict_tree_limit;
+  for (;; limit = std::min<long>(limit * 2, 1L << 24)) {
+    RoadmapEnvironment env(team, stop, stats);
+    Cbs<RoadmapEnvironment> cbs(env, cost, limit);
+    auto r = cbs.search();
+    ++stats.queries;
+    stats.ct_expanded += r.expanded;
+    stats.ct_generated += r.generated;
+    Plan plan;
+    plan.algorithm = Algorithm::kCbsMp;
+    plan.objective = o.objective;
+    plan.time_step = o.time_step;
+    plan.lower_bound = static_cast<double>(r.lower_bound) * o.time_step;
+    plan.stats.conflict_tree_nodes = stats.ct_expanded;
+    plan.stats.roadmap_growths = stats.roadmap_growths;
+    plan.stats.roadmap_vertices = team.roadmap_sizes();
+    if (r.outcome == CbsOutcome::kSolved) {
+      plan.status = Status::kSolved;
+      plan.cost = static_cast<double>(r.cost) * o.time_step;
+      for (size_t a = 0; a < r.paths.size(); ++a) {
+        const TeamAgent& ta = team.agents()[a];
+        plan.agents.push_back(to_agent_path(ta.agent->id, *ta.prm, r.paths[a].states, o.time_step));
+      }
+      return plan;
+    }
+    if (r.outcome == CbsOutcome::kStopped || stop.stop()) {
+      plan.status = stop.stop_status();
+      plan.error =
+          PlanError{to_string(plan.status), "the deadline passed or the request was cancelled", ""};
+      return plan;
+    }
+    if (!grow) {
+      plan.status = Status::kTimeout;
+      plan.error = PlanError{
+          r.outcome == CbsOutcome::kNodeLimit ? "conflict_tree_limit" : "no_solution_on_roadmaps",
+          "the conflict tree reached its limit or was exhausted", ""};
+      return plan;
+    }
+    // The tree overflowed (or had no solution on these roadmaps): grow the
+    // roadmaps of the agents in conflict (all of them if none was) and query again.
+    const auto g0 = Clock::now();
+    std::set<Prm*> grown;
+    for (size_t a = 0; a < team.agents().size(); ++a) {
+      if (!r.involved.empty() && !r.involved.count(a)) continue;
+      if (grown.insert(team.agents()[a].prm).second) team.grow(a, stop);
+    }
+    ++stats.roadmap_growths;
+    stats.roadmap_growth_s += seconds_since(g0);
+  }
+}
+
+Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel, CbsMpStats* stats_out) {
+  const auto t0 = Clock::now();
+  CbsMpStats local;
+  CbsMpStats& stats = stats_out ? *stats_out : local;
+  auto finish = [&](Plan p) {
+    p.algorithm = Algorithm::kCbsMp;
+    p.objective = scenario.planner.objective;
+    p.time_step = scenario.planner.time_step;
+    p.stats.planning_time_s = seconds_since(t0);
+    p.stats.conflict_tree_nodes = stats.ct_expanded;
+    p.stats.conflict_tree_generated = stats.ct_generated;
+    p.stats.low_level_expansions = stats.low_level_expansions;
+    p.stats.low_level_s = stats.low_level_s;
+    p.stats.conflict_detection_s = stats.conflict_detection_s;
+    p.stats.roadmap_growth_s = stats.roadmap_growth_s;
+    p.stats.roadmap_growths = stats.roadmap_growths;
+    return p;
+  };
+  if (auto err = Team::check_request(scenario))
+    return finish(failed(status_for_error(err->code), *err));
+  Termination stop(scenario.planner.time_limit, cancel);
+  Team team(scenario);
+  const auto g0 = Clock::now();
+  auto err = team.prepare(stop);
+  stats.roadmap_growth_s += seconds_since(g0);
+  if (err) {
+    Plan p = failed(status_for_error(err->code), *err);
+    p.stats.roadmap_vertices = team.roadmap_sizes();
+    return finish(p);
+  }
+  return finish(query_cbs_mp(team, stop, true, &stats));
+}
+
+}  // namespace mrmp

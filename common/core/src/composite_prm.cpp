@@ -1,0 +1,226 @@
+#include "mrmp/core/composite_prm.h"
+
+#include <chrono>
+#include <queue>
+
+#include "mrmp/core/roadmap.h"
+#include "mrmp/core/team.h"
+
+namespace mrmp {
+
+namespace {
+
+constexpr int kSubsteps = 10;
+using JointConfig = std::vector<Config>;
+
+class JointRoadmap {
+ public:
+  JointRoadmap(Team& team) : team_(team), nn_(joint_dimensions(team)) {
+    for (const TeamAgent& a : team_.agents()) offsets_.push_back(a.robot->model().dof());
+  }
+
+  int num_vertices() const { return static_cast<int>(vertices_.size()); }
+  const JointConfig& vertex(int v) const { return vertices_[static_cast<size_t>(v)]; }
+  const std::vector<RoadmapEdge>& edges(int v) const { return adjacency_[static_cast<size_t>(v)]; }
+
+  bool valid(const JointConfig& q) const {
+    const auto& agents = team_.agents();
+    for (size_t i = 0; i < agents.size(); ++i) {
+      if (!agents[i].prm->motion().checker().is_valid(q[i])) return false;
+    }
+    for (size_t i = 0; i < agents.size(); ++i) {
+      for (size_t j = i + 1; j < agents.size(); ++j) {
+        if (robots_collide(*agents[i].robot, q[i], *agents[j].robot, q[j])) return false;
+      }
+    }
+    return true;
+  }
+
+  int steps(const JointConfig& a, const JointConfig& b) const {
+    int s = 1;
+    for (size_t i = 0; i < a.size(); ++i)
+      s = std::max(s, team_.agents()[i].prm->steps_for(a[i], b[i]));
+    return s;
+  }
+
+  bool motion_valid(const JointConfig& a, const JointConfig& b, int steps) const {
+    const auto& agents = team_.agents();
+    for (size_t i = 0; i < agents.size(); ++i) {
+      if (!agents[i].prm->motion().check_motion(a[i], b[i], steps)) return false;
+    }
+    const long n = static_cast<long>(steps) * kSubsteps;
+    JointConfig q(a.size());
+    for (long k = 1; k < n; ++k) {
+      const double s = static_cast<double>(k) / static_cast<double>(n);
+      for (size_t i = 0; i < agents.size(); ++i)
+        q[i] = agents[i].robot->model().interpolate(a[i], b[i], s);
+      for (size_t i = 0; i < agents.size(); ++i) {
+        for (size_t j = i + 1; j < agents.size(); ++j) {
+          if (robots_collide(*agents[i].robot, q[i], *agents[j].robot, q[j])) return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  int add(const JointConfig& q, int neighbors) {
+    const int v = num_vertices();
+    vertices_.push_back(q);
+    adjacency_.emplace_back();
+    const Config flat = flatten(q);
+    nn_.add(flat);
+    for (int u : nn_.nearest(flat, neighbors + 1)) {
+      if (u == v) continue;
+      const int s = steps(vertex(u), q);
+      if (motion_valid(vertex(u), q, s)) {
+        adjacency_[static_cast<size_t>(u)].push_back({v, s, 0.0});
+        adjacency_[static_cast<size_t>(v)].push_back({u, s, 0.0});
+      }
+    }
+    return v;
+  }
+
+  JointConfig sample(uint64_t seed, uint64_t index) const {
+    JointConfig q;
+    for (size_t i = 0; i < team_.agents().size(); ++i) {
+      const ValidityChecker& c = team_.agents()[i].prm->motion().checker();
+      q.push_back(uniform_sample(seed + 7919 * i, index, c.lower(), c.upper()));
+    }
+    return q;
+  }
+
+  // Fewest steps from `from` to `to`, as vertex sequence with arrival steps.
+  std::vector<std::pair<int, int>> shortest(int from, int to, const Termination& stop) const {
+    std::vector<int> dist(vertices_.size(), -1), parent(vertices_.size(), -1);
+    using Item = std::pair<int, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    dist[static_cast<size_t>(from)] = 0;
+    open.push({0, from});
+    while (!open.empty() && !stop.stop()) {
+      const auto [d, v] = open.top();
+      open.pop();
+      if (d != dist[static_cast<size_t>(v)]) continue;
+      if (v == to) break;
+      for (const RoadmapEdge& e : edges(v)) {
+        int& du = dist[static_cast<size_t>(e.to)];
+        if (du < 0 || d + e.steps < du) {
+          du = d + e.steps;
+          parent[static_cast<size_t>(e.to)] = v;
+          open.push({du, e.to});
+        }
+      }
+    }
+    std::vector<std::pair<int, int>> path;
+    if (dist[static_cast<size_t>(to)] < 0) return path;
+    for (int v = to; v >= 0; v = parent[static_cast<size_t>(v)])
+      path.push_back({v, dist[static_cast<size_t>(v)]});
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+ private:
+  static std::vector<NearestNeighbors::Dimension> joint_dimensions(const Team& team) {
+    std::vector<NearestNeighbors::Dimension> dims;
+    for (const TeamAgent& a : team.agents()) {
+      for (const auto& d : NearestNeighbors::dimensions_of(a.robot->model())) dims.push_back(d);
+    }
+    return dims;
+  }
+  Config flatten(const JointConfig& q) const {
+    int n = 0;
+    for (int d : offsets_) n += d;
+    Config f(n);
+    int o = 0;
+    for (size_t i = 0; i < q.size(); ++i) {
+      f.segment(o, q[i].size()) = q[i];
+      o += static_cast<int>(q[i].size());
+    }
+    return f;
+  }
+
+  Team& team_;
+  NearestNeighbors nn_;
+  std::vector<int> offsets_;
+  std::vector<JointConfig> vertices_;
+  std::vector<std::vector<RoadmapEdge>> adjacency_;
+};
+
+}  // namespace
+
+Plan plan_composite_prm(const Scenario& scenario, const std::atomic<bool>* cancel) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlannerOptions& o = scenario.planner;
+  Plan plan;
+  plan.algorithm = Algorithm::kCompositePrm;
+  plan.objective = o.objective;
+  plan.time_step = o.time_step;
+  auto finish = [&](Plan& p) {
+    p.stats.planning_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return p;
+  };
+  if (auto err = Team::check_request(scenario)) {
+    plan.status = status_for_error(err->code);
+    plan.error = *err;
+    return finish(plan);
+  }
+  Termination stop(o.time_limit, cancel);
+  Team team(scenario);
+  JointRoadmap jr(team);
+  JointConfig start, goal;
+  for (const TeamAgent& a : team.agents()) {
+    start.push_back(a.robot->model().normalize(a.agent->start));
+    goal.push_back(a.robot->model().normalize(a.agent->goal));
+  }
+  const int s = jr.add(start, o.neighbors);
+  const int g = jr.add(goal, o.neighbors);
+  uint64_t drawn = 0;
+  int budget = o.roadmap_samples;
+  std::vector<std::pair<int, int>> path = jr.shortest(s, g, stop);
+  while (path.empty()) {
+    if (stop.stop()) {
+      plan.status = stop.stop_status();
+      plan.error = PlanError{to_string(plan.status),
+                             "no joint path within the time limit after " +
+                                 std::to_string(jr.num_vertices()) + " joint vertices",
+                             ""};
+      plan.stats.roadmap_vertices["joint"] = jr.num_vertices();
+      return finish(plan);
+    }
+    for (int i = 0; i < budget && !stop.stop(); ++i) {
+      const JointConfig q = jr.sample(o.seed, drawn++);
+      if (jr.valid(q)) jr.add(q, o.neighbors);
+    }
+    budget = o.growth_samples;
+    ++plan.stats.roadmap_growths;
+    path = jr.shortest(s, g, stop);
+  }
+  plan.status = Status::kSolved;
+  for (size_t i = 0; i < team.agents().size(); ++i) {
+    AgentPath ap;
+    ap.id = team.agents()[i].agent->id;
+    for (const auto& [v, step] : path)
+      ap.waypoints.push_back({step * o.time_step, jr.vertex(v)[i]});
+    // The agent arrives when it reaches its goal for good; drop the rest.
+    while (ap.waypoints.size() >= 2 &&
+           ap.waypoints[ap.waypoints.size() - 2].q == ap.waypoints.back().q) {
+      ap.waypoints.pop_back();
+    }
+    plan.agents.push_back(std::move(ap));
+  }
+  for (const AgentPath& ap : plan.agents) {
+    plan.cost = o.objective == Objective::kSumOfCosts ? plan.cost + ap.arrival_time()
+                                                      : std::max(plan.cost, ap.arrival_time());
+  }
+  // Each agent's shortest time on its own bounds any team plan from below.
+  for (const TeamAgent& a : team.agents()) {
+    const double t = a.robot->model().motion_time(a.agent->start, a.agent->goal);
+    const double lb = std::ceil(t / o.time_step - 1e-9) * o.time_step;
+    plan.lower_bound = o.objective == Objective::kSumOfCosts ? plan.lower_bound + lb
+                                                             : std::max(plan.lower_bound, lb);
+  }
+  plan.stats.roadmap_vertices["joint"] = jr.num_vertices();
+  return finish(plan);
+}
+
+}  // namespace mrmp
