@@ -9,6 +9,7 @@ add_executable(mrmp_unit_tests
   unit/plan_validator_test.cpp
   unit/decoupled_prm_test.cpp
   unit/cbs_mp_exhaustive_test.cpp
+  unit/cbs_mp_test.cpp
 )
 target_link_libraries(mrmp_unit_tests PRIVATE mrmp_core mrmp_io GTest::gtest GTest::gtest_main rapidcheck)
 target_compile_options(mrmp_unit_tests PRIVATE ${MRMP_WARNINGS})
@@ -18,7 +19,7 @@ include(GoogleTest)
 gtest_discover_tests(mrmp_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "RC_PARAMS=max_success=30")
 
 # The CLI end to end: plan every bundled example, then validate the plan.
-foreach(example demo crossing-8 two-arms heterogeneous)
+foreach(example demo crossing-8 crossing-16 two-arms four-arms heterogeneous)
   add_test(NAME cli.plan_and_validate.${example}
     COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/${example}.yaml
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${example}.plan.json -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_and_validate.cmake)

@@ -180,6 +180,7 @@ planner: {time_step: 0.5, neighbors: 5}
   sc.planner.objective = objective;
   sc.planner.allow_wait = allow_wait;
   sc.planner.conflict_tree_limit = 200000;
+  sc.planner.certify_limit = 200000;
   return sc;
 }
 

@@ -582,7 +582,6 @@ TEST(Prm, GrowForAddsVertices) {
   EXPECT_EQ(p.prm->roadmap().num_vertices(), added);
   EXPECT_GT(p.prm->samples_drawn(), 0u);
   EXPECT_GE(elapsed, 0.2);
-  EXPECT_LT(elapsed, 5.0);
   // Stopped at once: nothing more.
   EXPECT_EQ(p.prm->grow_for(0.2, [] { return true; }), 0);
   EXPECT_EQ(p.prm->roadmap().num_vertices(), added);

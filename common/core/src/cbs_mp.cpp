@@ -1,6 +1,7 @@
 #include "mrmp/core/cbs_mp.h"
 
 #include <chrono>
+#include <queue>
 #include <set>
 
 #include "mrmp/core/cbs.h"
@@ -52,14 +53,26 @@ class RoadmapEnvironment {
     long substep = 0;
     Config q;  // the other robot's (kAvoid, kTouch) or this agent's own (kNotAt)
     const MountedRobot* robot = nullptr;  // the other robot (kAvoid, kTouch)
+    // kTouch: per vertex, the last step to leave it and still touch in time
+    // (computed on first use, shared by the copies in descendant nodes).
+    mutable std::shared_ptr<const std::vector<int>> latest;
   };
   struct Conflict {
     TeamConflict at;
-    Config qi, qj;  // both agents at the conflict's sub-step
+    Config qi, qj;               // both agents at the conflict's sub-step
+    long window = 0;             // first sub-step of the time step holding it
+    std::vector<Config> wi, wj;  // both agents at every sub-step of that step
   };
 
-  RoadmapEnvironment(Team& team, const Termination& stop, CbsMpStats& stats)
-      : team_(team), stop_(stop), stats_(stats), detector_(robots(team)) {}
+  // `complete`: split conflicts three ways, so that no plan is lost (see
+  // constraints_from_conflict); otherwise the paper's two children only.
+  RoadmapEnvironment(Team& team, const Termination& stop, CbsMpStats& stats, bool complete)
+      : team_(team),
+        stop_(stop),
+        stats_(stats),
+        complete_(complete),
+        detector_(robots(team)),
+        boxes_(team.agents().size()) {}
 
   size_t num_agents() const { return team_.agents().size(); }
   bool stop() const { return stop_.stop(); }
@@ -95,6 +108,7 @@ class RoadmapEnvironment {
       if (c->substep > last_goal_violation && violates(*c, goal)) last_goal_violation = c->substep;
     }
     const long last_constraint = cs.empty() ? 0 : cs.back()->substep;
+    std::vector<Transform> tf;
     SpaceTimeQuery q;
     q.roadmap = &rm;
     q.start = ta.start;
@@ -108,6 +122,35 @@ class RoadmapEnvironment {
     // earliest arrival lies beyond this horizon.
     q.max_step = std::max(q.goal_hold_from, last_constraint_step) + h->max_steps + 1;
     q.stop = [this] { return stop_.stop(); };
+    // A kTouch constraint pins the agent near another robot at one instant.
+    // Find the roadmap traversals that are there then; none means no path,
+    // and a state that cannot reach one of them in time is pruned.
+    std::vector<const std::vector<int>*> latest;  // per kTouch constraint
+    std::vector<long> touch_at;
+    for (const Constraint* c : cs) {
+      if (c->kind != Constraint::Kind::kTouch) continue;
+      if (!c->latest) {
+        c->latest = std::make_shared<const std::vector<int>>(
+            latest_departure(rm, touch_departures(ta, *c, q.allow_wait, &tf)));
+      }
+      if (*std::max_element(c->latest->begin(), c->latest->end()) < 0) {
+        stats_.low_level_s += seconds_since(t0);
+        ++stats_.low_level_calls;
+        return false;
+      }
+      latest.push_back(c->latest.get());
+      touch_at.push_back(c->substep);
+    }
+    if (!latest.empty()) {
+      q.state_ok = [&](int v, int step) {
+        for (size_t i = 0; i < latest.size(); ++i) {
+          if (static_cast<long>(step) * kSubsteps <= touch_at[i] &&
+              step > (*latest[i])[static_cast<size_t>(v)])
+            return false;
+        }
+        return true;
+      };
+    }
     q.motion_ok = [&](int u, int v, int t0_step, int steps) {
       if (cs.empty()) return true;
       const long k0 = static_cast<long>(t0_step) * kSubsteps;
@@ -128,14 +171,16 @@ class RoadmapEnvironment {
     for (size_t a = 0; a < current.size(); ++a) {
       if (a != agent && !current[a].step_boxes.empty()) others.push_back(&current[a]);
     }
-    std::vector<Transform> tf;
+    // An edge's box is the union of its end vertices' boxes: coarse, but this
+    // only breaks ties.
+    const std::vector<Aabb>& boxes = vertex_boxes(agent);
     q.conflicts = [&](int u, int v, int t0_step, int steps) {
       if (others.empty()) return 0;
+      Aabb box = boxes[static_cast<size_t>(u)];
+      box.min = box.min.cwiseMin(boxes[static_cast<size_t>(v)].min);
+      box.max = box.max.cwiseMax(boxes[static_cast<size_t>(v)].max);
       int n = 0;
       for (int t = 1; t <= steps; ++t) {
-        const Config c =
-            model.interpolate(rm.vertex(u), rm.vertex(v), static_cast<double>(t) / steps);
-        const Aabb box = robot_box(robot, c, &tf);
         const size_t step = static_cast<size_t>(t0_step + t);
         for (const Path* o : others) {
           const Aabb& ob = o->step_boxes[std::min(step, o->step_boxes.size() - 1)];
@@ -147,6 +192,11 @@ class RoadmapEnvironment {
       return n;
     };
     const SpaceTimeResult r = space_time_astar(q);
+    if (!latest.empty()) {
+      stats_.touch_calls++;
+      stats_.touch_expansions += r.expansions;
+      stats_.touch_found += r.found ? 1 : 0;
+    }
     stats_.low_level_expansions += r.expansions;
     ++stats_.low_level_calls;
     if (r.found) {
@@ -168,14 +218,23 @@ class RoadmapEnvironment {
     const auto c = detector_.first_conflict(samples, num_conflicts);
     stats_.conflict_detection_s += seconds_since(t0);
     if (!c) return std::nullopt;
-    return Conflict{*c, at(paths[c->i].samples, c->substep), at(paths[c->j].samples, c->substep)};
+    Conflict out{
+        *c, at(paths[c->i].samples, c->substep), at(paths[c->j].samples, c->substep), 0, {}, {}};
+    if (!complete_) {
+      out.window = (c->substep / kSubsteps) * kSubsteps;
+      for (long k = out.window; k <= out.window + kSubsteps; ++k) {
+        out.wi.push_back(at(paths[c->i].samples, k));
+        out.wj.push_back(at(paths[c->j].samples, k));
+      }
+    }
+    return out;
   }
 
   std::pair<size_t, size_t> conflict_agents(const Conflict& c) const { return {c.at.i, c.at.j}; }
 
   // Agents i and j collide at sub-step k, at configurations p_i and p_j.
-  // The paper's two children: i avoids p_j at k; j avoids p_i at k. They miss
-  // the plans where, at k, i touches p_j and j touches p_i while the two are
+  // Complete split (the certificate phase). The paper's two children: i avoids p_j at k; j avoids
+  // p_i at k. They miss the plans where, at k, i touches p_j and j touches p_i while the two are
   // apart, so a third child, planned only when the search reaches it, holds
   // exactly those: i touches p_j, j touches p_i, neither at its own p. Every
   // conflict-free plan lies in one of the three, so no optimum is lost.
@@ -185,17 +244,106 @@ class RoadmapEnvironment {
     const MountedRobot* ri = agents[c.at.i].robot.get();
     const MountedRobot* rj = agents[c.at.j].robot.get();
     const long k = c.at.substep;
-    CbsChild<Constraint> avoid_i{{{c.at.i, Constraint{Kind::kAvoid, k, c.qj, rj}}}, false};
-    CbsChild<Constraint> avoid_j{{{c.at.j, Constraint{Kind::kAvoid, k, c.qi, ri}}}, false};
-    CbsChild<Constraint> both{{{c.at.i, Constraint{Kind::kTouch, k, c.qj, rj}},
-                               {c.at.i, Constraint{Kind::kNotAt, k, c.qi, nullptr}},
-                               {c.at.j, Constraint{Kind::kTouch, k, c.qi, ri}},
-                               {c.at.j, Constraint{Kind::kNotAt, k, c.qj, nullptr}}},
+    CbsChild<Constraint> avoid_i{{{c.at.i, Constraint{Kind::kAvoid, k, c.qj, rj, {}}}}, false};
+    CbsChild<Constraint> avoid_j{{{c.at.j, Constraint{Kind::kAvoid, k, c.qi, ri, {}}}}, false};
+    CbsChild<Constraint> both{{{c.at.i, Constraint{Kind::kTouch, k, c.qj, rj, {}}},
+                               {c.at.i, Constraint{Kind::kNotAt, k, c.qi, nullptr, {}}},
+                               {c.at.j, Constraint{Kind::kTouch, k, c.qi, ri, {}}},
+                               {c.at.j, Constraint{Kind::kNotAt, k, c.qj, nullptr, {}}}},
                               true};
-    return {avoid_i, avoid_j, both};
+    if (complete_) return {avoid_i, avoid_j, both};
+    // The search phase: each child avoids the other robot over the whole time
+    // step holding the conflict, as the paper's step-level constraint does;
+    // stronger than one sub-step, so the tree stays small.
+    CbsChild<Constraint> step_i, step_j;
+    for (size_t m = 0; m < c.wi.size(); ++m) {
+      const long km = c.window + static_cast<long>(m);
+      step_i.constraints.push_back({c.at.i, Constraint{Kind::kAvoid, km, c.wj[m], rj, {}}});
+      step_j.constraints.push_back({c.at.j, Constraint{Kind::kAvoid, km, c.wi[m], ri, {}}});
+    }
+    return {step_i, step_j};
   }
 
  private:
+  // The agent's bounds at every vertex of its roadmap, which stays fixed for
+  // the whole query.
+  const std::vector<Aabb>& vertex_boxes(size_t agent) {
+    std::vector<Aabb>& b = boxes_[agent];
+    const TeamAgent& ta = team_.agents()[agent];
+    const Roadmap& rm = ta.prm->roadmap();
+    std::vector<Transform> tf;
+    while (static_cast<int>(b.size()) < rm.num_vertices()) {
+      b.push_back(robot_box(*ta.robot, rm.vertex(static_cast<int>(b.size())), &tf));
+    }
+    return b;
+  }
+
+  // For a kTouch constraint at sub-step k: per vertex u, the latest step at
+  // which the agent may leave u (along an edge, or by waiting or resting there)
+  // and be touching the other robot at k; -1 where none.
+  std::vector<int> touch_departures(const TeamAgent& ta, const Constraint& c, bool allow_wait,
+                                    std::vector<Transform>* tf) const {
+    const Roadmap& rm = ta.prm->roadmap();
+    const MountedRobot& robot = *ta.robot;
+    const RobotModel& model = robot.model();
+    const Aabb other = robot_box(*c.robot, c.q, tf);
+    std::vector<int> best(static_cast<size_t>(rm.num_vertices()), -1);
+    const long k = c.substep;
+    auto touches = [&](const Config& mine) { return robots_collide(robot, mine, *c.robot, c.q); };
+    auto overlaps = [&](Aabb box, double grow) {
+      box.min.array() -= grow;
+      box.max.array() += grow;
+      return (box.min.array() <= other.max.array()).all() &&
+             (other.min.array() <= box.max.array()).all();
+    };
+    for (int u = 0; u < rm.num_vertices(); ++u) {
+      const Config& qu = rm.vertex(u);
+      const Aabb box = robot_box(robot, qu, tf);
+      // Resting at u through k (waiting, or the goal after arrival).
+      if ((allow_wait || u == ta.goal) && overlaps(box, 0.0) && touches(qu)) {
+        best[static_cast<size_t>(u)] = static_cast<int>(k / kSubsteps);
+      }
+      for (const RoadmapEdge& e : rm.edges(u)) {
+        const Config& qv = rm.vertex(e.to);
+        if (!overlaps(box, model.max_displacement(qu, qv))) continue;
+        // Departures t0 with 10 t0 <= k <= 10 (t0 + steps), latest first.
+        for (long t0 = k / kSubsteps; t0 >= 0 && (t0 + e.steps) * kSubsteps >= k; --t0) {
+          if (t0 <= best[static_cast<size_t>(u)]) break;
+          const double s =
+              static_cast<double>(k - t0 * kSubsteps) / static_cast<double>(e.steps * kSubsteps);
+          if (touches(model.interpolate(qu, qv, s))) {
+            best[static_cast<size_t>(u)] = static_cast<int>(t0);
+            break;
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+  // latest[v] = max over u of (departure[u] - steps from v to u): the last
+  // step at which leaving v can still make one of those departures.
+  static std::vector<int> latest_departure(const Roadmap& rm, std::vector<int> latest) {
+    using Item = std::pair<int, int>;  // (latest, vertex), largest first
+    std::priority_queue<Item> open;
+    for (int v = 0; v < rm.num_vertices(); ++v) {
+      if (latest[static_cast<size_t>(v)] >= 0) open.push({latest[static_cast<size_t>(v)], v});
+    }
+    while (!open.empty()) {
+      const auto [l, v] = open.top();
+      open.pop();
+      if (l != latest[static_cast<size_t>(v)]) continue;
+      for (const RoadmapEdge& e : rm.edges(v)) {
+        const int cand = l - e.steps;
+        if (cand > latest[static_cast<size_t>(e.to)]) {
+          latest[static_cast<size_t>(e.to)] = cand;
+          open.push({cand, e.to});
+        }
+      }
+    }
+    return latest;
+  }
+
   static std::vector<std::shared_ptr<const MountedRobot>> robots(const Team& team) {
     std::vector<std::shared_ptr<const MountedRobot>> r;
     for (const TeamAgent& a : team.agents()) r.push_back(a.robot);
@@ -205,7 +353,9 @@ class RoadmapEnvironment {
   Team& team_;
   const Termination& stop_;
   CbsMpStats& stats_;
+  bool complete_;
   ConflictDetector detector_;
+  std::vector<std::vector<Aabb>> boxes_;
 };
 
 Plan failed(Status status, PlanError error) {
@@ -217,52 +367,75 @@ Plan failed(Status status, PlanError error) {
 
 }  // namespace
 
+namespace {
+
+CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& stop,
+                                              CbsMpStats& stats, bool complete, long limit,
+                                              long cutoff, double suboptimality = 1.0) {
+  const CbsCost cost = team.options().objective == Objective::kSumOfCosts ? CbsCost::kSumOfCosts
+                                                                          : CbsCost::kMakespan;
+  RoadmapEnvironment env(team, stop, stats, complete);
+  Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality);
+  auto r = cbs.search();
+  ++stats.queries;
+  stats.ct_expanded += r.expanded;
+  stats.ct_generated += r.generated;
+  return r;
+}
+
+}  // namespace
+
+// Two phases. The search: the paper's two-way split, with the size-limited
+// tree and roadmap growth, finds a plan quickly. The certificate: on the
+// final roadmaps, the complete three-way split looks for a strictly cheaper
+// plan, within certify_limit nodes. If it finds one, that plan is returned; if
+// it exhausts the tree, the plan is optimal and lower_bound equals cost;
+// otherwise lower_bound is the smallest cost it left open, a true bound.
 Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats_out) {
   CbsMpStats local;
   CbsMpStats& stats = stats_out ? *stats_out : local;
   const PlannerOptions& o = team.options();
-  const CbsCost cost =
-      o.objective == Objective::kSumOfCosts ? CbsCost::kSumOfCosts : CbsCost::kMakespan;
+  Plan plan;
+  plan.algorithm = Algorithm::kCbsMp;
+  plan.objective = o.objective;
+  plan.time_step = o.time_step;
+  auto fill_stats = [&] {
+    plan.stats.conflict_tree_nodes = stats.ct_expanded;
+    plan.stats.roadmap_growths = stats.roadmap_growths;
+    plan.stats.roadmap_vertices = team.roadmap_sizes();
+  };
+  auto stopped = [&] {
+    plan.status = stop.stop_status();
+    plan.error =
+        PlanError{to_string(plan.status), "the deadline passed or the request was cancelled", ""};
+    fill_stats();
+    return plan;
+  };
   // The first query gets conflict_tree_limit nodes; each query after a growth
   // gets twice as many as the one before. Growth alone can make the tree
   // harder (a denser roadmap offers more near-identical alternatives to each
   // conflict), and a growing limit keeps the query complete on any roadmap.
   long limit = o.conflict_tree_limit;
+  CbsResult<RoadmapEnvironment::Path> found;
   for (;; limit = std::min<long>(limit * 2, 1L << 24)) {
-    RoadmapEnvironment env(team, stop, stats);
-    Cbs<RoadmapEnvironment> cbs(env, cost, limit);
-    auto r = cbs.search();
-    ++stats.queries;
-    stats.ct_expanded += r.expanded;
-    stats.ct_generated += r.generated;
-    Plan plan;
-    plan.algorithm = Algorithm::kCbsMp;
-    plan.objective = o.objective;
-    plan.time_step = o.time_step;
-    plan.lower_bound = static_cast<double>(r.lower_bound) * o.time_step;
-    plan.stats.conflict_tree_nodes = stats.ct_expanded;
-    plan.stats.roadmap_growths = stats.roadmap_growths;
-    plan.stats.roadmap_vertices = team.roadmap_sizes();
-    if (r.outcome == CbsOutcome::kSolved) {
-      plan.status = Status::kSolved;
-      plan.cost = static_cast<double>(r.cost) * o.time_step;
-      for (size_t a = 0; a < r.paths.size(); ++a) {
-        const TeamAgent& ta = team.agents()[a];
-        plan.agents.push_back(to_agent_path(ta.agent->id, *ta.prm, r.paths[a].states, o.time_step));
-      }
-      return plan;
-    }
-    if (r.outcome == CbsOutcome::kStopped || stop.stop()) {
-      plan.status = stop.stop_status();
-      plan.error =
-          PlanError{to_string(plan.status), "the deadline passed or the request was cancelled", ""};
-      return plan;
-    }
+    found = run_query(team, stop, stats, false, limit, std::numeric_limits<long>::max(),
+                      o.suboptimality);
+    if (found.outcome == CbsOutcome::kSolved) break;
+    if (found.outcome == CbsOutcome::kStopped || stop.stop()) return stopped();
     if (!grow) {
-      plan.status = Status::kTimeout;
-      plan.error = PlanError{
-          r.outcome == CbsOutcome::kNodeLimit ? "conflict_tree_limit" : "no_solution_on_roadmaps",
-          "the conflict tree reached its limit or was exhausted", ""};
+      // Without growth the two-way split's failure proves nothing: let the
+      // complete split search the same roadmaps.
+      found = run_query(team, stop, stats, true, o.conflict_tree_limit,
+                        std::numeric_limits<long>::max());
+      if (found.outcome == CbsOutcome::kSolved) break;
+      if (found.outcome == CbsOutcome::kStopped || stop.stop()) return stopped();
+      plan.status =
+          found.outcome == CbsOutcome::kNoSolution ? Status::kInfeasible : Status::kTimeout;
+      plan.error = PlanError{found.outcome == CbsOutcome::kNoSolution ? "no_solution_on_roadmaps"
+                                                                      : "conflict_tree_limit",
+                             "no conflict-free plan on the current roadmaps", ""};
+      plan.lower_bound = static_cast<double>(found.lower_bound) * o.time_step;
+      fill_stats();
       return plan;
     }
     // The tree overflowed (or had no solution on these roadmaps): grow the
@@ -270,12 +443,33 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     const auto g0 = Clock::now();
     std::set<Prm*> grown;
     for (size_t a = 0; a < team.agents().size(); ++a) {
-      if (!r.involved.empty() && !r.involved.count(a)) continue;
+      if (!found.involved.empty() && !found.involved.count(a)) continue;
       if (grown.insert(team.agents()[a].prm).second) team.grow(a, stop);
     }
     ++stats.roadmap_growths;
     stats.roadmap_growth_s += seconds_since(g0);
   }
+  long lower_bound = found.cost;
+  if (o.certify_limit > 0 && !stop.stop()) {
+    auto better = run_query(team, stop, stats, true, o.certify_limit, found.cost);
+    if (better.outcome == CbsOutcome::kSolved) {
+      found = std::move(better);
+      lower_bound = found.cost;
+    } else if (better.outcome != CbsOutcome::kNoSolution) {
+      lower_bound = std::min(found.cost, better.lower_bound);
+    }
+  } else {
+    lower_bound = 0;  // nothing certified
+  }
+  plan.status = Status::kSolved;
+  plan.cost = static_cast<double>(found.cost) * o.time_step;
+  plan.lower_bound = static_cast<double>(lower_bound) * o.time_step;
+  for (size_t a = 0; a < found.paths.size(); ++a) {
+    const TeamAgent& ta = team.agents()[a];
+    plan.agents.push_back(to_agent_path(ta.agent->id, *ta.prm, found.paths[a].states, o.time_step));
+  }
+  fill_stats();
+  return plan;
 }
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel, CbsMpStats* stats_out) {

@@ -17,7 +17,7 @@ Plan failed(Status status, PlanError error) {
 
 }  // namespace
 
-Plan query_decoupled_prm(Team& team, const Termination& stop) {
+Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
   const PlannerOptions& o = team.options();
   const int sub = 10;
   TimedObstacles moving(sub);
@@ -74,6 +74,11 @@ Plan query_decoupled_prm(Team& team, const Termination& stop) {
         break;
       }
       if (r.stopped && stop.stop()) continue;  // reported at the top of the loop
+      if (!grow) {
+        return failed(
+            Status::kTimeout,
+            {"no_path_on_roadmaps", "no path avoiding the agents planned before it", ta.agent->id});
+      }
       team.grow(i, stop);
       ++plan.stats.roadmap_growths;
     }

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <nanoflann.hpp>
 
 #include "mrmp/core/space_time_search.h"
@@ -184,9 +185,9 @@ int Prm::grow(int samples, const StopFn& stop) {
 
 int Prm::grow_for(double seconds, const StopFn& stop) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  int added = 0;
-  while (std::chrono::steady_clock::now() < end && !(stop && stop())) added += grow(16, stop);
-  return added;
+  // The clock is read before every sample, so the overshoot is one sample's work.
+  const StopFn until = [&] { return std::chrono::steady_clock::now() >= end || (stop && stop()); };
+  return grow(std::numeric_limits<int>::max(), until);
 }
 
 std::optional<int> Prm::connect(const Config& q_in) {

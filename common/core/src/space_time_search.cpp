@@ -73,6 +73,7 @@ SpaceTimeResult space_time_astar(const SpaceTimeQuery& q) {
     const int hv = h[static_cast<size_t>(vertex)];
     if (hv < 0 || g > q.max_step) return;
     if (known_at_least_as_good(vertex, g, conflicts)) return;
+    if (q.state_ok && !q.state_ok(vertex, g)) return;
     best_conflicts[key(vertex, g)] = conflicts;
     // Arriving at the goal before goal_hold_from means it must still move on.
     const int f = g + std::max(hv, vertex == q.goal ? std::max(0, q.goal_hold_from - g) : 0);

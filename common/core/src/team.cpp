@@ -71,6 +71,10 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
     return invalid("invalid_option",
                    "conflict_tree_limit, neighbors and sample counts must be positive");
   }
+  if (!std::isfinite(o.suboptimality) || o.suboptimality < 1.0 || o.certify_limit < 0) {
+    return invalid("invalid_option",
+                   "planner.suboptimality must be at least 1 and certify_limit not negative");
+  }
   const Workspace& ws = sc.workspace;
   if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() ||
       !(ws.bounds.min.array() < ws.bounds.max.array()).all()) {

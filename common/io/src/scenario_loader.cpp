@@ -331,10 +331,11 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   PlannerOptions o;
   if (!n.IsDefined() || n.IsNull()) return o;
   const std::string p = "planner";
-  r.only_keys(n,
-              {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit",
-               "allow_wait", "seed", "roadmap_samples", "growth_samples", "neighbors"},
-              p);
+  r.only_keys(
+      n,
+      {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit", "allow_wait",
+       "seed", "roadmap_samples", "growth_samples", "neighbors", "certify_limit", "suboptimality"},
+      p);
   if (n["algorithm"]) {
     const std::string a = r.text(n["algorithm"], "planner.algorithm");
     bool found = false;
@@ -372,6 +373,13 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   if (n["growth_samples"])
     o.growth_samples =
         static_cast<int>(r.integer(n["growth_samples"], "planner.growth_samples", 1));
+  if (n["suboptimality"]) {
+    o.suboptimality = r.number(n["suboptimality"], "planner.suboptimality");
+    if (o.suboptimality < 1.0)
+      r.fail(n["suboptimality"], "planner.suboptimality", "must be at least 1");
+  }
+  if (n["certify_limit"])
+    o.certify_limit = static_cast<int>(r.integer(n["certify_limit"], "planner.certify_limit", 0));
   if (n["neighbors"])
     o.neighbors = static_cast<int>(r.integer(n["neighbors"], "planner.neighbors", 1));
   return o;

@@ -88,8 +88,20 @@ class Cbs {
   using Path = typename Environment::Path;
   using Constraint = typename Environment::Constraint;
 
-  Cbs(Environment& env, CbsCost cost, long node_limit)
-      : env_(env), cost_kind_(cost), node_limit_(node_limit) {}
+  // Nodes whose cost reaches `cutoff` are dropped: with an incumbent of that
+  // cost, the search then only looks for something strictly better, and
+  // kNoSolution means there is none.
+  //
+  // `suboptimality` w >= 1 turns the search into a focal search: it expands,
+  // among the open nodes whose cost is at most w times the smallest open cost,
+  // the one with the fewest conflicts. w = 1 is plain CBS.
+  Cbs(Environment& env, CbsCost cost, long node_limit,
+      long cutoff = std::numeric_limits<long>::max(), double suboptimality = 1.0)
+      : env_(env),
+        cost_kind_(cost),
+        node_limit_(node_limit),
+        cutoff_(cutoff),
+        suboptimality_(suboptimality) {}
 
   CbsResult<Path> search() {
     CbsResult<Path> result;
@@ -108,10 +120,11 @@ class Cbs {
     root->cost = team_cost(root->costs);
     root->conflict = env_.first_conflict(root->paths, &root->num_conflicts);
     root->id = result.generated++;
-    std::priority_queue<std::shared_ptr<Node>, std::vector<std::shared_ptr<Node>>, Order> open;
+    if (root->cost >= cutoff_) return result;
+    OpenList open(suboptimality_);
     open.push(root);
     while (!open.empty()) {
-      result.lower_bound = open.top()->cost;
+      result.lower_bound = open.min_cost();
       if (env_.stop()) {
         result.outcome = CbsOutcome::kStopped;
         return result;
@@ -120,12 +133,11 @@ class Cbs {
         result.outcome = CbsOutcome::kNodeLimit;
         return result;
       }
-      std::shared_ptr<Node> node = open.top();
-      open.pop();
+      std::shared_ptr<Node> node = open.pop();
       if (!node->planned) {
         // A lazy child reached at its parent's cost: plan it now, and put it
         // back under its real cost.
-        if (plan_child(*node)) {
+        if (plan_child(*node) && node->cost < cutoff_) {
           node->planned = true;
           node->id = result.generated++;
           open.push(std::move(node));
@@ -182,6 +194,7 @@ class Cbs {
       }
       if (bypassed) continue;
       for (auto& child : children) {
+        if (child->cost >= cutoff_) continue;
         child->id = result.generated++;
         open.push(std::move(child));
       }
@@ -203,6 +216,40 @@ class Cbs {
     std::vector<size_t> replan;  // agents whose constraints this node added
   };
 
+  // Open nodes ordered by (cost, conflicts, id); with w > 1 the pick is the
+  // fewest conflicts among those within w of the smallest cost.
+  class OpenList {
+   public:
+    explicit OpenList(double w) : w_(w) {}
+    bool empty() const { return nodes_.empty(); }
+    long min_cost() const { return (*nodes_.begin())->cost; }
+    void push(std::shared_ptr<Node> n) { nodes_.insert(std::move(n)); }
+    std::shared_ptr<Node> pop() {
+      auto best = nodes_.begin();
+      if (w_ > 1.0) {
+        const double bound = w_ * static_cast<double>(min_cost());
+        for (auto it = nodes_.begin();
+             it != nodes_.end() && static_cast<double>((*it)->cost) <= bound; ++it) {
+          if ((*it)->num_conflicts < (*best)->num_conflicts) best = it;
+        }
+      }
+      std::shared_ptr<Node> n = *best;
+      nodes_.erase(best);
+      return n;
+    }
+
+   private:
+    struct Less {
+      bool operator()(const std::shared_ptr<Node>& a, const std::shared_ptr<Node>& b) const {
+        if (a->cost != b->cost) return a->cost < b->cost;
+        if (a->num_conflicts != b->num_conflicts) return a->num_conflicts < b->num_conflicts;
+        return a->id < b->id;
+      }
+    };
+    double w_;
+    std::set<std::shared_ptr<Node>, Less> nodes_;
+  };
+
   // Replans the agents a child constrained; false if one has no path.
   bool plan_child(Node& child) {
     for (size_t agent : child.replan) {
@@ -214,13 +261,6 @@ class Cbs {
     child.conflict = env_.first_conflict(child.paths, &child.num_conflicts);
     return true;
   }
-  struct Order {
-    bool operator()(const std::shared_ptr<Node>& a, const std::shared_ptr<Node>& b) const {
-      if (a->cost != b->cost) return a->cost > b->cost;
-      if (a->num_conflicts != b->num_conflicts) return a->num_conflicts > b->num_conflicts;
-      return a->id > b->id;
-    }
-  };
 
   long team_cost(const std::vector<long>& costs) const {
     long c = 0;
@@ -231,6 +271,8 @@ class Cbs {
   Environment& env_;
   CbsCost cost_kind_;
   long node_limit_;
+  long cutoff_;
+  double suboptimality_;
 };
 
 }  // namespace mrmp

@@ -45,6 +45,9 @@ struct CbsMpStats {
   double roadmap_growth_s = 0;
   int roadmap_growths = 0;
   int queries = 0;
+  long touch_calls = 0;  // low-level calls for the third (lazy) child
+  long touch_expansions = 0;
+  long touch_found = 0;
 };
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr,

@@ -15,7 +15,9 @@ namespace mrmp {
 
 Plan plan_decoupled_prm(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr);
 
-// Runs the prioritized query on prepared roadmaps, growing them on failure.
-Plan query_decoupled_prm(Team& team, const Termination& stop);
+// Runs the prioritized query on prepared roadmaps. On an agent's failure it
+// grows that agent's roadmap and tries again when `grow` is set; otherwise it
+// reports the failure (status timeout, code no_path_on_roadmaps).
+Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow = true);
 
 }  // namespace mrmp

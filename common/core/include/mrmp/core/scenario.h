@@ -42,9 +42,11 @@ struct PlannerOptions {
   bool allow_wait = false;
   uint64_t seed = 1;
   // Roadmap construction (optional fields beyond FORMATS.md).
-  int roadmap_samples = 200;  // initial samples per roadmap
-  int growth_samples = 200;   // samples added per growth round
-  int neighbors = 10;         // k of the k-nearest connection
+  int roadmap_samples = 200;   // initial samples per roadmap
+  int growth_samples = 200;    // samples added per growth round
+  int neighbors = 10;          // k of the k-nearest connection
+  double suboptimality = 1.0;  // CBS-MP search phase: focal bound w >= 1 (1: plain CBS)
+  int certify_limit = 256;     // CBS-MP: conflict-tree nodes spent proving optimality (0: none)
 };
 
 struct Scenario {

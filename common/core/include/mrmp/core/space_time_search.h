@@ -36,6 +36,8 @@ struct SpaceTimeQuery {
   // has. Among walks of equal length the search prefers fewer; it never
   // trades length for it.
   std::function<int(int u, int v, int t0, int steps)> conflicts;
+  // Optional: false for states (vertex, step) known to lead nowhere.
+  std::function<bool(int vertex, int step)> state_ok;
   StopFn stop;
   long max_expansions = 2'000'000;
 };

@@ -1,0 +1,223 @@
+// CBS-MP and the baselines on bundled and random scenarios. Every plan goes
+// through the independent validator.
+#include "mrmp/core/cbs_mp.h"
+
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+
+#include <atomic>
+
+#include "mrmp/core/composite_prm.h"
+#include "mrmp/core/decoupled_prm.h"
+#include "mrmp/core/plan_validator.h"
+#include "mrmp/core/planner.h"
+#include "mrmp/io/scenario_loader.h"
+
+namespace mrmp {
+namespace {
+
+std::string example(const std::string& name) {
+  return std::string(MRMP_SOURCE_DIR) + "/examples/" + name;
+}
+
+void expect_valid(const Scenario& sc, const Plan& plan) {
+  ASSERT_EQ(plan.status, Status::kSolved)
+      << (plan.error ? plan.error->code + ": " + plan.error->message : "");
+  const ValidationReport report = validate_plan(sc, plan);
+  EXPECT_FALSE(report.violation.has_value()) << report.violation->message;
+  EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
+}
+
+class CbsMpExamples : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CbsMpExamples, SolvesAndValidates) {
+  const Scenario sc = io::load_scenario(example(GetParam()));
+  ASSERT_EQ(sc.planner.algorithm, Algorithm::kCbsMp);
+  CbsMpStats stats;
+  const Plan plan = plan_cbs_mp(sc, nullptr, &stats);
+  expect_valid(sc, plan);
+  EXPECT_EQ(plan.algorithm, Algorithm::kCbsMp);
+  // The certificate's bound: at most the cost, and at least each agent's own
+  // shortest time on its own (no plan can beat that).
+  EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
+  double alone = 0;
+  for (const Agent& a : sc.agents) {
+    const RobotModel& m = *sc.robot_models.at(a.model);
+    alone += std::ceil(m.motion_time(a.start, a.goal) / sc.planner.time_step - 1e-9) *
+             sc.planner.time_step;
+  }
+  EXPECT_GE(plan.lower_bound + 1e-9, alone);
+  EXPECT_GE(stats.ct_generated, stats.ct_expanded);
+  EXPECT_GE(stats.low_level_calls, static_cast<long>(sc.agents.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, CbsMpExamples,
+                         ::testing::Values("demo.yaml", "crossing-8.yaml", "crossing-16.yaml",
+                                           "four-arms.yaml", "heterogeneous.yaml"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.substr(0, param_info.param.find('.'));
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
+
+TEST(CbsMp, SameSeedSamePlan) {
+  const Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  const Plan a = plan_cbs_mp(sc);
+  const Plan b = plan_cbs_mp(sc);
+  ASSERT_EQ(a.status, Status::kSolved);
+  ASSERT_EQ(a.agents.size(), b.agents.size());
+  for (size_t i = 0; i < a.agents.size(); ++i) {
+    ASSERT_EQ(a.agents[i].waypoints.size(), b.agents[i].waypoints.size());
+    for (size_t k = 0; k < a.agents[i].waypoints.size(); ++k) {
+      EXPECT_EQ(a.agents[i].waypoints[k].t, b.agents[i].waypoints[k].t);
+      EXPECT_EQ(a.agents[i].waypoints[k].q, b.agents[i].waypoints[k].q);
+    }
+  }
+  EXPECT_EQ(a.stats.conflict_tree_nodes, b.stats.conflict_tree_nodes);
+}
+
+TEST(CbsMp, ThreeAlgorithmsWriteTheSamePlanFormat) {
+  Scenario sc = io::load_scenario(example("heterogeneous.yaml"));
+  for (Algorithm alg : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
+    sc.planner.algorithm = alg;
+    const Plan plan = plan_team(sc);
+    expect_valid(sc, plan);
+    EXPECT_EQ(plan.algorithm, alg);
+    EXPECT_EQ(plan.agents.size(), sc.agents.size());
+  }
+}
+
+TEST(CbsMp, MakespanObjective) {
+  Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  sc.planner.objective = Objective::kMakespan;
+  const Plan plan = plan_cbs_mp(sc);
+  expect_valid(sc, plan);
+  double makespan = 0;
+  for (const AgentPath& p : plan.agents) makespan = std::max(makespan, p.arrival_time());
+  EXPECT_NEAR(plan.cost, makespan, 1e-9);
+}
+
+Scenario room(const std::string& extra_obstacles, const std::string& goal_b) {
+  const std::string text = R"(
+workspace:
+  name: rooms
+  bounds: {min: [0, 0, 0], max: [10, 10, 1]}
+  obstacles:
+)" + extra_obstacles + R"(
+robot_models:
+  box:
+    kind: holonomic_2d
+    geometry: [{shape: box, size: [0.5, 0.5, 0.5], pose: {xyz: [0, 0, 0.25]}}]
+    max_velocity: [1.0, 1.0]
+agents:
+  - {id: free-one, model: box, start: [1, 1], goal: [9, 1]}
+  - {id: boxed-out, model: box, start: [1, 9], goal: )" +
+                           goal_b + R"(}
+planner: {time_limit: 30}
+)";
+  return io::parse_scenario(text, "rooms.yaml", ".");
+}
+
+TEST(CbsMp, GoalInsideObstacleIsInfeasibleNamingTheAgent) {
+  const Scenario sc =
+      room("    - {shape: box, size: [1, 1, 1], pose: {xyz: [5, 5, 0.5]}}", "[5, 5]");
+  const Plan plan = plan_cbs_mp(sc);
+  EXPECT_EQ(plan.status, Status::kInfeasible);
+  ASSERT_TRUE(plan.error.has_value());
+  EXPECT_EQ(plan.error->code, "goal_in_collision");
+  EXPECT_EQ(plan.error->agent, "boxed-out");
+  EXPECT_EQ(plan.stats.roadmap_growths, 0);
+}
+
+TEST(CbsMp, GoalInClosedRoomIsInfeasibleNamingTheAgent) {
+  // Four walls around (7, 7): nothing gets in or out.
+  const Scenario sc = room(R"(    - {shape: box, size: [3, 0.2, 1], pose: {xyz: [7, 5.6, 0.5]}}
+    - {shape: box, size: [3, 0.2, 1], pose: {xyz: [7, 8.4, 0.5]}}
+    - {shape: box, size: [0.2, 3, 1], pose: {xyz: [5.6, 7, 0.5]}}
+    - {shape: box, size: [0.2, 3, 1], pose: {xyz: [8.4, 7, 0.5]}})",
+                           "[7, 7]");
+  const Plan plan = plan_cbs_mp(sc);
+  EXPECT_EQ(plan.status, Status::kInfeasible);
+  ASSERT_TRUE(plan.error.has_value());
+  EXPECT_EQ(plan.error->code, "infeasible");
+  EXPECT_EQ(plan.error->agent, "boxed-out");
+}
+
+TEST(CbsMp, RequestOverLimitsIsInvalid) {
+  Scenario sc = room("    []", "[9, 9]");
+  sc.planner.time_limit = 1e9;
+  EXPECT_EQ(plan_cbs_mp(sc).status, Status::kInvalidRequest);
+  sc.planner.time_limit = 10;
+  sc.planner.conflict_tree_limit = 0;
+  EXPECT_EQ(plan_cbs_mp(sc).status, Status::kInvalidRequest);
+}
+
+TEST(CbsMp, CancelFlagStopsThePlanner) {
+  const Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  std::atomic<bool> cancel{true};
+  EXPECT_EQ(plan_cbs_mp(sc, &cancel).status, Status::kCancelled);
+  EXPECT_EQ(plan_composite_prm(sc, &cancel).status, Status::kCancelled);
+}
+
+TEST(CbsMp, DeadlineGivesTimeout) {
+  Scenario sc = io::load_scenario(example("crossing-16.yaml"));
+  sc.planner.time_limit = 0.05;
+  const Plan plan = plan_cbs_mp(sc);
+  EXPECT_EQ(plan.status, Status::kTimeout);
+}
+
+TEST(CompositePrm, SmallTeamSolvesAndValidates) {
+  Scenario sc = io::load_scenario(example("two-arms.yaml"));
+  sc.planner.algorithm = Algorithm::kCompositePrm;
+  const Plan plan = plan_composite_prm(sc);
+  expect_valid(sc, plan);
+  EXPECT_GT(plan.stats.roadmap_vertices.at("joint"), 2);
+}
+
+// Random 2-3 robot teams in an open room: CBS-MP plans validate, its bound is
+// below its cost, and on the very same roadmaps it never costs more than the
+// prioritized planner (whose plan lies in the set CBS-MP is optimal over).
+TEST(CbsMpProperty, ValidAndNoWorseThanDecoupledOnTheSameRoadmaps) {
+  const Scenario base = io::load_scenario(example("crossing-8.yaml"));
+  const bool ok = rc::check("random small teams", [&] {
+    Scenario sc = base;
+    const int n = *rc::gen::inRange(2, 4);
+    sc.agents.resize(static_cast<size_t>(n));
+    sc.planner.seed = *rc::gen::inRange<uint64_t>(1, 100000);
+    sc.planner.roadmap_samples = *rc::gen::inRange(30, 120);
+    sc.planner.allow_wait = *rc::gen::arbitrary<bool>();
+    sc.planner.objective =
+        *rc::gen::arbitrary<bool>() ? Objective::kSumOfCosts : Objective::kMakespan;
+    sc.planner.conflict_tree_limit = 5000;
+    sc.planner.certify_limit = 5000;
+    for (int i = 0; i < n; ++i) {
+      Agent& a = sc.agents[static_cast<size_t>(i)];
+      a.start = Config(2);
+      a.goal = Config(2);
+      a.start << 0.5 + 3.0 * i, 0.5 + 0.1 * *rc::gen::inRange(0, 30);
+      a.goal << 0.5 + 0.1 * *rc::gen::inRange(0, 90), 9.5 - 1.0 * i;
+    }
+    if (Team::check_request(sc)) RC_DISCARD("overlapping starts or goals");
+    Termination stop(20, nullptr);
+    Team team(sc);
+    if (team.prepare(stop, 0)) RC_DISCARD("start and goal not joined");
+    const Plan cbs = query_cbs_mp(team, stop, false, nullptr);
+    RC_PRE(cbs.status == Status::kSolved);
+    const ValidationReport report = validate_plan(sc, cbs);
+    RC_ASSERT(!report.violation.has_value());
+    RC_ASSERT(cbs.lower_bound <= cbs.cost + 1e-9);
+    const Plan decoupled = query_decoupled_prm(team, stop, false);
+    if (decoupled.status == Status::kSolved) {
+      double cost = 0;
+      for (const AgentPath& p : decoupled.agents) {
+        cost = sc.planner.objective == Objective::kSumOfCosts ? cost + p.arrival_time()
+                                                              : std::max(cost, p.arrival_time());
+      }
+      RC_ASSERT(cbs.cost <= cost + 1e-9);
+    }
+  });
+  EXPECT_TRUE(ok);
+}
+
+}  // namespace
+}  // namespace mrmp
