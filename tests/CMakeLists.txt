@@ -33,3 +33,7 @@ if(MRMP_BUILD_BENCH)
   target_compile_options(mrmp_core_bench PRIVATE ${MRMP_WARNINGS})
   target_compile_definitions(mrmp_core_bench PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+add_test(NAME cli.bad_input
+  COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/crossing-8.yaml
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)

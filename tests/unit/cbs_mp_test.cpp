@@ -12,21 +12,13 @@
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/planner.h"
 #include "mrmp/io/scenario_loader.h"
+#include "test_util.h"
 
 namespace mrmp {
 namespace {
 
-std::string example(const std::string& name) {
-  return std::string(MRMP_SOURCE_DIR) + "/examples/" + name;
-}
-
-void expect_valid(const Scenario& sc, const Plan& plan) {
-  ASSERT_EQ(plan.status, Status::kSolved)
-      << (plan.error ? plan.error->code + ": " + plan.error->message : "");
-  const ValidationReport report = validate_plan(sc, plan);
-  EXPECT_FALSE(report.violation.has_value()) << report.violation->message;
-  EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
-}
+using test::example;
+using test::expect_valid;
 
 class CbsMpExamples : public ::testing::TestWithParam<std::string> {};
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mrmp/io/mesh_loader.h"
+#include "test_util.h"
 
 namespace mrmp {
 namespace {
@@ -20,23 +21,9 @@ namespace {
 constexpr double kGap = 1e-3;
 const double kHalfDiag = 0.5 * std::sqrt(2.0);  // half-diagonal of a unit square: 0.70711
 
-Shape box(double sx, double sy, double sz, const Vec3& xyz = Vec3::Zero(),
-          const Vec3& rpy = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kBox;
-  s.size = Vec3(sx, sy, sz);
-  s.pose.xyz = xyz;
-  s.pose.rpy = rpy;
-  return s;
-}
+using test::box;
 
-Shape sphere(double r, const Vec3& xyz = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kSphere;
-  s.radius = r;
-  s.pose.xyz = xyz;
-  return s;
-}
+using test::sphere;
 
 Shape cylinder(double r, double length, const Vec3& xyz, const Vec3& rpy = Vec3::Zero()) {
   Shape s;
@@ -58,12 +45,7 @@ Shape shelf_mesh(const Vec3& xyz, const Vec3& scale = Vec3::Ones()) {
   return s;
 }
 
-Config cfg(std::initializer_list<double> v) {
-  Config q(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) q[i++] = x;
-  return q;
-}
+using test::cfg;
 
 Workspace workspace(const Vec3& lo, const Vec3& hi, std::vector<Shape> obstacles) {
   Workspace ws;

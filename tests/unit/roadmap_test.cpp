@@ -15,26 +15,14 @@
 #include <vector>
 
 #include "mrmp/core/collision.h"
+#include "test_util.h"
 
 namespace mrmp {
 namespace {
 
-Shape box(double sx, double sy, double sz, const Vec3& xyz = Vec3::Zero(),
-          const Vec3& rpy = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kBox;
-  s.size = Vec3(sx, sy, sz);
-  s.pose.xyz = xyz;
-  s.pose.rpy = rpy;
-  return s;
-}
+using test::box;
 
-Config cfg(std::initializer_list<double> v) {
-  Config q(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) q[i++] = x;
-  return q;
-}
+using test::cfg;
 
 Workspace room(std::vector<Shape> obstacles) {
   Workspace ws;

@@ -11,35 +11,18 @@
 #include <stdexcept>
 #include <vector>
 
+#include "test_util.h"
+
 namespace mrmp {
 namespace {
 
 constexpr double kTol = 1e-9;
 
-Shape box(double sx, double sy, double sz, const Vec3& xyz = Vec3::Zero(),
-          const Vec3& rpy = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kBox;
-  s.size = Vec3(sx, sy, sz);
-  s.pose.xyz = xyz;
-  s.pose.rpy = rpy;
-  return s;
-}
+using test::box;
 
-Shape sphere(double r, const Vec3& xyz = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kSphere;
-  s.radius = r;
-  s.pose.xyz = xyz;
-  return s;
-}
+using test::sphere;
 
-Config cfg(std::initializer_list<double> v) {
-  Config q(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) q[i++] = x;
-  return q;
-}
+using test::cfg;
 
 Eigen::VectorXd vel(std::initializer_list<double> v) {
   return cfg(v);

@@ -358,13 +358,6 @@ class RoadmapEnvironment {
   std::vector<std::vector<Aabb>> boxes_;
 };
 
-Plan failed(Status status, PlanError error) {
-  Plan p;
-  p.status = status;
-  p.error = std::move(error);
-  return p;
-}
-
 }  // namespace
 
 namespace {
@@ -491,14 +484,14 @@ Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel, CbsM
     return p;
   };
   if (auto err = Team::check_request(scenario))
-    return finish(failed(status_for_error(err->code), *err));
+    return finish(failed_plan(status_for_error(err->code), *err));
   Termination stop(scenario.planner.time_limit, cancel);
   Team team(scenario);
   const auto g0 = Clock::now();
   auto err = team.prepare(stop);
   stats.roadmap_growth_s += seconds_since(g0);
   if (err) {
-    Plan p = failed(status_for_error(err->code), *err);
+    Plan p = failed_plan(status_for_error(err->code), *err);
     p.stats.roadmap_vertices = team.roadmap_sizes();
     return finish(p);
   }

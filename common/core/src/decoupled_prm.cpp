@@ -6,17 +6,6 @@
 
 namespace mrmp {
 
-namespace {
-
-Plan failed(Status status, PlanError error) {
-  Plan p;
-  p.status = status;
-  p.error = std::move(error);
-  return p;
-}
-
-}  // namespace
-
 Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
   const PlannerOptions& o = team.options();
   const int sub = 10;
@@ -31,8 +20,8 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
     TeamAgent& ta = team.agents()[i];
     for (;;) {
       if (stop.stop())
-        return failed(stop.stop_status(), {to_string(stop.stop_status()),
-                                           "deadline or cancel while planning", ta.agent->id});
+        return failed_plan(stop.stop_status(), {to_string(stop.stop_status()),
+                                                "deadline or cancel while planning", ta.agent->id});
       const Roadmap& rm = ta.prm->roadmap();
       const std::vector<int> h = steps_to_goal(rm, ta.goal);
       const MountedRobot& robot = *ta.robot;
@@ -75,7 +64,7 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
       }
       if (r.stopped && stop.stop()) continue;  // reported at the top of the loop
       if (!grow) {
-        return failed(
+        return failed_plan(
             Status::kTimeout,
             {"no_path_on_roadmaps", "no path avoiding the agents planned before it", ta.agent->id});
       }
@@ -105,11 +94,11 @@ Plan plan_decoupled_prm(const Scenario& scenario, const std::atomic<bool>* cance
     return p;
   };
   if (auto err = Team::check_request(scenario))
-    return finish(failed(status_for_error(err->code), *err));
+    return finish(failed_plan(status_for_error(err->code), *err));
   Termination stop(scenario.planner.time_limit, cancel);
   Team team(scenario);
   if (auto err = team.prepare(stop)) {
-    Plan p = failed(status_for_error(err->code), *err);
+    Plan p = failed_plan(status_for_error(err->code), *err);
     p.stats.roadmap_vertices = team.roadmap_sizes();
     return finish(p);
   }

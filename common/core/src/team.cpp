@@ -50,6 +50,13 @@ Status status_for_error(const std::string& code) {
   return Status::kInvalidRequest;
 }
 
+Plan failed_plan(Status status, PlanError error) {
+  Plan p;
+  p.status = status;
+  p.error = std::move(error);
+  return p;
+}
+
 std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLimits& limits) {
   const PlannerOptions& o = sc.planner;
   if (sc.agents.empty()) return invalid("invalid_request", "the team has no agents");

@@ -21,6 +21,9 @@ namespace mrmp {
 // The status that goes with an error code of check_request() or prepare().
 Status status_for_error(const std::string& code);
 
+// A plan that failed with `status` for the reason in `error`.
+Plan failed_plan(Status status, PlanError error);
+
 // Limits a request must respect, else it is rejected as invalid_request.
 struct RequestLimits {
   int max_agents = 128;
