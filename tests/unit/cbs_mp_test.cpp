@@ -47,9 +47,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, CbsMpExamples,
                          ::testing::Values("demo.yaml", "crossing-8.yaml", "crossing-16.yaml",
                                            "four-arms.yaml", "heterogeneous.yaml"),
                          [](const auto& param_info) {
-                           std::string n = param_info.param.substr(0, param_info.param.find('.'));
-                           for (char& c : n) c = c == '-' ? '_' : c;
-                           return n;
+                           return test::example_test_name(param_info.param);
                          });
 
 TEST(CbsMp, SameSeedSamePlan) {
@@ -57,14 +55,7 @@ TEST(CbsMp, SameSeedSamePlan) {
   const Plan a = plan_cbs_mp(sc);
   const Plan b = plan_cbs_mp(sc);
   ASSERT_EQ(a.status, Status::kSolved);
-  ASSERT_EQ(a.agents.size(), b.agents.size());
-  for (size_t i = 0; i < a.agents.size(); ++i) {
-    ASSERT_EQ(a.agents[i].waypoints.size(), b.agents[i].waypoints.size());
-    for (size_t k = 0; k < a.agents[i].waypoints.size(); ++k) {
-      EXPECT_EQ(a.agents[i].waypoints[k].t, b.agents[i].waypoints[k].t);
-      EXPECT_EQ(a.agents[i].waypoints[k].q, b.agents[i].waypoints[k].q);
-    }
-  }
+  test::expect_same_paths(a, b);
   EXPECT_EQ(a.stats.conflict_tree_nodes, b.stats.conflict_tree_nodes);
 }
 
