@@ -20,18 +20,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-Aabb robot_box(const MountedRobot& robot, const Config& q, std::vector<Transform>* tf) {
-  robot.transforms(q, tf);
-  Aabb box{Vec3::Constant(std::numeric_limits<double>::infinity()),
-           Vec3::Constant(-std::numeric_limits<double>::infinity())};
-  for (size_t s = 0; s < tf->size(); ++s) {
-    const Aabb b = world_aabb(robot.model().shapes()[s].shape, (*tf)[s]);
-    box.min = box.min.cwiseMin(b.min);
-    box.max = box.max.cwiseMax(b.max);
-  }
-  return box;
-}
-
 const Config& at(const std::vector<Config>& samples, long k) {
   return samples[std::min(static_cast<size_t>(k), samples.size() - 1)];
 }
@@ -204,7 +192,7 @@ class RoadmapEnvironment {
       path->samples = sample_path(*ta.prm, r.path, kSubsteps);
       path->step_boxes.clear();
       for (size_t k = 0; k < path->samples.size(); k += kSubsteps) {
-        path->step_boxes.push_back(robot_box(robot, path->samples[k], &tf));
+        path->step_boxes.push_back(robot_aabb(robot, path->samples[k], &tf));
       }
     }
     stats_.low_level_s += seconds_since(t0);
@@ -273,7 +261,7 @@ class RoadmapEnvironment {
     const Roadmap& rm = ta.prm->roadmap();
     std::vector<Transform> tf;
     while (static_cast<int>(b.size()) < rm.num_vertices()) {
-      b.push_back(robot_box(*ta.robot, rm.vertex(static_cast<int>(b.size())), &tf));
+      b.push_back(robot_aabb(*ta.robot, rm.vertex(static_cast<int>(b.size())), &tf));
     }
     return b;
   }
@@ -286,7 +274,7 @@ class RoadmapEnvironment {
     const Roadmap& rm = ta.prm->roadmap();
     const MountedRobot& robot = *ta.robot;
     const RobotModel& model = robot.model();
-    const Aabb other = robot_box(*c.robot, c.q, tf);
+    const Aabb other = robot_aabb(*c.robot, c.q, tf);
     std::vector<int> best(static_cast<size_t>(rm.num_vertices()), -1);
     const long k = c.substep;
     auto touches = [&](const Config& mine) { return robots_collide(robot, mine, *c.robot, c.q); };
@@ -298,7 +286,7 @@ class RoadmapEnvironment {
     };
     for (int u = 0; u < rm.num_vertices(); ++u) {
       const Config& qu = rm.vertex(u);
-      const Aabb box = robot_box(robot, qu, tf);
+      const Aabb box = robot_aabb(robot, qu, tf);
       // Resting at u through k (waiting, or the goal after arrival).
       if ((allow_wait || u == ta.goal) && overlaps(box, 0.0) && touches(qu)) {
         best[static_cast<size_t>(u)] = static_cast<int>(k / kSubsteps);

@@ -111,6 +111,18 @@ MountedRobot::MountedRobot(std::shared_ptr<const RobotModel> model, const Pose& 
   for (const AttachedShape& a : model_->shapes()) geometries_.push_back(make_fcl_geometry(a.shape));
 }
 
+Aabb robot_aabb(const MountedRobot& robot, const Config& q, std::vector<Transform>* tf) {
+  robot.transforms(q, tf);
+  Aabb box{Vec3::Constant(std::numeric_limits<double>::infinity()),
+           Vec3::Constant(-std::numeric_limits<double>::infinity())};
+  for (size_t s = 0; s < tf->size(); ++s) {
+    const Aabb b = world_aabb(robot.model().shapes()[s].shape, (*tf)[s]);
+    box.min = box.min.cwiseMin(b.min);
+    box.max = box.max.cwiseMax(b.max);
+  }
+  return box;
+}
+
 bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b,
                     const Config& qb) {
   thread_local std::vector<Transform> ta, tb;

@@ -67,14 +67,7 @@ std::optional<TeamConflict> ConflictDetector::first_conflict(
     for (size_t a = 0; a < n; ++a) {
       const MountedRobot& r = *robots_[a];
       const Config& q0 = at(*samples[a], k0);
-      r.transforms(q0, &bp.transforms);
-      Aabb box{Vec3::Constant(std::numeric_limits<double>::infinity()),
-               Vec3::Constant(-std::numeric_limits<double>::infinity())};
-      for (size_t s = 0; s < bp.transforms.size(); ++s) {
-        const Aabb b = world_aabb(r.model().shapes()[s].shape, bp.transforms[s]);
-        box.min = box.min.cwiseMin(b.min);
-        box.max = box.max.cwiseMax(b.max);
-      }
+      Aabb box = robot_aabb(r, q0, &bp.transforms);
       const double grow = r.model().max_displacement(q0, at(*samples[a], k1));
       box.min.array() -= grow;
       box.max.array() += grow;

@@ -73,6 +73,10 @@ class MountedRobot {
   std::vector<FclGeometry> geometries_;
 };
 
+// Exact world bounds of the whole robot at q (the union of its shapes' world
+// AABBs); `tf` is scratch space for the shape transforms.
+Aabb robot_aabb(const MountedRobot& robot, const Config& q, std::vector<Transform>* tf);
+
 // True if robot a at qa touches robot b at qb. Both configurations must be finite.
 bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b,
                     const Config& qb);
