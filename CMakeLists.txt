@@ -34,6 +34,8 @@ find_package(spdlog REQUIRED)
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+# OMPL is a benchmark baseline only (`mrmp bench prm`), never used by the planner.
+find_package(ompl REQUIRED)
 
 # Third-party headers are SYSTEM so that warnings-as-errors applies to our code only.
 add_library(mrmp_thirdparty INTERFACE)

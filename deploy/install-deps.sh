@@ -16,6 +16,8 @@ packages=(
   libprotobuf-dev protobuf-compiler cyclonedds-dev cyclonedds-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+  # benchmark baselines and plots: OMPL's PRM, matplotlib
+  libompl-dev python3-matplotlib
 )
 
 SUDO=""

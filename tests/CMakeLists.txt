@@ -1,16 +1,9 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 
-add_executable(mrmp_unit_tests
-  unit/robot_model_test.cpp
-  unit/collision_test.cpp
-  unit/roadmap_test.cpp
-  unit/scenario_loader_test.cpp
-  unit/plan_validator_test.cpp
-  unit/decoupled_prm_test.cpp
-  unit/cbs_mp_exhaustive_test.cpp
-  unit/cbs_mp_test.cpp
-)
+# Every tests/unit/*_test.cpp is part of the one unit-test binary.
+file(GLOB MRMP_UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*_test.cpp)
+add_executable(mrmp_unit_tests ${MRMP_UNIT_TEST_SOURCES})
 target_link_libraries(mrmp_unit_tests PRIVATE mrmp_core mrmp_io GTest::gtest GTest::gtest_main rapidcheck)
 target_compile_options(mrmp_unit_tests PRIVATE ${MRMP_WARNINGS})
 target_compile_definitions(mrmp_unit_tests PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,16 @@
+// `mrmp bench warm`: not written yet (placeholder until its issue lands).
+#include <iostream>
+
+#include "commands.h"
+
+namespace mrmp::cli {
+
+void add_bench_warm(CLI::App& bench, int* exit_code) {
+  auto* cmd = bench.add_subcommand("warm", "(not built yet)");
+  cmd->callback([exit_code] {
+    std::cerr << "mrmp bench warm: not built yet\n";
+    *exit_code = 2;
+  });
+}
+
+}  // namespace mrmp::cli
