@@ -143,6 +143,13 @@ double unit(uint64_t& state) {
 Prm::Prm(std::shared_ptr<const MotionValidator> motion, PrmOptions options)
     : motion_(std::move(motion)), options_(options), roadmap_(motion_->checker().robot().model()) {}
 
+Prm::Prm(std::shared_ptr<const MotionValidator> motion, PrmOptions options, Roadmap roadmap,
+         uint64_t samples_drawn)
+    : motion_(std::move(motion)),
+      options_(options),
+      roadmap_(std::move(roadmap)),
+      samples_drawn_(samples_drawn) {}
+
 Config uniform_sample(uint64_t seed, uint64_t index, const Config& lo, const Config& hi) {
   uint64_t state = seed * 0xD1B54A32D192ED03ULL + index * 0x8CB92BA72F3D8DD7ULL;
   Config q(lo.size());

@@ -101,6 +101,10 @@ struct StepsToGoal {
 class Prm {
  public:
   Prm(std::shared_ptr<const MotionValidator> motion, PrmOptions options);
+  // Resumes a stored roadmap: `roadmap` was built for this robot and world, and
+  // the sampler continues after `samples_drawn` samples of options.seed.
+  Prm(std::shared_ptr<const MotionValidator> motion, PrmOptions options, Roadmap roadmap,
+      uint64_t samples_drawn);
 
   // Draws `samples` more samples; returns how many became vertices.
   int grow(int samples, const StopFn& stop = nullptr);
