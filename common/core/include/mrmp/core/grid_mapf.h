@@ -1,0 +1,187 @@
+// Classic MAPF on a 4-connected grid, solved by the same Cbs<Env> core as
+// CBS-MP (cbs.h): the grid is one roadmap shared by every agent.
+//
+// The model (the MovingAI community's): one agent per cell, each step an agent
+// moves to a 4-neighbour or waits; vertex conflicts (two agents in one cell at
+// one step) and swap conflicts (two agents exchange cells in one step). An
+// agent's arrival is the earliest step after which it never leaves its goal;
+// it stays there forever after. The team cost is the sum of arrivals (waits
+// after the final arrival are not counted).
+//
+// The low level is space-time A* with the exact distance to the goal (BFS from
+// the goal on the grid, cached per goal) and goal holding; among equally short
+// paths it prefers fewer conflicts with the other agents' current paths. The
+// high level splits on cardinal conflicts first (from MDDs: every shortest
+// path of the agent under its constraints passes there), then semi-cardinal,
+// and adds the CBSH heuristic (a minimum vertex cover of the cardinal conflict
+// graph), which is admissible, so the answer stays optimal.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "mrmp/core/cbs.h"
+
+namespace mrmp {
+
+// A grid of cells, row-major: cell = y * width + x.
+struct GridMap {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> blocked;  // 1 = obstacle, one entry per cell
+
+  int cells() const { return width * height; }
+  int cell(int x, int y) const { return y * width + x; }
+  bool in_bounds(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
+  bool free(int c) const { return blocked[static_cast<size_t>(c)] == 0; }
+  // Free 4-neighbours of c.
+  int neighbours(int c, int out[4]) const;
+};
+
+struct MapfProblem {
+  const GridMap* map = nullptr;
+  std::vector<int> starts;  // cells, one per agent
+  std::vector<int> goals;
+};
+
+// One agent's path: its cell at steps 0..arrival; it stays at the last cell after.
+using GridPath = std::vector<int>;
+
+// The agent's arrival: the earliest step after which it never leaves the
+// path's last cell.
+long grid_arrival(const GridPath& path);
+
+// The independent solution check (written apart from the solver): every
+// path starts at its start, ends at its goal, stays on free cells in bounds,
+// moves to a 4-neighbour or waits each step, and no two agents share a cell
+// or swap cells at any step (agents rest at their goals after their paths
+// end). Returns the first violation, or nothing.
+std::optional<std::string> check_mapf_solution(const MapfProblem& problem,
+                                               const std::vector<GridPath>& paths);
+
+// Sum of arrivals, as check_mapf_solution sees the paths.
+long mapf_sum_of_costs(const std::vector<GridPath>& paths);
+
+// A constraint on one agent: not at `cell` at `step` (vertex), or not moving
+// cell -> to between `step` and step + 1 (edge, to >= 0).
+struct GridConstraint {
+  int step = 0;
+  int cell = -1;
+  int to = -1;
+  bool operator==(const GridConstraint& o) const {
+    return step == o.step && cell == o.cell && to == o.to;
+  }
+};
+
+// Agents a and b in one cell at `step` (to < 0), or a moving cell -> to while
+// b moves to -> cell between `step` and step + 1.
+struct GridConflict {
+  size_t a = 0;
+  size_t b = 0;
+  int step = 0;
+  int cell = -1;
+  int to = -1;
+};
+
+struct GridMapfStats {
+  long low_level_calls = 0;
+  long low_level_expansions = 0;
+  long mdds_built = 0;
+  double low_level_s = 0;
+  double conflicts_s = 0;  // finding, classifying conflicts and the heuristic (MDDs included)
+  long cardinal_splits = 0;
+  long semi_cardinal_splits = 0;
+  long non_cardinal_splits = 0;
+};
+
+struct GridMapfOptions {
+  double time_limit_s = 60;
+  long node_limit = std::numeric_limits<long>::max();
+  // Conflict prioritization (MDDs) and the CG heuristic; off = plain CBS
+  // splitting on the earliest conflict.
+  bool prioritize = true;
+  bool heuristic = true;
+};
+
+// The environment for Cbs<GridMapfEnv> (see the contract at the top of cbs.h).
+class GridMapfEnv {
+ public:
+  using Path = GridPath;
+  using Conflict = GridConflict;
+  using Constraint = GridConstraint;
+
+  GridMapfEnv(const MapfProblem& problem, const GridMapfOptions& options,
+              std::chrono::steady_clock::time_point deadline);
+
+  size_t num_agents() const { return problem_.starts.size(); }
+  bool low_level(size_t agent, const std::vector<Constraint>& constraints,
+                 const std::vector<Path>& paths, Path* path);
+  long path_cost(const Path& path) const { return grid_arrival(path); }
+  std::optional<Conflict> first_conflict(const std::vector<Path>& paths, long* num_conflicts);
+  std::optional<Conflict> choose_conflict(const std::vector<Path>& paths,
+                                          const std::vector<std::vector<Constraint>>& constraints,
+                                          long* num_conflicts, long* heuristic);
+  std::vector<CbsChild<Constraint>> constraints_from_conflict(const Conflict& conflict) const;
+  std::pair<size_t, size_t> conflict_agents(const Conflict& c) const { return {c.a, c.b}; }
+  bool stop() const;
+
+  const GridMapfStats& stats() const { return stats_; }
+  // Steps from every cell to `goal` (-1 where unreachable), cached.
+  const std::vector<int>& distances_to(int goal);
+
+ private:
+  struct Mdd {
+    std::vector<int> single;  // per step 0..arrival: the only cell of that layer, or -1
+  };
+  struct MddKey {
+    size_t agent;
+    std::vector<Constraint> constraints;
+    bool operator==(const MddKey& o) const {
+      return agent == o.agent && constraints == o.constraints;
+    }
+  };
+  struct MddKeyHash {
+    size_t operator()(const MddKey& k) const;
+  };
+
+  const Mdd& mdd(size_t agent, const std::vector<Constraint>& constraints, const Path& path);
+  std::vector<Conflict> all_conflicts(const std::vector<Path>& paths) const;
+
+  const MapfProblem& problem_;
+  GridMapfOptions options_;
+  std::chrono::steady_clock::time_point deadline_;
+  mutable long stop_counter_ = 0;
+  mutable bool stopped_ = false;
+  std::unordered_map<int, std::vector<int>> distances_;
+  std::unordered_map<MddKey, Mdd, MddKeyHash> mdds_;
+  GridMapfStats stats_;
+  // Low-level scratch, indexed by step * cells + cell, reused between calls.
+  std::vector<uint32_t> stamp_;
+  std::vector<int> best_conflicts_;
+  std::vector<int> parent_;
+  uint32_t generation_ = 0;
+};
+
+struct MapfResult {
+  CbsOutcome outcome = CbsOutcome::kNoSolution;
+  std::vector<GridPath> paths;
+  long sum_of_costs = 0;
+  long lower_bound = 0;
+  long expanded = 0;   // conflict-tree nodes expanded
+  long generated = 0;  // conflict-tree nodes generated
+  double runtime_s = 0;
+  GridMapfStats stats;
+};
+
+// CBS on the problem; starts and goals must be free, distinct cells.
+MapfResult solve_grid_mapf(const MapfProblem& problem, const GridMapfOptions& options);
+
+}  // namespace mrmp
