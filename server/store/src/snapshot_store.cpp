@@ -262,14 +262,14 @@ SaveResult SnapshotStore::save(const std::string& key, const RoadmapSnapshot& sn
     // goes missing; without hard links, rename it (load() then falls back to
     // `.prev` for the moment until the new one is renamed in).
     const fs::path link_temp = dir_ / ("." + key + kSuffix + kTempMarker + unique + ".prev");
-    if (::link(current.c_str(), link_temp.c_str()) == 0) {
+    if (options_.link_previous && ::link(current.c_str(), link_temp.c_str()) == 0) {
       if (::rename(link_temp.c_str(), previous.c_str()) != 0) {
         e = errno;
         ::unlink(link_temp.c_str());
         log().warn("[mrmp::store] keeping '{}' as the previous snapshot failed: {}",
                    current.string(), errno_text(e));
       }
-    } else if (errno != ENOENT) {
+    } else if (!options_.link_previous || errno != ENOENT) {
       if (::rename(current.c_str(), previous.c_str()) != 0 && errno != ENOENT) {
         e = errno;
         log().warn("[mrmp::store] keeping '{}' as the previous snapshot failed: {}",

@@ -854,14 +854,19 @@ int crash_kills() {
   return n > 0 ? n : 25;
 }
 
-TEST_F(StoreTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
+// The parameter is StoreOptions::link_previous.
+class CrashTest : public StoreTest, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(CrashTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
+  const bool link_previous = GetParam();
   const int kills = crash_kills();
   std::mt19937 rng(20261212);
   std::uniform_int_distribution<int> delay_us(500, 40000);
-  uint64_t start = 1;            // the first number the next writer saves
-  uint64_t on_disk = 0;          // what the last load found (0: nothing yet)
-  int kills_with_progress = 0;   // kills after at least one reported save
-  int kills_in_link_window = 0;  // kills that left `.prev` and current the same snapshot
+  uint64_t start = 1;             // the first number the next writer saves
+  uint64_t on_disk = 0;           // what the last load found (0: nothing yet)
+  int kills_with_progress = 0;    // kills after at least one reported save
+  int kills_in_link_window = 0;   // kills that left `.prev` and current the same snapshot
+  int kills_between_renames = 0;  // loads that found only `.prev`
   for (int kill = 0; kill < kills; ++kill) {
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
@@ -869,7 +874,9 @@ TEST_F(StoreTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       ::close(fds[0]);
-      SnapshotStore child(dir_.path(), quiet_options());
+      StoreOptions o = quiet_options();
+      o.link_previous = link_previous;
+      SnapshotStore child(dir_.path(), o);
       for (uint64_t n = start;; ++n) {
         if (!child.save(key_, numbered(snapshot(), n)).ok) ::_exit(3);
         // Reported only once save() has returned: a completed snapshot.
@@ -894,7 +901,9 @@ TEST_F(StoreTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
     const uint64_t next = reported.empty() ? start : reported.back() + 1;
 
     LogCapture log;
-    SnapshotStore store(dir_.path(), options_with(log));
+    StoreOptions o = options_with(log);
+    o.link_previous = link_previous;
+    SnapshotStore store(dir_.path(), o);
     for (const std::string& name : file_names(dir_.path())) {
       EXPECT_NE(name[0], '.') << "temporary file left after reopening: " << name;
       EXPECT_FALSE(contains(name, "corrupt")) << name;
@@ -902,17 +911,25 @@ TEST_F(StoreTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
     const LoadResult r = store.load(key_, signatures());
     if (last == 0 && r.status == LoadStatus::kMissing) continue;  // killed before any save
     ASSERT_EQ(r.status, LoadStatus::kLoaded) << "kill " << kill << ": " << r.message;
-    EXPECT_FALSE(r.from_previous) << "kill " << kill << ": the current snapshot went missing";
+    // Only renaming leaves a moment without a current snapshot.
+    if (link_previous) {
+      EXPECT_FALSE(r.from_previous) << "kill " << kill << ": the current snapshot went missing";
+    }
+    if (r.from_previous) ++kills_between_renames;
     const uint64_t got = r.snapshot->samples_drawn;
     EXPECT_TRUE(got == last || got == next)
         << "kill " << kill << ": loaded snapshot " << got << ", last reported " << last;
     expect_same_snapshot(*r.snapshot, numbered(snapshot(), got));
-    if (fs::exists(store.previous_path(key_))) {
+    if (!r.from_previous && fs::exists(store.previous_path(key_))) {
       const std::optional<RoadmapSnapshot> prev = decode_path(store.previous_path(key_));
       ASSERT_TRUE(prev.has_value()) << "kill " << kill << ": the previous snapshot is damaged";
       // Equal when the kill fell between linking `.prev` to the current
       // snapshot and renaming the new one in.
-      EXPECT_LE(prev->samples_drawn, got);
+      if (link_previous) {
+        EXPECT_LE(prev->samples_drawn, got);
+      } else {
+        EXPECT_LT(prev->samples_drawn, got);
+      }
       if (prev->samples_drawn == got) ++kills_in_link_window;
     }
     on_disk = got;
@@ -920,10 +937,14 @@ TEST_F(StoreTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
   }
   // The kills must have hit a writer that was making progress.
   EXPECT_GE(kills_with_progress, kills / 2);
-  std::cout << "[ crash    ] " << kills << " kills, " << kills_with_progress
-            << " after completed saves, " << kills_in_link_window
-            << " between the link and the rename, last snapshot " << on_disk << "\n";
+  std::cout << "[ crash    ] " << (link_previous ? "hard link" : "rename") << ": " << kills
+            << " kills, " << kills_with_progress << " after completed saves, "
+            << kills_in_link_window << " between the link and the rename, " << kills_between_renames
+            << " with only .prev left, last snapshot " << on_disk << "\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(Rotation, CrashTest, ::testing::Values(true, false),
+                         [](const auto& p) { return p.param ? "HardLink" : "Rename"; });
 
 // ---------------------------------------------------------------- export, keys
 

@@ -5,6 +5,8 @@
 // current snapshot to `.prev`, renames the temporary file over the current one
 // and fsyncs the directory, so that after a crash at any point the current
 // snapshot is the last completed save or the one before, never a partial file.
+// (A crash between the link and the rename leaves `.prev` and the current
+// snapshot the same file.)
 //
 // Loading never throws: a damaged file is renamed aside as `*.corrupt` (a UTC
 // timestamp appended if one exists), logged, and the caller rebuilds; the
@@ -39,6 +41,11 @@ struct StoreOptions {
   uint64_t max_file_bytes = uint64_t{256} << 20;
   // Keep the snapshot before the last as `<key>.roadmap.prev`.
   bool keep_previous = true;
+  // Make `.prev` a hard link to the current snapshot before renaming the new
+  // one in, so that the current name is never missing. false (or a file system
+  // without hard links): rename the current snapshot to `.prev`, and a crash
+  // between the two renames leaves only `.prev`, which load() then uses.
+  bool link_previous = true;
   // nullptr: spdlog's default logger.
   std::shared_ptr<spdlog::logger> logger;
 };
