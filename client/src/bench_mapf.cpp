@@ -6,8 +6,10 @@
 // independent check (check_mapf_solution) accepts it and its cost matches.
 // With --sweep, a map's sweep over increasing K stops after the first K at
 // which fewer than half of its scens were solved, and the largest K with at
-// least half solved is printed per map.
+// least half solved is printed per map. runtime_s is wall-clock time (the
+// time limit is on it too); cpu_s is the process CPU time.
 #include <algorithm>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -111,7 +113,8 @@ int run(const Options& opt) {
       std::cerr << "mrmp bench mapf: cannot write " << opt.csv << "\n";
       return 2;
     }
-    csv << "map,scen,agents,solved,outcome,soc,lower_bound,runtime_s,ct_expanded,ct_generated,"
+    csv << "map,scen,agents,solved,outcome,soc,lower_bound,runtime_s,cpu_s,ct_expanded,ct_"
+           "generated,"
            "ll_expansions,ll_calls,ll_s,conflicts_s,mdds,cardinal_splits,semi_cardinal_splits,"
            "non_cardinal_splits\n";
   }
@@ -123,7 +126,7 @@ int run(const Options& opt) {
       return 2;
     }
   }
-  std::cout << std::left << std::setw(18) << "map" << std::setw(30) << "scen" << std::right
+  std::cout << std::left << std::setw(20) << "map" << std::setw(30) << "scen" << std::right
             << std::setw(5) << "K" << std::setw(8) << "solved" << std::setw(8) << "SOC"
             << std::setw(10) << "time_s" << std::setw(11) << "CT_exp" << std::setw(11) << "CT_gen"
             << std::setw(13) << "LL_exp"
@@ -149,7 +152,9 @@ int run(const Options& opt) {
           return 2;
         }
         ++ran;
+        const std::clock_t c0 = std::clock();
         const MapfResult r = solve_grid_mapf(problem, gopt);
+        const double cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
         bool ok = r.outcome == CbsOutcome::kSolved;
         std::string outcome = outcome_name(r.outcome);
         if (ok) {
@@ -164,7 +169,7 @@ int run(const Options& opt) {
         }
         solved += ok ? 1 : 0;
         const long ll = r.stats.low_level_expansions;
-        std::cout << std::left << std::setw(18) << map_name << std::setw(30) << base_name(scen_path)
+        std::cout << std::left << std::setw(20) << map_name << std::setw(30) << base_name(scen_path)
                   << std::right << std::setw(5) << k << std::setw(8) << (ok ? "yes" : "no")
                   << std::setw(8) << (ok ? std::to_string(r.sum_of_costs) : std::string("-"))
                   << std::setw(10) << std::fixed << std::setprecision(3) << r.runtime_s
@@ -174,9 +179,9 @@ int run(const Options& opt) {
           csv << map_name << "," << base_name(scen_path) << "," << k << "," << (ok ? 1 : 0) << ","
               << outcome << "," << (ok ? std::to_string(r.sum_of_costs) : std::string()) << ","
               << r.lower_bound << "," << std::fixed << std::setprecision(4) << r.runtime_s << ","
-              << r.expanded << "," << r.generated << "," << ll << "," << r.stats.low_level_calls
-              << "," << r.stats.low_level_s << "," << r.stats.conflicts_s << ","
-              << r.stats.mdds_built << "," << r.stats.cardinal_splits << ","
+              << cpu_s << "," << r.expanded << "," << r.generated << "," << ll << ","
+              << r.stats.low_level_calls << "," << r.stats.low_level_s << "," << r.stats.conflicts_s
+              << "," << r.stats.mdds_built << "," << r.stats.cardinal_splits << ","
               << r.stats.semi_cardinal_splits << "," << r.stats.non_cardinal_splits << std::endl;
         }
         if (paths_out && ok) {
