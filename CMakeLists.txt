@@ -34,6 +34,7 @@ find_package(spdlog REQUIRED)
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CycloneDDS REQUIRED)
 # OMPL is a benchmark baseline only (`mrmp bench prm`), never used by the planner.
 find_package(ompl REQUIRED)
 
@@ -41,6 +42,7 @@ find_package(ompl REQUIRED)
 add_library(mrmp_thirdparty INTERFACE)
 target_link_libraries(mrmp_thirdparty INTERFACE Eigen3::Eigen fcl nanoflann::nanoflann Threads::Threads)
 
+add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(client)
 add_subdirectory(server)

@@ -4,7 +4,12 @@
 #include <iostream>
 #include <optional>
 
+#include <unistd.h>
+
+#include <chrono>
+
 #include "commands.h"
+#include "daemon_link.h"
 #include "mrmp/core/planner.h"
 #include "mrmp/io/plan_json.h"
 #include "mrmp/io/scenario_loader.h"
@@ -20,6 +25,8 @@ struct PlanArgs {
   std::optional<uint64_t> seed;
   std::optional<double> time_limit;
   std::string algorithm;
+  double server_timeout = 5.0;
+  bool progress = true;
 };
 
 void print_summary(const Scenario& sc, const Plan& plan) {
@@ -52,12 +59,90 @@ void print_summary(const Scenario& sc, const Plan& plan) {
       plan.stats.conflict_tree_nodes);
 }
 
-int run_plan(const PlanArgs& args) {
-  if (!args.local) {
-    std::cerr << "mrmp plan: only in-process planning (--local) is available in this build; the "
-                 "mrmpd transport is not built yet\n";
-    return 2;
+// Through the daemon: publish the workspace if needed, send the team with
+// inline starts and goals, follow the status, collect the robots' plans.
+int run_remote(const PlanArgs& args, const Scenario& sc, Plan* out) {
+  check_dds_environment();
+  const auto server_timeout =
+      std::chrono::milliseconds(static_cast<long>(args.server_timeout * 1000));
+  io::WorkspaceBundle bundle;
+  try {
+    bundle = io::read_bundle(args.scenario);
+  } catch (const io::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
   }
+  try {
+    client::TeamClient team;
+    if (int rc = ensure_workspace(team, bundle, server_timeout); rc != kExitOk) return rc;
+    msg::TeamRequest req;
+    req.workspace = sc.workspace.name;
+    for (const Agent& a : sc.agents) {
+      msg::AgentSpec s;
+      s.id = a.id;
+      s.model = a.model;
+      if (!sc.robot_models.at(a.model)->is_mobile()) s.base = a.base;
+      s.start = a.start;
+      s.goal = a.goal;
+      req.agents.push_back(std::move(s));
+    }
+    req.options.algorithm = to_string(sc.planner.algorithm);
+    req.options.objective = to_string(sc.planner.objective);
+    req.options.time_step = sc.planner.time_step;
+    req.options.time_limit = sc.planner.time_limit;
+    req.options.conflict_tree_limit = sc.planner.conflict_tree_limit;
+    req.options.seed = sc.planner.seed;
+    req.options.allow_wait = sc.planner.allow_wait;
+    const std::string id = team.submit(req, server_timeout);
+    spdlog::info("request {} sent", id);
+    const bool bar = args.progress && isatty(STDERR_FILENO);
+    auto on_status = [&](const msg::RequestStatus& st) {
+      if (!bar) return;
+      const double frac = std::min(1.0, st.elapsed_s / std::max(1e-9, sc.planner.time_limit));
+      const int width = 30;
+      const int filled = static_cast<int>(frac * width);
+      std::fprintf(stderr, "\r[%.*s%*s] %-8s %6.1f s  CT nodes %-7ld roadmap %-7ld growths %-3d",
+                   filled, "##############################", width - filled, "",
+                   msg::to_string(st.state), st.elapsed_s, st.conflict_tree_nodes,
+                   st.roadmap_vertices, st.roadmap_growths);
+      if (st.final()) std::fprintf(stderr, "\n");
+    };
+    const auto wait_for =
+        std::chrono::milliseconds(static_cast<long>((sc.planner.time_limit + 30.0) * 1000));
+    auto status = team.wait(id, wait_for, on_status);
+    if (!status) {
+      std::cerr << "mrmp plan: no final status for request " << id << " within "
+                << wait_for.count() / 1000 << " s\n";
+      return kExitNoDaemon;
+    }
+    if (status->status == mrmp_msg_STATUS_BUSY) {
+      std::cerr << "mrmp plan: the daemon is busy: " << status->message << "\n";
+      return kExitBusy;
+    }
+    if (status->state == mrmp_msg_STATE_SOLVED) {
+      auto plans = team.plans(*status, std::chrono::milliseconds(10000));
+      if (plans.size() != status->robots.size()) {
+        std::cerr << "mrmp plan: request " << id << " solved, but not every robot's plan arrived\n";
+        return kExitNoDaemon;
+      }
+      *out = msg::assemble_plan(plans);
+      out->stats.planning_time_s = status->elapsed_s;
+      return kExitOk;
+    }
+    *out = failed_plan(msg::to_status(status->status).value_or(Status::kInternalError),
+                       PlanError{status->error_code, status->message, status->agent});
+    out->algorithm = sc.planner.algorithm;
+    out->objective = sc.planner.objective;
+    out->time_step = sc.planner.time_step;
+    out->stats.planning_time_s = status->elapsed_s;
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "mrmp plan: " << e.what() << "\n";
+    return kExitNoDaemon;
+  }
+}
+
+int run_plan(const PlanArgs& args) {
   Scenario sc;
   try {
     sc = io::load_scenario(args.scenario);
@@ -84,7 +169,12 @@ int run_plan(const PlanArgs& args) {
   }
   spdlog::info("planning {} agents with {} (seed {})", sc.agents.size(),
                to_string(sc.planner.algorithm), sc.planner.seed);
-  const Plan plan = plan_team(sc);
+  Plan plan;
+  if (args.local) {
+    plan = plan_team(sc);
+  } else if (int rc = run_remote(args, sc, &plan); rc != kExitOk) {
+    return rc;
+  }
   print_summary(sc, plan);
   if (!args.out.empty()) {
     try {
@@ -109,6 +199,9 @@ void add_plan_command(CLI::App& app, int* exit_code) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "write the plan JSON here");
   cmd->add_flag("--local", args->local, "plan in this process, without a daemon");
+  cmd->add_option("--server-timeout", args->server_timeout,
+                  "seconds to wait for a daemon (default 5)");
+  cmd->add_flag("!--no-progress", args->progress, "no progress bar");
   cmd->add_option("--seed", args->seed, "override planner.seed");
   cmd->add_option("--algorithm", args->algorithm,
                   "override planner.algorithm: cbs-mp, composite-prm, decoupled-prm");

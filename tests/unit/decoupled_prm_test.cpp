@@ -131,6 +131,9 @@ TEST(DecoupledPrm, RequestsOverLimitsAreRejected) {
   Plan plan = plan_decoupled_prm(sc);
   EXPECT_EQ(plan.status, Status::kInvalidRequest);
   EXPECT_EQ(plan.error->code, "time_limit_exceeded");
+  sc.planner.time_limit = 0;
+  EXPECT_EQ(Team::check_request(sc)->code, "invalid_time_limit");
+  sc.planner.time_limit = 1e6;
   RequestLimits limits;
   limits.max_agents = 1;
   sc.planner.time_limit = 10;

@@ -381,6 +381,9 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   plan.objective = o.objective;
   plan.time_step = o.time_step;
   auto fill_stats = [&] {
+    if (Progress* p = stop.progress()) {
+      p->conflict_tree_nodes.store(stats.ct_expanded, std::memory_order_relaxed);
+    }
     plan.stats.conflict_tree_nodes = stats.ct_expanded;
     plan.stats.roadmap_growths = stats.roadmap_growths;
     plan.stats.roadmap_vertices = team.roadmap_sizes();
@@ -401,6 +404,9 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   for (;; limit = std::min<long>(limit * 2, 1L << 24)) {
     found = run_query(team, stop, stats, false, limit, std::numeric_limits<long>::max(),
                       o.suboptimality);
+    if (Progress* p = stop.progress()) {
+      p->conflict_tree_nodes.store(stats.ct_expanded, std::memory_order_relaxed);
+    }
     if (found.outcome == CbsOutcome::kSolved) break;
     if (found.outcome == CbsOutcome::kStopped || stop.stop()) return stopped();
     if (!grow) {
@@ -431,6 +437,9 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     stats.roadmap_growth_s += seconds_since(g0);
   }
   long lower_bound = found.cost;
+  if (Progress* p = stop.progress()) {
+    p->best_cost.store(static_cast<double>(found.cost) * o.time_step, std::memory_order_relaxed);
+  }
   if (o.certify_limit > 0 && !stop.stop()) {
     auto better = run_query(team, stop, stats, true, o.certify_limit, found.cost);
     if (better.outcome == CbsOutcome::kSolved) {
@@ -454,6 +463,12 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
 }
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel, CbsMpStats* stats_out) {
+  PlanContext context;
+  context.cancel = cancel;
+  return plan_cbs_mp(scenario, context, stats_out);
+}
+
+Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStats* stats_out) {
   const auto t0 = Clock::now();
   CbsMpStats local;
   CbsMpStats& stats = stats_out ? *stats_out : local;
@@ -471,10 +486,10 @@ Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel, CbsM
     p.stats.roadmap_growths = stats.roadmap_growths;
     return p;
   };
-  if (auto err = Team::check_request(scenario))
+  if (auto err = Team::check_request(scenario, context.limits))
     return finish(failed_plan(status_for_error(err->code), *err));
-  Termination stop(scenario.planner.time_limit, cancel);
-  Team team(scenario);
+  Termination stop(scenario.planner.time_limit, context.cancel, context.progress);
+  Team team(scenario, context.roadmaps);
   const auto g0 = Clock::now();
   auto err = team.prepare(stop);
   stats.roadmap_growth_s += seconds_since(g0);

@@ -148,6 +148,12 @@ class JointRoadmap {
 }  // namespace
 
 Plan plan_composite_prm(const Scenario& scenario, const std::atomic<bool>* cancel) {
+  PlanContext context;
+  context.cancel = cancel;
+  return plan_composite_prm(scenario, context);
+}
+
+Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
   const auto t0 = std::chrono::steady_clock::now();
   const PlannerOptions& o = scenario.planner;
   Plan plan;
@@ -159,13 +165,13 @@ Plan plan_composite_prm(const Scenario& scenario, const std::atomic<bool>* cance
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return p;
   };
-  if (auto err = Team::check_request(scenario)) {
+  if (auto err = Team::check_request(scenario, context.limits)) {
     plan.status = status_for_error(err->code);
     plan.error = *err;
     return finish(plan);
   }
-  Termination stop(o.time_limit, cancel);
-  Team team(scenario);
+  Termination stop(o.time_limit, context.cancel, context.progress);
+  Team team(scenario, context.roadmaps);
   JointRoadmap jr(team);
   JointConfig start, goal;
   for (const TeamAgent& a : team.agents()) {

@@ -84,6 +84,12 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
 }
 
 Plan plan_decoupled_prm(const Scenario& scenario, const std::atomic<bool>* cancel) {
+  PlanContext context;
+  context.cancel = cancel;
+  return plan_decoupled_prm(scenario, context);
+}
+
+Plan plan_decoupled_prm(const Scenario& scenario, const PlanContext& context) {
   const auto t0 = std::chrono::steady_clock::now();
   auto finish = [&](Plan p) {
     p.algorithm = Algorithm::kDecoupledPrm;
@@ -93,10 +99,10 @@ Plan plan_decoupled_prm(const Scenario& scenario, const std::atomic<bool>* cance
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return p;
   };
-  if (auto err = Team::check_request(scenario))
+  if (auto err = Team::check_request(scenario, context.limits))
     return finish(failed_plan(status_for_error(err->code), *err));
-  Termination stop(scenario.planner.time_limit, cancel);
-  Team team(scenario);
+  Termination stop(scenario.planner.time_limit, context.cancel, context.progress);
+  Team team(scenario, context.roadmaps);
   if (auto err = team.prepare(stop)) {
     Plan p = failed_plan(status_for_error(err->code), *err);
     p.stats.roadmap_vertices = team.roadmap_sizes();

@@ -19,6 +19,20 @@ const char* to_string(Objective o) {
   return o == Objective::kSumOfCosts ? "sum_of_costs" : "makespan";
 }
 
+std::optional<Algorithm> algorithm_from_string(const std::string& s) {
+  for (Algorithm a : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
+    if (s == to_string(a)) return a;
+  }
+  return std::nullopt;
+}
+
+std::optional<Objective> objective_from_string(const std::string& s) {
+  for (Objective o : {Objective::kSumOfCosts, Objective::kMakespan}) {
+    if (s == to_string(o)) return o;
+  }
+  return std::nullopt;
+}
+
 const char* to_string(Status s) {
   switch (s) {
     case Status::kSolved:

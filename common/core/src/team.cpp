@@ -1,5 +1,6 @@
 #include "mrmp/core/team.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -8,16 +9,6 @@
 namespace mrmp {
 
 namespace {
-
-std::string mounting_key(const Agent& agent, const RobotModel& model) {
-  std::ostringstream key;
-  key.precision(17);
-  key << model.name();
-  if (!model.is_mobile()) {
-    key << "@" << agent.base.xyz.transpose() << "/" << agent.base.rpy.transpose();
-  }
-  return key.str();
-}
 
 bool shape_ok(const Shape& s) {
   if (!s.pose.xyz.allFinite() || !s.pose.rpy.allFinite()) return false;
@@ -34,6 +25,21 @@ bool shape_ok(const Shape& s) {
   }
   return false;
 }
+
+}  // namespace
+
+std::string roadmap_key(const Agent& agent, const RobotModel& model, double time_step) {
+  std::ostringstream key;
+  key.precision(17);
+  key << model.name();
+  if (!model.is_mobile()) {
+    key << "@" << agent.base.xyz.transpose() << "/" << agent.base.rpy.transpose();
+  }
+  key << "#dt=" << time_step;
+  return key.str();
+}
+
+namespace {
 
 PlanError invalid(std::string code, std::string message, std::string agent = "") {
   return PlanError{std::move(code), std::move(message), std::move(agent)};
@@ -59,7 +65,7 @@ Plan failed_plan(Status status, PlanError error) {
 
 std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLimits& limits) {
   const PlannerOptions& o = sc.planner;
-  if (sc.agents.empty()) return invalid("invalid_request", "the team has no agents");
+  if (sc.agents.empty()) return invalid("empty_team", "the team has no agents");
   if (static_cast<int>(sc.agents.size()) > limits.max_agents) {
     return invalid("team_too_large", "team of " + std::to_string(sc.agents.size()) +
                                          " agents exceeds the limit of " +
@@ -69,7 +75,10 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
     return invalid("invalid_option",
                    "planner.time_step must be at least " + std::to_string(limits.min_time_step));
   }
-  if (!std::isfinite(o.time_limit) || o.time_limit <= 0 || o.time_limit > limits.max_time_limit) {
+  if (!std::isfinite(o.time_limit) || o.time_limit <= 0) {
+    return invalid("invalid_time_limit", "planner.time_limit must be a positive number of seconds");
+  }
+  if (o.time_limit > limits.max_time_limit) {
     return invalid("time_limit_exceeded", "planner.time_limit must be in (0, " +
                                               std::to_string(limits.max_time_limit) + "] seconds");
   }
@@ -145,40 +154,74 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
   return std::nullopt;
 }
 
-Team::Team(const Scenario& scenario)
-    : scenario_(scenario), world_(std::make_shared<const CollisionWorld>(scenario.workspace)) {
-  for (const Agent& a : scenario_.agents) {
-    auto robot = std::make_shared<const MountedRobot>(scenario_.robot_models.at(a.model), a.base);
-    TeamAgent ta;
-    ta.agent = &a;
-    ta.robot = robot;
-    ta.prm = &roadmap_for(a, robot);
-    agents_.push_back(ta);
-  }
-}
+RoadmapSet::RoadmapSet(const Workspace& workspace)
+    : world_(std::make_shared<const CollisionWorld>(workspace)) {}
 
-Prm& Team::roadmap_for(const Agent& agent, const std::shared_ptr<const MountedRobot>& robot) {
-  const std::string key = mounting_key(agent, robot->model());
+Prm& RoadmapSet::get(const std::string& key, const std::shared_ptr<const MountedRobot>& robot,
+                     const PlannerOptions& options) {
   auto it = roadmaps_.find(key);
   if (it != roadmaps_.end()) return *it->second;
   auto checker = std::make_shared<const ValidityChecker>(world_, robot);
   auto motion = std::make_shared<const MotionValidator>(
       checker, default_motion_resolution(robot->model(), *world_));
   PrmOptions po;
-  po.time_step = scenario_.planner.time_step;
-  po.neighbors = scenario_.planner.neighbors;
-  // Each roadmap draws its own sample sequence, derived from the request seed.
-  po.seed = scenario_.planner.seed * 1000003ULL + std::hash<std::string>{}(key);
+  po.time_step = options.time_step;
+  po.neighbors = options.neighbors;
+  // Each roadmap draws its own sample sequence, derived from the seed of the
+  // request that created it and its key (FNV-1a: the same on every platform).
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : key) h = (h ^ c) * 1099511628211ULL;
+  po.seed = options.seed * 1000003ULL + h;
   auto prm = std::make_unique<Prm>(motion, po);
   Prm& ref = *prm;
   roadmaps_.emplace(key, std::move(prm));
   return ref;
 }
 
+void RoadmapSet::put(const std::string& key, std::unique_ptr<Prm> prm) {
+  roadmaps_[key] = std::move(prm);
+}
+
+long RoadmapSet::total_vertices() const {
+  long n = 0;
+  for (const auto& [key, prm] : roadmaps_) n += prm->roadmap().num_vertices();
+  return n;
+}
+
+Team::Team(const Scenario& scenario, RoadmapSet* roadmaps) : scenario_(scenario) {
+  if (!roadmaps) {
+    own_roadmaps_ = std::make_unique<RoadmapSet>(scenario.workspace);
+    roadmaps = own_roadmaps_.get();
+  }
+  roadmaps_ = roadmaps;
+  for (const Agent& a : scenario_.agents) {
+    auto robot = std::make_shared<const MountedRobot>(scenario_.robot_models.at(a.model), a.base);
+    TeamAgent ta;
+    ta.agent = &a;
+    ta.robot = robot;
+    ta.prm = &roadmaps_->get(roadmap_key(a, robot->model(), scenario_.planner.time_step), robot,
+                             scenario_.planner);
+    agents_.push_back(ta);
+  }
+}
+
+void Team::report_progress(const Termination& stop) const {
+  if (Progress* p = stop.progress()) {
+    long n = 0;
+    std::vector<const Prm*> seen;
+    for (const TeamAgent& ta : agents_) {
+      if (std::find(seen.begin(), seen.end(), ta.prm) != seen.end()) continue;
+      seen.push_back(ta.prm);
+      n += ta.prm->roadmap().num_vertices();
+    }
+    p->roadmap_vertices.store(n, std::memory_order_relaxed);
+  }
+}
+
 std::optional<PlanError> Team::prepare(const Termination& stop, int connect_rounds) {
   const StopFn fn = stop.fn();
-  for (auto& [key, prm] : roadmaps_) {
-    if (prm->roadmap().num_vertices() == 0) prm->grow(scenario_.planner.roadmap_samples, fn);
+  for (TeamAgent& ta : agents_) {
+    if (ta.prm->roadmap().num_vertices() == 0) ta.prm->grow(scenario_.planner.roadmap_samples, fn);
   }
   for (TeamAgent& ta : agents_) {
     ta.start = ta.prm->connect(ta.agent->start).value_or(-1);
@@ -202,11 +245,14 @@ std::optional<PlanError> Team::prepare(const Termination& stop, int connect_roun
       grow(i, stop);
     }
   }
+  report_progress(stop);
   return std::nullopt;
 }
 
 void Team::grow(size_t i, const Termination& stop) {
   agents_[i].prm->grow(scenario_.planner.growth_samples, stop.fn());
+  if (Progress* p = stop.progress()) p->roadmap_growths.fetch_add(1, std::memory_order_relaxed);
+  report_progress(stop);
 }
 
 std::map<std::string, long> Team::roadmap_sizes() const {

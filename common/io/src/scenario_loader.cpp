@@ -395,7 +395,7 @@ ScenarioError::ScenarioError(std::string file, int line, std::string field, std:
       problem_(std::move(problem)) {}
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
-                        const std::string& base_dir) {
+                        const std::string& base_dir, bool require_agents) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -417,11 +417,11 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
     const std::string name = kv.first.as<std::string>();
     sc.robot_models[name] = read_model(r, name, kv.second);
   }
-  const YAML::Node agents = r.require(root, "agents", "");
-  if (!agents.IsSequence() || agents.size() == 0)
+  const YAML::Node agents = require_agents ? r.require(root, "agents", "") : root["agents"];
+  if (agents && (!agents.IsSequence() || (require_agents && agents.size() == 0)))
     r.fail(agents, "agents", "expected a non-empty list of agents");
   std::set<std::string> ids;
-  for (size_t i = 0; i < agents.size(); ++i) {
+  for (size_t i = 0; agents && i < agents.size(); ++i) {
     Agent a = read_agent(r, agents[i], i, sc.robot_models);
     if (!ids.insert(a.id).second)
       r.fail(agents[i]["id"], Reader::index("agents", i) + ".id",
@@ -439,6 +439,15 @@ Scenario load_scenario(const std::string& path) {
   buf << in.rdbuf();
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   return parse_scenario(buf.str(), path, dir.empty() ? "." : dir.string());
+}
+
+Scenario load_workspace(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path, 0, "(file)", "cannot open file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  return parse_scenario(buf.str(), path, dir.empty() ? "." : dir.string(), false);
 }
 
 }  // namespace mrmp::io

@@ -52,6 +52,7 @@ struct CbsMpStats {
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr,
                  CbsMpStats* stats = nullptr);
+Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStats* stats = nullptr);
 
 // The query on prepared roadmaps; grows them on conflict-tree overflow when
 // `grow` is set, else returns the single query's outcome.

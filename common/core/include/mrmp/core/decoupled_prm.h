@@ -14,6 +14,7 @@
 namespace mrmp {
 
 Plan plan_decoupled_prm(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr);
+Plan plan_decoupled_prm(const Scenario& scenario, const PlanContext& context);
 
 // Runs the prioritized query on prepared roadmaps. On an agent's failure it
 // grows that agent's roadmap and tries again when `grow` is set; otherwise it

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,8 @@ enum class Objective { kSumOfCosts, kMakespan };
 
 const char* to_string(Algorithm a);
 const char* to_string(Objective o);
+std::optional<Algorithm> algorithm_from_string(const std::string& s);
+std::optional<Objective> objective_from_string(const std::string& s);
 
 // Per-request options, in the spirit of rmf_traffic's Planner::Options.
 struct PlannerOptions {

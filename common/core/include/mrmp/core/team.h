@@ -31,14 +31,27 @@ struct RequestLimits {
   double min_time_step = 1e-3;
 };
 
+// Live counters of a running request, written by the planner and read by
+// another thread (the daemon publishes them as request progress).
+struct Progress {
+  std::atomic<long> conflict_tree_nodes{0};
+  std::atomic<long> roadmap_vertices{0};  // sum over the team's roadmaps
+  std::atomic<int> roadmap_growths{0};
+  std::atomic<double> best_cost{0.0};     // 0 until a plan is known
+  std::atomic<double> lower_bound{0.0};
+};
+
 // Deadline and cancellation, checked inside every planner loop.
 class Termination {
  public:
-  Termination(double seconds, const std::atomic<bool>* cancel)
+  Termination(double seconds, const std::atomic<bool>* cancel, Progress* progress = nullptr)
       : deadline_(std::chrono::steady_clock::now() +
                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                       std::chrono::duration<double>(seconds))),
-        cancel_(cancel) {}
+        cancel_(cancel),
+        progress_(progress) {}
+  // Where planners report progress; null when nobody listens.
+  Progress* progress() const { return progress_; }
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   bool expired() const { return std::chrono::steady_clock::now() >= deadline_; }
   bool stop() const { return cancelled() || expired(); }
@@ -50,6 +63,33 @@ class Termination {
  private:
   std::chrono::steady_clock::time_point deadline_;
   const std::atomic<bool>* cancel_;
+  Progress* progress_;
+};
+
+// The key under which agents share a roadmap: the model, its mounting (for
+// arms) and the time step the roadmap's edges are counted in.
+std::string roadmap_key(const Agent& agent, const RobotModel& model, double time_step);
+
+// Roadmaps of one workspace, keyed by roadmap_key. A Team builds a private set
+// per request; the daemon keeps one per workspace so that roadmaps grow across
+// requests. Not thread-safe: one request uses a set at a time.
+class RoadmapSet {
+ public:
+  RoadmapSet(const RoadmapSet&) = delete;
+  RoadmapSet& operator=(const RoadmapSet&) = delete;
+  explicit RoadmapSet(const Workspace& workspace);
+  const std::shared_ptr<const CollisionWorld>& world() const { return world_; }
+  // The roadmap for `key`, created empty (sampler seeded from `seed` and the
+  // key) when the set has none.
+  Prm& get(const std::string& key, const std::shared_ptr<const MountedRobot>& robot,
+           const PlannerOptions& options);
+  void put(const std::string& key, std::unique_ptr<Prm> prm);
+  const std::map<std::string, std::unique_ptr<Prm>>& roadmaps() const { return roadmaps_; }
+  long total_vertices() const;
+
+ private:
+  std::shared_ptr<const CollisionWorld> world_;
+  std::map<std::string, std::unique_ptr<Prm>> roadmaps_;
 };
 
 struct TeamAgent {
@@ -60,6 +100,15 @@ struct TeamAgent {
   int goal = -1;
 };
 
+// What a request plans with beyond its scenario: cancellation, roadmaps that
+// outlive it (the daemon's) and where progress goes. All optional.
+struct PlanContext {
+  const std::atomic<bool>* cancel = nullptr;
+  RoadmapSet* roadmaps = nullptr;  // null: private roadmaps for this request
+  Progress* progress = nullptr;
+  RequestLimits limits;
+};
+
 class Team {
  public:
   // Checks the request (limits, dimensions, finiteness, valid and separated
@@ -67,7 +116,9 @@ class Team {
   static std::optional<PlanError> check_request(const Scenario& scenario,
                                                 const RequestLimits& limits = {});
 
-  explicit Team(const Scenario& scenario);
+  // With `roadmaps`, the team plans on (and grows) that set, which must be of
+  // the scenario's workspace; without, on a private set built for this request.
+  explicit Team(const Scenario& scenario, RoadmapSet* roadmaps = nullptr);
 
   // Builds the initial roadmaps and connects starts and goals; when a start and
   // goal lie in different components it grows that roadmap a few rounds, then
@@ -84,11 +135,11 @@ class Team {
   std::map<std::string, long> roadmap_sizes() const;
 
  private:
-  Prm& roadmap_for(const Agent& agent, const std::shared_ptr<const MountedRobot>& robot);
+  void report_progress(const Termination& stop) const;
 
   const Scenario& scenario_;
-  std::shared_ptr<const CollisionWorld> world_;
-  std::map<std::string, std::unique_ptr<Prm>> roadmaps_;  // key: model and mounting
+  std::unique_ptr<RoadmapSet> own_roadmaps_;
+  RoadmapSet* roadmaps_;
   std::vector<TeamAgent> agents_;
 };
 

@@ -30,7 +30,12 @@ class ScenarioError : public std::runtime_error {
 Scenario load_scenario(const std::string& path);
 
 // Same, from text. `source` names it in messages; `base_dir` resolves files.
+// With require_agents false, `agents` may be absent or empty (a workspace
+// document: the daemon takes agents from requests).
 Scenario parse_scenario(const std::string& text, const std::string& source,
-                        const std::string& base_dir);
+                        const std::string& base_dir, bool require_agents = true);
+
+// A workspace document: a scenario whose agents are optional.
+Scenario load_workspace(const std::string& path);
 
 }  // namespace mrmp::io

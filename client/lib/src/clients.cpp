@@ -1,0 +1,263 @@
+#include "mrmp/client/clients.h"
+
+#include <unistd.h>
+
+#include <map>
+
+namespace mrmp::client {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Polls `done` every few milliseconds until it returns true or `timeout` passes.
+template <class F>
+bool poll_until(milliseconds timeout, F&& done) {
+  const auto deadline = Clock::now() + timeout;
+  for (;;) {
+    if (done()) return true;
+    if (Clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(milliseconds(5));
+  }
+}
+
+}  // namespace
+
+std::string make_id(const std::string& prefix) {
+  static std::atomic<long> counter{0};
+  char host[128] = {0};
+  gethostname(host, sizeof(host) - 1);
+  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                       std::chrono::system_clock::now().time_since_epoch())
+                       .count();
+  std::string id = prefix + "-" + host + "-" + std::to_string(getpid()) + "-" +
+                   std::to_string(now % 100000000) + "-" + std::to_string(++counter);
+  if (id.size() > 64) id = id.substr(id.size() - 64);
+  return id;
+}
+
+RobotClient::RobotClient(std::string workspace, std::string robot)
+    : workspace_(std::move(workspace)),
+      robot_(std::move(robot)),
+      participant_(),
+      goal_topic_(participant_, dds::robot_goal_qos()),
+      plan_topic_(participant_, dds::plan_qos()),
+      goal_writer_(participant_, goal_topic_, dds::robot_goal_qos()),
+      plan_reader_(participant_, plan_topic_, dds::plan_qos()) {
+  thread_ = std::thread([this] {
+    dds::WaitSet ws(participant_);
+    dds::ReadCondition cond(plan_reader_);
+    ws.attach(cond, 1);
+    while (!stop_.load()) {
+      ws.wait(milliseconds(50));
+      poll();
+    }
+  });
+}
+
+RobotClient::~RobotClient() {
+  stop_.store(true);
+  if (thread_.joinable()) thread_.join();
+}
+
+void RobotClient::poll() {
+  std::vector<msg::RobotPlan> received;
+  plan_reader_.take([&](const mrmp_msg_RobotPlan& m, const dds_sample_info_t&) {
+    if (workspace_ == m.workspace && robot_ == m.robot) received.push_back(msg::from_msg(m));
+  });
+  for (msg::RobotPlan& p : received) {
+    std::function<void(const msg::RobotPlan&)> cb;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (latest_ && latest_->plan_revision >= p.plan_revision) continue;
+      latest_ = p;
+      cb = callback_;
+    }
+    if (cb) cb(p);
+  }
+}
+
+void RobotClient::publish_goal(const std::string& model, const Config& start, const Config& goal,
+                               const std::string& team_id, std::optional<Pose> base) {
+  msg::RobotGoal g;
+  g.workspace = workspace_;
+  g.robot = robot_;
+  g.model = model;
+  g.base = base;
+  g.start = start;
+  g.goal = goal;
+  g.team_id = team_id;
+  g.sequence_number = ++sequence_;
+  auto m = msg::to_msg(g);
+  goal_writer_.write(m.get());
+}
+
+std::optional<msg::RobotPlan> RobotClient::latest() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return latest_;
+}
+
+std::optional<msg::RobotPlan> RobotClient::wait_for_plan(milliseconds timeout, uint64_t newer_than) {
+  std::optional<msg::RobotPlan> out;
+  poll_until(timeout, [&] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (latest_ && latest_->plan_revision > newer_than) out = latest_;
+    return out.has_value();
+  });
+  return out;
+}
+
+void RobotClient::on_plan(std::function<void(const msg::RobotPlan&)> f) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  callback_ = std::move(f);
+}
+
+bool RobotClient::wait_for_daemon(milliseconds timeout) const {
+  return poll_until(timeout, [&] { return goal_writer_.matched() > 0; });
+}
+
+TeamClient::TeamClient(std::string client_id)
+    : client_id_(client_id.empty() ? make_id("client") : std::move(client_id)),
+      participant_(),
+      workspace_topic_(participant_, dds::workspace_qos()),
+      request_topic_(participant_, dds::team_request_qos()),
+      status_topic_(participant_, dds::request_status_qos()),
+      cancel_topic_(participant_, dds::cancel_qos()),
+      server_topic_(participant_, dds::server_status_qos(milliseconds(2000))),
+      plan_topic_(participant_, dds::plan_qos()),
+      workspace_writer_(participant_, workspace_topic_, dds::workspace_qos()),
+      request_writer_(participant_, request_topic_, dds::team_request_qos()),
+      cancel_writer_(participant_, cancel_topic_, dds::cancel_qos()),
+      status_reader_(participant_, status_topic_, dds::request_status_qos()),
+      // The reader asks for no liveliness lease of its own: any lease a daemon offers matches.
+      server_reader_(participant_, server_topic_, dds::Qos().reliable().transient_local().keep_last(1)),
+      plan_reader_(participant_, plan_topic_, dds::plan_qos()) {}
+
+TeamClient::~TeamClient() = default;
+
+void TeamClient::drain() {
+  status_reader_.take([&](const mrmp_msg_RequestStatus& m, const dds_sample_info_t&) {
+    msg::RequestStatus s = msg::from_msg(m);
+    auto it = statuses_.find(s.request_id);
+    // A final status is never replaced by an older progress update.
+    if (it != statuses_.end() && it->second.final() && !s.final()) return;
+    statuses_[s.request_id] = std::move(s);
+  });
+  plan_reader_.take([&](const mrmp_msg_RobotPlan& m, const dds_sample_info_t&) {
+    msg::RobotPlan p = msg::from_msg(m);
+    plans_[{p.request_id, p.robot}] = std::move(p);
+  });
+}
+
+std::vector<msg::ServerStatus> TeamClient::servers(milliseconds timeout) {
+  std::vector<msg::ServerStatus> out;
+  poll_until(timeout, [&] {
+    out.clear();
+    server_reader_.read([&](const mrmp_msg_ServerStatus& m, const dds_sample_info_t& info) {
+      if (info.instance_state == DDS_IST_ALIVE) out.push_back(msg::from_msg(m));
+    });
+    return !out.empty();
+  });
+  return out;
+}
+
+std::optional<msg::ServerStatus> TeamClient::wait_for_server(milliseconds timeout) {
+  auto all = servers(timeout);
+  if (all.empty()) return std::nullopt;
+  return all.front();
+}
+
+std::optional<std::string> TeamClient::apply_workspace(const msg::WorkspaceSpec& spec,
+                                                       milliseconds timeout) {
+  auto m = msg::to_msg(spec);
+  if (!poll_until(timeout, [&] { return workspace_writer_.matched() > 0; }))
+    return "no daemon subscribes to mrmp/workspace";
+  workspace_writer_.write(m.get());
+  const std::string tag = "workspace:" + spec.workspace;
+  std::optional<std::string> error;
+  bool served = poll_until(timeout, [&] {
+    drain();
+    auto it = statuses_.find(tag);
+    if (it != statuses_.end() && it->second.state == mrmp_msg_STATE_FAILED) {
+      error = it->second.error_code + ": " + it->second.message;
+      statuses_.erase(it);
+      return true;
+    }
+    bool found = false;
+    server_reader_.read([&](const mrmp_msg_ServerStatus& s, const dds_sample_info_t& info) {
+      if (info.instance_state != DDS_IST_ALIVE) return;
+      for (uint32_t i = 0; i < s.workspaces._length; ++i) {
+        if (spec.workspace == s.workspaces._buffer[i].name &&
+            s.workspaces._buffer[i].revision == spec.revision)
+          found = true;
+      }
+    });
+    return found;
+  });
+  if (error) return error;
+  if (!served) return "no daemon reported serving the workspace within the timeout";
+  return std::nullopt;
+}
+
+std::string TeamClient::submit(msg::TeamRequest request, milliseconds match_timeout) {
+  if (request.request_id.empty()) request.request_id = make_id("req");
+  request.client_id = client_id_;
+  auto m = msg::to_msg(request);
+  if (!poll_until(match_timeout, [&] {
+        return request_writer_.matched() > 0 && status_reader_.matched() > 0;
+      })) {
+    throw std::runtime_error("no daemon matched mrmp/team_request within " +
+                             std::to_string(match_timeout.count()) + " ms");
+  }
+  request_writer_.write(m.get());
+  return request.request_id;
+}
+
+std::optional<msg::RequestStatus> TeamClient::wait(
+    const std::string& request_id, milliseconds timeout,
+    const std::function<void(const msg::RequestStatus&)>& on_status) {
+  std::optional<msg::RequestStatus> last;
+  dds::WaitSet ws(participant_);
+  dds::ReadCondition cond(status_reader_);
+  ws.attach(cond, 1);
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    drain();
+    auto it = statuses_.find(request_id);
+    if (it != statuses_.end()) {
+      const bool changed = !last || last->state != it->second.state ||
+                           last->elapsed_s != it->second.elapsed_s;
+      last = it->second;
+      if (changed && on_status) on_status(*last);
+      if (last->final()) return last;
+    }
+    ws.wait(milliseconds(50));
+  }
+  return last && last->final() ? last : std::nullopt;
+}
+
+std::vector<msg::RobotPlan> TeamClient::plans(const msg::RequestStatus& status,
+                                              milliseconds timeout) {
+  std::vector<msg::RobotPlan> out;
+  poll_until(timeout, [&] {
+    drain();
+    out.clear();
+    for (const std::string& robot : status.robots) {
+      auto it = plans_.find({status.request_id, robot});
+      if (it == plans_.end()) return false;
+      out.push_back(it->second);
+    }
+    return true;
+  });
+  return out;
+}
+
+void TeamClient::cancel(const std::string& request_id) {
+  mrmp_msg_CancelRequest m{};
+  msg::set(m.request_id, request_id, "request_id");
+  msg::set(m.client_id, client_id_, "client_id");
+  poll_until(milliseconds(2000), [&] { return cancel_writer_.matched() > 0; });
+  cancel_writer_.write(m);
+}
+
+}  // namespace mrmp::client

@@ -1,0 +1,98 @@
+#include "mrmp/client/dds.h"
+
+namespace mrmp::dds {
+
+DdsError::DdsError(const std::string& what, dds_return_t code)
+    : std::runtime_error(what + ": " + dds_strretcode(code)), code_(code) {}
+
+dds_entity_t check(dds_entity_t rc, const char* what) {
+  if (rc < 0) throw DdsError(what, rc);
+  return rc;
+}
+
+void Entity::reset() {
+  if (handle_ > 0) dds_delete(handle_);
+  handle_ = 0;
+}
+
+Qos::Qos() : qos_(dds_create_qos()) {}
+Qos::~Qos() { dds_delete_qos(qos_); }
+Qos::Qos(const Qos& o) : qos_(dds_create_qos()) { dds_copy_qos(qos_, o.qos_); }
+Qos& Qos::operator=(const Qos& o) {
+  if (this != &o) dds_copy_qos(qos_, o.qos_);
+  return *this;
+}
+
+Qos& Qos::reliable(std::chrono::milliseconds max_blocking) {
+  dds_qset_reliability(qos_, DDS_RELIABILITY_RELIABLE, DDS_MSECS(max_blocking.count()));
+  return *this;
+}
+Qos& Qos::best_effort() {
+  dds_qset_reliability(qos_, DDS_RELIABILITY_BEST_EFFORT, 0);
+  return *this;
+}
+Qos& Qos::transient_local() {
+  dds_qset_durability(qos_, DDS_DURABILITY_TRANSIENT_LOCAL);
+  return *this;
+}
+Qos& Qos::volatile_durability() {
+  dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
+  return *this;
+}
+Qos& Qos::keep_last(int depth) {
+  dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth);
+  return *this;
+}
+Qos& Qos::keep_all(int max_samples, int max_samples_per_instance) {
+  dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  dds_qset_resource_limits(qos_, max_samples, DDS_LENGTH_UNLIMITED, max_samples_per_instance);
+  return *this;
+}
+Qos& Qos::durability_service_keep_last(int depth) {
+  dds_qset_durability_service(qos_, 0, DDS_HISTORY_KEEP_LAST, depth, DDS_LENGTH_UNLIMITED,
+                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  return *this;
+}
+Qos& Qos::liveliness_automatic(std::chrono::milliseconds lease) {
+  dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(lease.count()));
+  return *this;
+}
+
+Participant::Participant(dds_domainid_t domain)
+    : Entity(check(dds_create_participant(domain, nullptr, nullptr), "create participant")) {}
+
+uint32_t publication_matched(dds_entity_t writer) {
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(writer, &st) < 0) return 0;
+  return st.current_count;
+}
+
+uint32_t subscription_matched(dds_entity_t reader) {
+  dds_subscription_matched_status_t st{};
+  if (dds_get_subscription_matched_status(reader, &st) < 0) return 0;
+  return st.current_count;
+}
+
+ReadCondition::ReadCondition(const Entity& reader, uint32_t mask)
+    : Entity(check(dds_create_readcondition(reader.get(), mask), "create read condition")) {}
+
+GuardCondition::GuardCondition(const Participant& p)
+    : Entity(check(dds_create_guardcondition(p.get()), "create guard condition")) {}
+void GuardCondition::trigger() const { dds_set_guardcondition(get(), true); }
+void GuardCondition::clear() const { dds_set_guardcondition(get(), false); }
+
+WaitSet::WaitSet(const Participant& p)
+    : Entity(check(dds_create_waitset(p.get()), "create waitset")) {}
+
+void WaitSet::attach(const Entity& condition, dds_attach_t token) const {
+  check(dds_waitset_attach(get(), condition.get(), token), "attach to waitset");
+}
+
+std::vector<dds_attach_t> WaitSet::wait(std::chrono::nanoseconds timeout) const {
+  dds_attach_t triggered[16];
+  const dds_return_t n = dds_waitset_wait(get(), triggered, 16, timeout.count());
+  if (n <= 0) return {};
+  return std::vector<dds_attach_t>(triggered, triggered + std::min<dds_return_t>(n, 16));
+}
+
+}  // namespace mrmp::dds

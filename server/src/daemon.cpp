@@ -1,0 +1,867 @@
+#include "daemon.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <variant>
+
+#include "mrmp/client/topics.h"
+#include "mrmp/core/planner.h"
+#include "mrmp/io/scenario_loader.h"
+#include "mrmp/io/workspace_bundle.h"
+
+namespace mrmp::server {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+namespace {
+
+constexpr const char* kVersion = "0.1.0";
+
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+std::string hex(uint64_t v) {
+  std::ostringstream s;
+  s << std::hex << v;
+  return s.str();
+}
+
+std::string default_server_id() {
+  char host[256] = {0};
+  gethostname(host, sizeof(host) - 1);
+  return std::string("mrmpd-") + host + "-" + std::to_string(getpid());
+}
+
+// A workspace and the roadmaps kept for it across requests.
+struct WorkspaceState {
+  WorkspaceState(Scenario s, uint64_t rev, std::vector<std::string> model_names)
+      : base(std::move(s)), revision(rev), models(std::move(model_names)), roadmaps(base.workspace) {}
+  Scenario base;  // workspace, robot models, planner defaults
+  uint64_t revision;
+  std::vector<std::string> models;
+  std::mutex planning;  // one request at a time plans on `roadmaps`
+  RoadmapSet roadmaps;
+  std::mutex info_mutex;
+  std::vector<msg::RoadmapInfo> roadmap_info;  // updated after each request
+};
+
+struct Job {
+  std::string request_id, client_id, workspace_name;
+  std::shared_ptr<WorkspaceState> workspace;
+  Scenario scenario;
+  std::vector<std::string> robots;
+  std::atomic<bool> cancel{false};
+  Progress progress;
+  Clock::time_point received = Clock::now();
+  std::mutex status_mutex;  // orders progress updates before the final status
+  bool finished = false;
+  bool started = false;
+};
+
+struct RequestError {
+  std::string code, message, agent;
+};
+
+}  // namespace
+
+DaemonConfig load_config(const std::string& path) {
+  DaemonConfig c;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (!root.IsMap()) throw std::runtime_error(path + ": expected a mapping");
+  const fs::path dir = fs::path(path).parent_path();
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();
+    const YAML::Node& v = kv.second;
+    auto where = [&] {
+      return path + ":" + std::to_string(v.Mark().line + 1) + ": field '" + key + "': ";
+    };
+    try {
+      if (key == "server_id") {
+        c.server_id = v.as<std::string>();
+      } else if (key == "workspaces") {
+        if (!v.IsSequence()) throw std::runtime_error("expected a list of files");
+        for (const auto& f : v) {
+          fs::path p = f.as<std::string>();
+          c.workspace_files.push_back((p.is_absolute() ? p : dir / p).string());
+        }
+      } else if (key == "state_dir") {
+        c.state_dir = v.as<std::string>();
+      } else if (key == "workers") {
+        c.workers = v.as<int>();
+      } else if (key == "queue_capacity") {
+        c.queue_capacity = v.as<int>();
+      } else if (key == "batch_window") {
+        c.batch_window_s = v.as<double>();
+      } else if (key == "status_period") {
+        c.status_period_s = v.as<double>();
+      } else if (key == "liveliness_lease") {
+        c.liveliness_lease_s = v.as<double>();
+      } else if (key == "max_agents") {
+        c.limits.max_agents = v.as<int>();
+      } else if (key == "max_time_limit") {
+        c.limits.max_time_limit = v.as<double>();
+      } else {
+        throw std::runtime_error("unknown field");
+      }
+    } catch (const YAML::Exception& e) {
+      throw std::runtime_error(where() + e.what());
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(where() + e.what());
+    }
+  }
+  return c;
+}
+
+struct Daemon::Impl {
+  explicit Impl(DaemonConfig c);
+
+  DaemonConfig config;
+  Clock::time_point started = Clock::now();
+
+  dds::Participant participant;
+  dds::Topic<mrmp_msg_WorkspaceSpec> workspace_topic;
+  dds::Topic<mrmp_msg_RobotGoal> goal_topic;
+  dds::Topic<mrmp_msg_TeamRequest> request_topic;
+  dds::Topic<mrmp_msg_RobotPlan> plan_topic;
+  dds::Topic<mrmp_msg_RequestStatus> status_topic;
+  dds::Topic<mrmp_msg_CancelRequest> cancel_topic;
+  dds::Topic<mrmp_msg_ServerStatus> server_topic;
+  dds::Topic<mrmp_msg_Ping> ping_topic;
+  dds::Topic<dds::PongTag> pong_topic;
+  dds::Reader<mrmp_msg_WorkspaceSpec> workspace_reader;
+  dds::Reader<mrmp_msg_RobotGoal> goal_reader;
+  dds::Reader<mrmp_msg_TeamRequest> request_reader;
+  dds::Reader<mrmp_msg_CancelRequest> cancel_reader;
+  dds::Reader<mrmp_msg_Ping> ping_reader;
+  dds::Writer<mrmp_msg_RobotPlan> plan_writer;
+  dds::Writer<mrmp_msg_RequestStatus> status_writer;
+  dds::Writer<mrmp_msg_ServerStatus> server_writer;
+  dds::Entity pong_writer;
+
+  // Workspaces (I/O thread writes, workers read their own shared_ptr).
+  std::mutex workspaces_mutex;
+  std::map<std::string, std::shared_ptr<WorkspaceState>> workspaces;
+
+  // Robot goals by (workspace, robot); I/O thread only.
+  std::map<std::pair<std::string, std::string>, msg::RobotGoal> goals;
+  struct Batch {
+    Clock::time_point due;
+    std::set<std::string> robots;
+  };
+  std::map<std::string, Batch> batches;  // auto mode, by workspace
+  long auto_requests = 0;
+
+  // The queue and the running jobs.
+  std::mutex queue_mutex;
+  std::condition_variable queue_cv;
+  std::deque<std::shared_ptr<Job>> queue;
+  std::map<std::string, std::shared_ptr<Job>> jobs;  // queued or running, by request id
+  bool closing = false;
+  std::atomic<int> busy_workers{0};
+  std::atomic<uint64_t> served{0};
+
+  std::mutex revision_mutex;
+  std::map<std::pair<std::string, std::string>, uint64_t> plan_revisions;
+
+  // Final statuses, unregistered after status_retention_s.
+  std::deque<std::pair<Clock::time_point, std::string>> finished_statuses;
+  std::mutex finished_mutex;
+
+  std::vector<std::thread> workers;
+
+  // Workspaces.
+  void add_workspace(Scenario sc, uint64_t revision, const std::string& origin);
+  void load_workspace_file(const std::string& path);
+  void on_workspace(const msg::WorkspaceSpec& spec);
+
+  // Requests.
+  void on_goal(const msg::RobotGoal& g);
+  void on_request(const msg::TeamRequest& r);
+  void on_cancel(const std::string& request_id);
+  void flush_batches(bool all);
+  std::variant<std::shared_ptr<Job>, RequestError> resolve(const msg::TeamRequest& r);
+  void enqueue(std::shared_ptr<Job> job);
+  void reject(const msg::TeamRequest& r, mrmp_msg_PlanStatus status, const RequestError& e);
+
+  // Workers.
+  void work();
+  void run_job(Job& job);
+  void publish_plans(Job& job, const Plan& plan);
+  void publish_final(Job& job, const Plan& plan);
+  void publish_progress();
+  void publish_status(const msg::RequestStatus& s);
+  void publish_server_status();
+  void expire_statuses();
+  void shutdown();
+};
+
+Daemon::Impl::Impl(DaemonConfig c)
+    : config(std::move(c)),
+      participant(),
+      workspace_topic(participant, dds::workspace_qos()),
+      goal_topic(participant, dds::robot_goal_qos()),
+      request_topic(participant, dds::team_request_qos()),
+      plan_topic(participant, dds::plan_qos()),
+      status_topic(participant, dds::request_status_qos()),
+      cancel_topic(participant, dds::cancel_qos()),
+      server_topic(participant, dds::server_status_qos(milliseconds(
+                                    static_cast<long>(config.liveliness_lease_s * 1000)))),
+      ping_topic(participant, dds::ping_qos()),
+      pong_topic(participant, dds::ping_qos()),
+      workspace_reader(participant, workspace_topic, dds::workspace_qos()),
+      goal_reader(participant, goal_topic, dds::robot_goal_qos()),
+      request_reader(participant, request_topic, dds::team_request_qos()),
+      cancel_reader(participant, cancel_topic, dds::cancel_qos()),
+      ping_reader(participant, ping_topic, dds::ping_qos()),
+      plan_writer(participant, plan_topic, dds::plan_qos()),
+      status_writer(participant, status_topic, dds::request_status_qos()),
+      server_writer(participant, server_topic,
+                    dds::server_status_qos(
+                        milliseconds(static_cast<long>(config.liveliness_lease_s * 1000)))),
+      pong_writer(dds::check(
+          dds_create_writer(participant.get(), pong_topic.get(), dds::ping_qos().get(), nullptr),
+          "create pong writer")) {
+  if (config.server_id.empty()) config.server_id = default_server_id();
+  if (config.state_dir.empty()) {
+    config.state_dir = (fs::temp_directory_path() / config.server_id).string();
+  }
+  fs::create_directories(config.state_dir);
+  for (const std::string& f : config.workspace_files) load_workspace_file(f);
+}
+
+void Daemon::Impl::add_workspace(Scenario sc, uint64_t revision, const std::string& origin) {
+  std::vector<std::string> models;
+  for (const auto& [name, m] : sc.robot_models) models.push_back(name);
+  const std::string name = sc.workspace.name;
+  auto state = std::make_shared<WorkspaceState>(std::move(sc), revision, models);
+  {
+    std::lock_guard<std::mutex> lock(workspaces_mutex);
+    auto it = workspaces.find(name);
+    if (it != workspaces.end()) {
+      spdlog::info("workspace '{}': revision {} replaces {} ({}); its roadmaps are rebuilt", name,
+                   hex(revision), hex(it->second->revision), origin);
+    } else {
+      spdlog::info("workspace '{}': revision {} added ({}), {} robot models", name, hex(revision),
+                   origin, models.size());
+    }
+    workspaces[name] = state;
+  }
+}
+
+void Daemon::Impl::load_workspace_file(const std::string& path) {
+  io::WorkspaceBundle b = io::read_bundle(path);
+  add_workspace(io::load_workspace(path), b.revision, path);
+}
+
+void Daemon::Impl::on_workspace(const msg::WorkspaceSpec& spec) {
+  const std::string tag = "workspace:" + spec.workspace;
+  auto fail = [&](const std::string& code, const std::string& message) {
+    spdlog::error("workspace '{}' revision {} rejected: {}: {}", spec.workspace, hex(spec.revision),
+                  code, message);
+    msg::RequestStatus s;
+    s.request_id = tag;
+    s.server_id = config.server_id;
+    s.workspace = spec.workspace;
+    s.state = mrmp_msg_STATE_FAILED;
+    s.status = mrmp_msg_STATUS_INVALID_REQUEST;
+    s.error_code = code;
+    s.message = message;
+    publish_status(s);
+  };
+  {
+    std::lock_guard<std::mutex> lock(workspaces_mutex);
+    auto it = workspaces.find(spec.workspace);
+    if (it != workspaces.end() && it->second->revision == spec.revision) return;  // have it
+  }
+  std::vector<io::BundleFile> files;
+  for (const msg::WorkspaceFile& f : spec.files) {
+    if (!io::safe_relative_path(f.path)) {
+      return fail("invalid_workspace", "file path '" + f.path + "' is not a safe relative path");
+    }
+    files.push_back(io::BundleFile{f.path, f.data});
+  }
+  if (io::bundle_revision(spec.document, files) != spec.revision) {
+    return fail("invalid_workspace", "revision does not match the content hash of the document");
+  }
+  const fs::path dir =
+      fs::path(config.state_dir) / "workspaces" / (spec.workspace + "-" + hex(spec.revision));
+  try {
+    fs::create_directories(dir);
+    for (const io::BundleFile& f : files) {
+      fs::create_directories((dir / f.path).parent_path());
+      std::ofstream out(dir / f.path, std::ios::binary | std::ios::trunc);
+      out.write(f.data.data(), static_cast<std::streamsize>(f.data.size()));
+      if (!out) throw std::runtime_error("cannot write " + (dir / f.path).string());
+    }
+    Scenario sc = io::parse_scenario(spec.document, "mrmp/workspace:" + spec.workspace,
+                                     dir.string(), false);
+    if (sc.workspace.name != spec.workspace) {
+      return fail("invalid_workspace", "the document names workspace '" + sc.workspace.name +
+                                           "', the sample '" + spec.workspace + "'");
+    }
+    add_workspace(std::move(sc), spec.revision, "mrmp/workspace");
+    publish_server_status();
+  } catch (const io::ScenarioError& e) {
+    return fail("invalid_workspace", e.what());
+  } catch (const std::exception& e) {
+    return fail("internal_error", e.what());
+  }
+}
+
+void Daemon::Impl::on_goal(const msg::RobotGoal& g) {
+  auto key = std::make_pair(g.workspace, g.robot);
+  auto it = goals.find(key);
+  if (it != goals.end() && it->second.sequence_number == g.sequence_number &&
+      it->second.goal.size() == g.goal.size() && it->second.goal == g.goal) {
+    return;  // the same goal again (a re-delivered transient-local sample)
+  }
+  goals[key] = g;
+  spdlog::debug("robot goal: {}/{} team '{}' seq {}", g.workspace, g.robot, g.team_id,
+                g.sequence_number);
+  if (g.team_id.empty()) {
+    Batch& b = batches[g.workspace];
+    if (b.robots.empty()) {
+      b.due = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(config.batch_window_s));
+    }
+    b.robots.insert(g.robot);
+  }
+}
+
+void Daemon::Impl::flush_batches(bool all) {
+  const auto now = Clock::now();
+  for (auto it = batches.begin(); it != batches.end();) {
+    if (!all && it->second.due > now) {
+      ++it;
+      continue;
+    }
+    msg::TeamRequest r;
+    r.request_id = "auto-" + it->first + "-" + std::to_string(++auto_requests);
+    r.client_id = config.server_id;
+    r.workspace = it->first;
+    for (const std::string& robot : it->second.robots) {
+      msg::AgentSpec a;
+      a.id = robot;
+      a.use_robot_goal = true;
+      r.agents.push_back(a);
+    }
+    spdlog::info("auto mode: request {} plans {} robots of workspace '{}'", r.request_id,
+                 r.agents.size(), r.workspace);
+    it = batches.erase(it);
+    on_request(r);
+  }
+}
+
+std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg::TeamRequest& r) {
+  std::shared_ptr<WorkspaceState> ws;
+  {
+    std::lock_guard<std::mutex> lock(workspaces_mutex);
+    auto it = workspaces.find(r.workspace);
+    if (it != workspaces.end()) ws = it->second;
+  }
+  if (!ws) return RequestError{"unknown_workspace", "unknown workspace '" + r.workspace + "'", ""};
+  auto job = std::make_shared<Job>();
+  job->request_id = r.request_id;
+  job->client_id = r.client_id;
+  job->workspace_name = r.workspace;
+  job->workspace = ws;
+  Scenario& sc = job->scenario;
+  sc.source = "request " + r.request_id;
+  sc.workspace = ws->base.workspace;
+  sc.robot_models = ws->base.robot_models;
+  sc.planner = ws->base.planner;
+
+  auto agent_from_goal = [&](const msg::RobotGoal& g) {
+    Agent a;
+    a.id = g.robot;
+    a.model = g.model;
+    if (g.base) a.base = *g.base;
+    a.start = g.start;
+    a.goal = g.goal;
+    return a;
+  };
+  if (!r.team_id.empty()) {
+    for (const auto& [key, g] : goals) {
+      if (key.first == r.workspace && g.team_id == r.team_id) sc.agents.push_back(agent_from_goal(g));
+    }
+    if (sc.agents.empty()) {
+      return RequestError{"unknown_team", "no robot of workspace '" + r.workspace +
+                                              "' published a goal with team_id '" + r.team_id + "'",
+                          ""};
+    }
+  }
+  for (const msg::AgentSpec& s : r.agents) {
+    if (s.use_robot_goal) {
+      auto it = goals.find({r.workspace, s.id});
+      if (it == goals.end()) {
+        return RequestError{"unknown_robot",
+                            "robot '" + s.id + "' has published no goal in workspace '" +
+                                r.workspace + "'",
+                            s.id};
+      }
+      sc.agents.push_back(agent_from_goal(it->second));
+    } else {
+      Agent a;
+      a.id = s.id;
+      a.model = s.model;
+      if (s.base) a.base = *s.base;
+      a.start = s.start;
+      a.goal = s.goal;
+      sc.agents.push_back(std::move(a));
+    }
+  }
+  for (const Agent& a : sc.agents) {
+    if (a.id.empty()) return RequestError{"invalid_request", "an agent has an empty id", ""};
+    if (!sc.robot_models.count(a.model)) {
+      return RequestError{"unknown_model", "unknown robot model '" + a.model + "' in workspace '" +
+                                               r.workspace + "'",
+                          a.id};
+    }
+    job->robots.push_back(a.id);
+  }
+  const msg::RequestOptions& o = r.options;
+  if (!o.algorithm.empty()) {
+    auto alg = algorithm_from_string(o.algorithm);
+    if (!alg) {
+      return RequestError{"unknown_algorithm",
+                          "unknown algorithm '" + o.algorithm +
+                              "' (expected cbs-mp, composite-prm or decoupled-prm)",
+                          ""};
+    }
+    sc.planner.algorithm = *alg;
+  }
+  if (!o.objective.empty()) {
+    auto obj = objective_from_string(o.objective);
+    if (!obj) {
+      return RequestError{"unknown_objective",
+                          "unknown objective '" + o.objective + "' (expected sum_of_costs or makespan)",
+                          ""};
+    }
+    sc.planner.objective = *obj;
+  }
+  if (o.time_step != 0.0) sc.planner.time_step = o.time_step;
+  sc.planner.time_limit = o.time_limit;  // always as given; check_request refuses <= 0
+  if (o.conflict_tree_limit != 0) sc.planner.conflict_tree_limit = o.conflict_tree_limit;
+  sc.planner.seed = o.seed;
+  sc.planner.allow_wait = o.allow_wait;
+  return job;
+}
+
+void Daemon::Impl::reject(const msg::TeamRequest& r, mrmp_msg_PlanStatus status,
+                          const RequestError& e) {
+  spdlog::warn("request {} from '{}' rejected: {}: {}{}", r.request_id, r.client_id, e.code,
+               e.message, e.agent.empty() ? "" : " (agent " + e.agent + ")");
+  msg::RequestStatus s;
+  s.request_id = r.request_id;
+  s.client_id = r.client_id;
+  s.server_id = config.server_id;
+  s.workspace = r.workspace;
+  s.state = mrmp_msg_STATE_FAILED;
+  s.status = status;
+  s.error_code = e.code;
+  s.message = e.message;
+  s.agent = e.agent;
+  publish_status(s);
+}
+
+void Daemon::Impl::on_request(const msg::TeamRequest& r) {
+  spdlog::info("request {} from '{}': workspace '{}', {} agents{}", r.request_id, r.client_id,
+               r.workspace, r.agents.size(), r.team_id.empty() ? "" : ", team " + r.team_id);
+  if (r.request_id.empty()) {
+    spdlog::warn("request without a request_id from '{}' ignored", r.client_id);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    if (jobs.count(r.request_id)) {
+      spdlog::warn("request {} is already queued or running; the duplicate is ignored",
+                   r.request_id);
+      return;
+    }
+  }
+  auto resolved = resolve(r);
+  if (auto* e = std::get_if<RequestError>(&resolved)) {
+    return reject(r, mrmp_msg_STATUS_INVALID_REQUEST, *e);
+  }
+  enqueue(std::get<std::shared_ptr<Job>>(resolved));
+}
+
+void Daemon::Impl::enqueue(std::shared_ptr<Job> job) {
+  {
+    std::unique_lock<std::mutex> lock(queue_mutex);
+    if (closing || static_cast<int>(queue.size()) >= config.queue_capacity) {
+      lock.unlock();
+      msg::TeamRequest r;
+      r.request_id = job->request_id;
+      r.client_id = job->client_id;
+      r.workspace = job->workspace_name;
+      return reject(r, mrmp_msg_STATUS_BUSY,
+                    RequestError{"busy",
+                                 closing ? "the daemon is shutting down"
+                                         : "the request queue is full (" +
+                                               std::to_string(config.queue_capacity) + " waiting)",
+                                 ""});
+    }
+    queue.push_back(job);
+    jobs[job->request_id] = job;
+  }
+  msg::RequestStatus s;
+  s.request_id = job->request_id;
+  s.client_id = job->client_id;
+  s.server_id = config.server_id;
+  s.workspace = job->workspace_name;
+  s.state = mrmp_msg_STATE_QUEUED;
+  {
+    std::lock_guard<std::mutex> lock(job->status_mutex);
+    if (!job->started && !job->finished) publish_status(s);
+  }
+  queue_cv.notify_one();
+}
+
+void Daemon::Impl::on_cancel(const std::string& request_id) {
+  std::shared_ptr<Job> job;
+  bool was_queued = false;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    auto it = jobs.find(request_id);
+    if (it == jobs.end()) {
+      spdlog::info("cancel of {}: not queued or running", request_id);
+      return;
+    }
+    job = it->second;
+    auto q = std::find(queue.begin(), queue.end(), job);
+    if (q != queue.end()) {
+      queue.erase(q);
+      jobs.erase(it);
+      was_queued = true;
+    }
+  }
+  job->cancel.store(true);
+  spdlog::info("cancel of {} ({})", request_id, was_queued ? "was queued" : "running");
+  if (was_queued) {
+    Plan p = failed_plan(Status::kCancelled, PlanError{"cancelled", "cancelled while queued", ""});
+    publish_final(*job, p);
+  }
+}
+
+void Daemon::Impl::work() {
+  for (;;) {
+    std::shared_ptr<Job> job;
+    {
+      std::unique_lock<std::mutex> lock(queue_mutex);
+      queue_cv.wait(lock, [&] { return closing || !queue.empty(); });
+      if (queue.empty()) return;
+      job = queue.front();
+      queue.pop_front();
+    }
+    busy_workers.fetch_add(1);
+    run_job(*job);
+    busy_workers.fetch_sub(1);
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex);
+      jobs.erase(job->request_id);
+    }
+    served.fetch_add(1);
+  }
+}
+
+void Daemon::Impl::run_job(Job& job) {
+  {
+    std::lock_guard<std::mutex> lock(job.status_mutex);
+    job.started = true;
+  }
+  Plan plan;
+  try {
+    std::lock_guard<std::mutex> planning(job.workspace->planning);
+    PlanContext ctx;
+    ctx.cancel = &job.cancel;
+    ctx.roadmaps = &job.workspace->roadmaps;
+    ctx.progress = &job.progress;
+    ctx.limits = config.limits;
+    if (job.cancel.load()) {
+      plan = failed_plan(Status::kCancelled, PlanError{"cancelled", "cancelled", ""});
+    } else {
+      plan = plan_team(job.scenario, ctx);
+    }
+    std::vector<msg::RoadmapInfo> info;
+    for (const auto& [key, prm] : job.workspace->roadmaps.roadmaps()) {
+      info.push_back(msg::RoadmapInfo{key, prm->roadmap().num_vertices(),
+                                      prm->roadmap().num_edges(),
+                                      prm->roadmap().num_components()});
+    }
+    std::lock_guard<std::mutex> lock(job.workspace->info_mutex);
+    job.workspace->roadmap_info = std::move(info);
+  } catch (const std::exception& e) {
+    spdlog::error("request {}: internal error: {}", job.request_id, e.what());
+    plan = failed_plan(Status::kInternalError, PlanError{"internal_error", e.what(), ""});
+  }
+  if (plan.stats.planning_time_s == 0.0)
+    plan.stats.planning_time_s = seconds_between(job.received, Clock::now());
+  if (plan.status == Status::kSolved) {
+    spdlog::info("request {}: solved by {} in {:.3f} s, cost {:.3f} (bound {:.3f}), {} CT nodes, "
+                 "{} growths",
+                 job.request_id, to_string(plan.algorithm), plan.stats.planning_time_s, plan.cost,
+                 plan.lower_bound, plan.stats.conflict_tree_nodes, plan.stats.roadmap_growths);
+  } else {
+    spdlog::warn("request {}: {}: {}{}", job.request_id, to_string(plan.status),
+                 plan.error ? plan.error->code + ": " + plan.error->message : "",
+                 plan.error && !plan.error->agent.empty() ? " (agent " + plan.error->agent + ")"
+                                                          : "");
+  }
+  publish_plans(job, plan);
+  publish_final(job, plan);
+}
+
+void Daemon::Impl::publish_plans(Job& job, const Plan& plan) {
+  // Invalid requests never reach the robots' plan topics: their previous
+  // plans stay valid. Every other outcome tells each robot what happened.
+  if (plan.status == Status::kInvalidRequest) return;
+  for (const Agent& a : job.scenario.agents) {
+    msg::RobotPlan rp;
+    rp.workspace = job.workspace_name;
+    rp.robot = a.id;
+    rp.request_id = job.request_id;
+    {
+      std::lock_guard<std::mutex> lock(revision_mutex);
+      rp.plan_revision = ++plan_revisions[{job.workspace_name, a.id}];
+    }
+    rp.status = msg::to_msg(plan.status);
+    rp.algorithm = to_string(plan.algorithm);
+    rp.objective = to_string(plan.objective);
+    rp.time_step = plan.time_step;
+    for (const AgentPath& p : plan.agents) {
+      if (p.id == a.id) rp.waypoints = p.waypoints;
+    }
+    rp.team = job.robots;
+    rp.team_cost = plan.cost;
+    rp.lower_bound = plan.lower_bound;
+    rp.planning_time_s = plan.stats.planning_time_s;
+    rp.conflict_tree_nodes = plan.stats.conflict_tree_nodes;
+    rp.roadmap_growths = plan.stats.roadmap_growths;
+    auto v = plan.stats.roadmap_vertices.find(a.id);
+    rp.roadmap_vertices = v == plan.stats.roadmap_vertices.end() ? 0 : v->second;
+    try {
+      auto m = msg::to_msg(rp);
+      dds_return_t rc = plan_writer.try_write(m.get());
+      if (rc < 0) spdlog::error("plan of {}: write failed: {}", a.id, dds_strretcode(rc));
+    } catch (const std::length_error& e) {
+      spdlog::error("plan of {} does not fit the wire type: {}", a.id, e.what());
+    }
+  }
+}
+
+void Daemon::Impl::publish_final(Job& job, const Plan& plan) {
+  msg::RequestStatus s;
+  s.request_id = job.request_id;
+  s.client_id = job.client_id;
+  s.server_id = config.server_id;
+  s.workspace = job.workspace_name;
+  s.state = plan.status == Status::kSolved      ? mrmp_msg_STATE_SOLVED
+            : plan.status == Status::kCancelled ? mrmp_msg_STATE_CANCELLED
+                                                : mrmp_msg_STATE_FAILED;
+  s.status = msg::to_msg(plan.status);
+  if (plan.error) {
+    s.error_code = plan.error->code;
+    s.message = plan.error->message;
+    s.agent = plan.error->agent;
+  }
+  s.elapsed_s = seconds_between(job.received, Clock::now());
+  s.conflict_tree_nodes = plan.stats.conflict_tree_nodes;
+  long vertices = 0;
+  for (const auto& [id, n] : plan.stats.roadmap_vertices) vertices += n;
+  s.roadmap_vertices = vertices;
+  s.roadmap_growths = plan.stats.roadmap_growths;
+  s.best_cost = plan.status == Status::kSolved ? plan.cost : 0.0;
+  s.lower_bound = plan.lower_bound;
+  if (plan.status != Status::kInvalidRequest) s.robots = job.robots;
+  std::lock_guard<std::mutex> lock(job.status_mutex);
+  job.finished = true;
+  publish_status(s);
+}
+
+void Daemon::Impl::publish_progress() {
+  std::vector<std::shared_ptr<Job>> running;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    for (const auto& [id, job] : jobs) running.push_back(job);
+  }
+  for (const auto& job : running) {
+    std::lock_guard<std::mutex> lock(job->status_mutex);
+    if (!job->started || job->finished) continue;
+    msg::RequestStatus s;
+    s.request_id = job->request_id;
+    s.client_id = job->client_id;
+    s.server_id = config.server_id;
+    s.workspace = job->workspace_name;
+    s.state = mrmp_msg_STATE_PLANNING;
+    s.elapsed_s = seconds_between(job->received, Clock::now());
+    s.conflict_tree_nodes = job->progress.conflict_tree_nodes.load();
+    s.roadmap_vertices = job->progress.roadmap_vertices.load();
+    s.roadmap_growths = job->progress.roadmap_growths.load();
+    s.best_cost = job->progress.best_cost.load();
+    s.lower_bound = job->progress.lower_bound.load();
+    publish_status(s);
+  }
+}
+
+void Daemon::Impl::publish_status(const msg::RequestStatus& s) {
+  try {
+    auto m = msg::to_msg(s);
+    dds_return_t rc = status_writer.try_write(m.get());
+    if (rc < 0) spdlog::error("status of {}: write failed: {}", s.request_id, dds_strretcode(rc));
+  } catch (const std::length_error& e) {
+    spdlog::error("status of {} does not fit the wire type: {}", s.request_id, e.what());
+  }
+  if (s.final()) {
+    std::lock_guard<std::mutex> lock(finished_mutex);
+    finished_statuses.emplace_back(Clock::now(), s.request_id);
+  }
+}
+
+void Daemon::Impl::expire_statuses() {
+  const auto now = Clock::now();
+  std::lock_guard<std::mutex> lock(finished_mutex);
+  while (!finished_statuses.empty() &&
+         seconds_between(finished_statuses.front().first, now) > config.status_retention_s) {
+    mrmp_msg_RequestStatus key{};
+    msg::set(key.request_id, finished_statuses.front().second, "request_id");
+    status_writer.unregister(key);
+    finished_statuses.pop_front();
+  }
+}
+
+void Daemon::Impl::publish_server_status() {
+  msg::ServerStatus s;
+  s.server_id = config.server_id;
+  s.version = kVersion;
+  s.uptime_s = seconds_between(started, Clock::now());
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    s.queue_depth = static_cast<int>(queue.size());
+  }
+  s.queue_capacity = config.queue_capacity;
+  s.workers = config.workers;
+  s.busy_workers = busy_workers.load();
+  s.requests_served = served.load();
+  std::lock_guard<std::mutex> lock(workspaces_mutex);
+  for (const auto& [name, ws] : workspaces) {
+    if (s.workspaces.size() == 64) break;
+    msg::WorkspaceInfo w;
+    w.name = name;
+    w.revision = ws->revision;
+    w.models = ws->models;
+    if (w.models.size() > 64) w.models.resize(64);
+    std::lock_guard<std::mutex> info(ws->info_mutex);
+    w.roadmaps = ws->roadmap_info;
+    if (w.roadmaps.size() > 256) w.roadmaps.resize(256);
+    s.workspaces.push_back(std::move(w));
+  }
+  try {
+    auto m = msg::to_msg(s);
+    server_writer.try_write(m.get());
+  } catch (const std::length_error& e) {
+    spdlog::error("server status does not fit the wire type: {}", e.what());
+  }
+}
+
+void Daemon::Impl::shutdown() {
+  std::vector<std::shared_ptr<Job>> queued;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    closing = true;
+    queued.assign(queue.begin(), queue.end());
+    queue.clear();
+    for (const auto& [id, job] : jobs) job->cancel.store(true);
+    for (const auto& job : queued) jobs.erase(job->request_id);
+  }
+  queue_cv.notify_all();
+  for (const auto& job : queued) {
+    publish_final(*job, failed_plan(Status::kCancelled,
+                                    PlanError{"shutdown", "the daemon is shutting down", ""}));
+  }
+  for (std::thread& t : workers) t.join();
+  workers.clear();
+  // Let readers acknowledge the final statuses and plans before the writers go.
+  dds_wait_for_acks(status_writer.get(), DDS_SECS(2));
+  dds_wait_for_acks(plan_writer.get(), DDS_SECS(2));
+  spdlog::info("mrmpd {} stopped after {:.1f} s, {} requests served", config.server_id,
+               seconds_between(started, Clock::now()), served.load());
+}
+
+Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
+
+Daemon::~Daemon() = default;
+
+void Daemon::run(const std::atomic<bool>& stop) {
+  Impl& d = *impl_;
+  for (int i = 0; i < std::max(1, d.config.workers); ++i) d.workers.emplace_back([&d] { d.work(); });
+  dds::WaitSet waitset(d.participant);
+  dds::ReadCondition c_ws(d.workspace_reader), c_goal(d.goal_reader), c_req(d.request_reader),
+      c_cancel(d.cancel_reader), c_ping(d.ping_reader);
+  waitset.attach(c_ws, 1);
+  waitset.attach(c_goal, 2);
+  waitset.attach(c_req, 3);
+  waitset.attach(c_cancel, 4);
+  waitset.attach(c_ping, 5);
+  spdlog::info("mrmpd {} serving: {} workspaces, {} workers, queue of {}", d.config.server_id,
+               d.workspaces.size(), d.config.workers, d.config.queue_capacity);
+  d.publish_server_status();
+  auto next_status = Clock::now();
+  auto next_progress = Clock::now();
+  while (!stop.load()) {
+    waitset.wait(std::chrono::milliseconds(20));
+    d.ping_reader.take([&](const mrmp_msg_Ping& p, const dds_sample_info_t&) {
+      dds_write(d.pong_writer.get(), &p);
+    });
+    d.workspace_reader.take([&](const mrmp_msg_WorkspaceSpec& m, const dds_sample_info_t&) {
+      d.on_workspace(msg::from_msg(m));
+    });
+    d.goal_reader.take([&](const mrmp_msg_RobotGoal& m, const dds_sample_info_t&) {
+      d.on_goal(msg::from_msg(m));
+    });
+    d.cancel_reader.take([&](const mrmp_msg_CancelRequest& m, const dds_sample_info_t&) {
+      d.on_cancel(m.request_id);
+    });
+    d.request_reader.take([&](const mrmp_msg_TeamRequest& m, const dds_sample_info_t&) {
+      d.on_request(msg::from_msg(m));
+    });
+    d.flush_batches(false);
+    const auto now = Clock::now();
+    if (now >= next_progress) {
+      d.publish_progress();
+      next_progress = now + milliseconds(static_cast<long>(d.config.progress_period_s * 1000));
+    }
+    if (now >= next_status) {
+      d.publish_server_status();
+      d.expire_statuses();
+      next_status = now + milliseconds(static_cast<long>(d.config.status_period_s * 1000));
+    }
+  }
+  spdlog::info("mrmpd {}: stopping", d.config.server_id);
+  d.shutdown();
+}
+
+}  // namespace mrmp::server

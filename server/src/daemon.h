@@ -1,0 +1,54 @@
+// mrmpd: the long-running planning service on Cyclone DDS.
+//
+// Threads: one I/O thread runs a waitset over the input topics (workspace,
+// robot_goal, team_request, cancel, ping) and does no planning; a pool of
+// workers plans. Requests wait in a bounded queue; past its capacity they are
+// answered `busy`. Each workspace keeps its roadmaps across requests
+// (RoadmapSet); requests on one workspace plan one at a time on them.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrmp/core/team.h"
+
+namespace mrmp::server {
+
+struct DaemonConfig {
+  std::string server_id;                     // default: mrmpd-<hostname>-<pid>
+  std::vector<std::string> workspace_files;  // YAML, the FORMATS.md schema
+  std::string state_dir;                     // workspace files received over DDS go here
+  int workers = 2;
+  int queue_capacity = 8;
+  double batch_window_s = 0.5;     // auto mode: goals within this window are planned together
+  double status_period_s = 1.0;    // server_status heartbeat
+  double liveliness_lease_s = 2.0;
+  double progress_period_s = 0.25;  // request_status while planning
+  double status_retention_s = 300;  // final request statuses stay readable this long
+  RequestLimits limits;
+};
+
+// Reads a daemon config file (YAML). Throws std::runtime_error naming the
+// file, the field and the problem.
+DaemonConfig load_config(const std::string& path);
+
+class Daemon {
+ public:
+  // Loads the configured workspaces; throws on a bad workspace file.
+  explicit Daemon(DaemonConfig config);
+  ~Daemon();
+  Daemon(const Daemon&) = delete;
+  Daemon& operator=(const Daemon&) = delete;
+
+  // Serves until `stop` becomes true, then cancels what runs, publishes the
+  // final statuses and returns.
+  void run(const std::atomic<bool>& stop);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mrmp::server
