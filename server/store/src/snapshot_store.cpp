@@ -377,15 +377,16 @@ SnapshotStore::FileOutcome SnapshotStore::load_file(const fs::path& path,
     return out;
   }
   if (s.signatures.obstacles != expected.obstacles) {
+    const uint64_t stored = s.signatures.obstacles;
     mark_unknown(&s);
     // Unknown now means "not yet checked against the expected workspace".
     s.signatures.obstacles = expected.obstacles;
     out.status = LoadStatus::kObstaclesChanged;
-    out.message =
-        "'" + path.string() + "': workspace bounds or obstacles changed (obstacles signature " +
-        hex16(decoded.snapshot->signatures.obstacles) + " stored, " + hex16(expected.obstacles) +
-        " expected); " + std::to_string(s.vertices.size()) + " vertices and " +
-        std::to_string(s.edges.size()) + " edges kept for revalidation";
+    out.message = "'" + path.string() +
+                  "': workspace bounds or obstacles changed (obstacles signature " + hex16(stored) +
+                  " stored, " + hex16(expected.obstacles) + " expected); " +
+                  std::to_string(s.vertices.size()) + " vertices and " +
+                  std::to_string(s.edges.size()) + " edges kept for revalidation";
   } else {
     out.status = LoadStatus::kLoaded;
     out.message = "'" + path.string() + "': " + std::to_string(s.vertices.size()) + " vertices, " +

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -623,10 +624,13 @@ TEST_F(StoreTest, FullDiskIsReportedAndThePreviousSnapshotStays) {
       4096, 4096
     };
     if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(2);
-    SnapshotStore child(dir_.path(), quiet_options());
+    LogCapture child_log;
+    SnapshotStore child(dir_.path(), options_with(child_log));
     const SaveResult r = child.save(key_, snapshot());
-    const std::string report =
-        std::to_string(r.ok) + " " + std::to_string(r.error_code) + " " + r.message;
+    const bool logged =
+        contains(child_log.text(), r.message + "; the previous snapshot is unchanged");
+    const std::string report = std::to_string(r.ok) + " " + std::to_string(r.error_code) + " " +
+                               (logged ? "logged " : "not-logged ") + r.message;
     if (::write(fds[1], report.data(), report.size()) < 0) ::_exit(3);
     ::_exit(0);
   }
@@ -641,7 +645,7 @@ TEST_F(StoreTest, FullDiskIsReportedAndThePreviousSnapshotStays) {
   ASSERT_TRUE(WIFEXITED(status)) << "child died of signal " << WTERMSIG(status);
   ASSERT_EQ(WEXITSTATUS(status), 0);
 
-  EXPECT_EQ(report.rfind("0 " + std::to_string(EFBIG) + " ", 0), 0u) << report;
+  EXPECT_EQ(report.rfind("0 " + std::to_string(EFBIG) + " logged ", 0), 0u) << report;
   EXPECT_TRUE(contains(report, std::strerror(EFBIG))) << report;
   // The previous snapshot is intact and no temporary file is left.
   EXPECT_EQ(file_names(dir_.path()), std::vector<std::string>{key_ + ".roadmap"});
@@ -757,6 +761,10 @@ TEST_F(StoreTest, ObstaclesChangeKeepsRevalidatesAndDropsInvalidParts) {
   ASSERT_EQ(r.status, LoadStatus::kObstaclesChanged) << r.message;
   ASSERT_TRUE(r.usable());
   EXPECT_TRUE(contains(r.message, "obstacles changed")) << r.message;
+  char stored_hex[32];
+  std::snprintf(stored_hex, sizeof stored_hex, "%016llx",
+                static_cast<unsigned long long>(signatures().obstacles));
+  EXPECT_TRUE(contains(r.message, std::string(stored_hex) + " stored")) << r.message;
   RoadmapSnapshot& s = *r.snapshot;
   EXPECT_EQ(s.vertices.size(), snapshot().vertices.size());
   EXPECT_EQ(s.signatures.obstacles, expected.obstacles);
@@ -848,10 +856,10 @@ RoadmapSnapshot numbered(const RoadmapSnapshot& base, uint64_t n) {
   return s;
 }
 
-int crash_kills() {
-  const char* env = std::getenv("MRMP_STORE_CRASH_KILLS");
+int env_int(const char* name, int fallback) {
+  const char* env = std::getenv(name);
   const int n = env ? std::atoi(env) : 0;
-  return n > 0 ? n : 25;
+  return n > 0 ? n : fallback;
 }
 
 // The parameter is StoreOptions::link_previous.
@@ -859,9 +867,25 @@ class CrashTest : public StoreTest, public ::testing::WithParamInterface<bool> {
 
 TEST_P(CrashTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
   const bool link_previous = GetParam();
-  const int kills = crash_kills();
-  std::mt19937 rng(20261212);
-  std::uniform_int_distribution<int> delay_us(500, 40000);
+  const int kills = env_int("MRMP_STORE_CRASH_KILLS", 25);
+  const int seed = env_int("MRMP_STORE_CRASH_SEED", 20261212);
+  std::mt19937 rng(static_cast<uint32_t>(seed));
+  // How long a save takes here and now (fsync dominates, and the machine may
+  // be busy), so that kills land at random points within a save.
+  double save_us = 0;
+  {
+    TempDir scratch;
+    SnapshotStore timing(scratch.path(), quiet_options());
+    const auto t0 = std::chrono::steady_clock::now();
+    for (uint64_t i = 1; i <= 5; ++i) ASSERT_TRUE(timing.save(key_, numbered(snapshot(), i)).ok);
+    save_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+        5;
+  }
+  // Kill after 0 to 3 completed saves (0: possibly while the writer starts),
+  // at a uniformly random point of the next one.
+  std::uniform_int_distribution<int> saves_before(0, 3);
+  std::uniform_real_distribution<double> into_save(0.0, 1.2);
   uint64_t start = 1;             // the first number the next writer saves
   uint64_t on_disk = 0;           // what the last load found (0: nothing yet)
   int kills_with_progress = 0;    // kills after at least one reported save
@@ -884,16 +908,22 @@ TEST_P(CrashTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
       }
     }
     ::close(fds[1]);
-    ::usleep(static_cast<useconds_t>(delay_us(rng)));
+    const int wait_for = saves_before(rng);
+    std::vector<uint64_t> reported;
+    uint64_t n = 0;
+    while (static_cast<int>(reported.size()) < wait_for &&
+           ::read(fds[0], &n, sizeof n) == static_cast<ssize_t>(sizeof n))
+      reported.push_back(n);
+    ::usleep(static_cast<useconds_t>(into_save(rng) * save_us));
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
         << "the writer exited by itself with " << WEXITSTATUS(status);
-    std::vector<uint64_t> reported;
-    uint64_t n = 0;
+    // The writer is dead, so this reads to the end of what it reported.
     while (::read(fds[0], &n, sizeof n) == static_cast<ssize_t>(sizeof n)) reported.push_back(n);
     ::close(fds[0]);
+    ASSERT_GE(static_cast<int>(reported.size()), wait_for);
     if (!reported.empty()) ++kills_with_progress;
 
     // Last completed is `last` (reported) or `last + 1` (completed, not yet reported).
@@ -935,11 +965,12 @@ TEST_P(CrashTest, SigkillDuringSavesLeavesTheLastOrThePreviousSnapshot) {
     on_disk = got;
     start = got + 1;
   }
-  // The kills must have hit a writer that was making progress.
-  EXPECT_GE(kills_with_progress, kills / 2);
-  std::cout << "[ crash    ] " << (link_previous ? "hard link" : "rename") << ": " << kills
-            << " kills, " << kills_with_progress << " after completed saves, "
-            << kills_in_link_window << " between the link and the rename, " << kills_between_renames
+  // Most kills hit a writer that had completed saves (all those with wait_for > 0).
+  EXPECT_GT(kills_with_progress, 0);
+  std::cout << "[ crash    ] " << (link_previous ? "hard link" : "rename") << ", seed " << seed
+            << ", save " << static_cast<int>(save_us) << " us: " << kills << " kills, "
+            << kills_with_progress << " after completed saves, " << kills_in_link_window
+            << " between the link and the rename, " << kills_between_renames
             << " with only .prev left, last snapshot " << on_disk << "\n";
 }
 
