@@ -8,6 +8,8 @@ target_link_libraries(mrmp_unit_tests PRIVATE mrmp_core mrmp_io GTest::gtest GTe
 target_compile_options(mrmp_unit_tests PRIVATE ${MRMP_WARNINGS})
 target_compile_definitions(mrmp_unit_tests PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
+# mrmpd and its clients over loopback DDS (real processes).
+add_subdirectory(service)
 # rapidcheck: fewer cases per property keep the suite (and its sanitizer run) within minutes.
 gtest_discover_tests(mrmp_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "RC_PARAMS=max_success=30")
 
@@ -25,6 +27,10 @@ if(MRMP_BUILD_BENCH)
   target_link_libraries(mrmp_core_bench PRIVATE mrmp_core mrmp_io benchmark::benchmark)
   target_compile_options(mrmp_core_bench PRIVATE ${MRMP_WARNINGS})
   target_compile_definitions(mrmp_core_bench PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Conflict detection: broadphase against brute force, 32 agents x 200 steps.
+  add_executable(mrmp_conflict_bench bench/conflict_bench.cpp)
+  target_link_libraries(mrmp_conflict_bench PRIVATE mrmp_core benchmark::benchmark)
+  target_compile_options(mrmp_conflict_bench PRIVATE ${MRMP_WARNINGS})
 endif()
 
 add_test(NAME cli.bad_input

@@ -46,24 +46,33 @@ NearestNeighbors::NearestNeighbors(std::vector<Dimension> dimensions)
 NearestNeighbors::~NearestNeighbors() = default;
 NearestNeighbors::NearestNeighbors(NearestNeighbors&&) noexcept = default;
 
+namespace {
+
+// The embedding of q (see NearestNeighbors), appended to `out`.
+void embed_into(const std::vector<NearestNeighbors::Dimension>& dims, const Config& q,
+                std::vector<double>* out) {
+  for (size_t i = 0; i < dims.size(); ++i) {
+    const double x = q[static_cast<Eigen::Index>(i)];
+    if (dims[i].wrapped) {
+      out->push_back(std::cos(x) * dims[i].scale);
+      out->push_back(std::sin(x) * dims[i].scale);
+    } else {
+      out->push_back(x * dims[i].scale);
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<double> NearestNeighbors::embed(const Config& q) const {
   std::vector<double> e;
   e.reserve(index_->points.dim);
-  for (size_t i = 0; i < dims_.size(); ++i) {
-    const double x = q[static_cast<Eigen::Index>(i)];
-    if (dims_[i].wrapped) {
-      e.push_back(std::cos(x) * dims_[i].scale);
-      e.push_back(std::sin(x) * dims_[i].scale);
-    } else {
-      e.push_back(x * dims_[i].scale);
-    }
-  }
+  embed_into(dims_, q, &e);
   return e;
 }
 
 void NearestNeighbors::add(const Config& q) {
-  const std::vector<double> e = embed(q);
-  index_->points.data.insert(index_->points.data.end(), e.begin(), e.end());
+  embed_into(dims_, q, &index_->points.data);
   const size_t n = index_->points.kdtree_get_point_count();
   index_->tree->addPoints(n - 1, n - 1);
 }
@@ -75,14 +84,18 @@ size_t NearestNeighbors::size() const {
 std::vector<int> NearestNeighbors::nearest(const Config& q, int k) const {
   const size_t n = std::min(size(), static_cast<size_t>(std::max(k, 0)));
   if (n == 0) return {};
-  const std::vector<double> e = embed(q);
-  std::vector<size_t> ids(n);
-  std::vector<double> d2(n);
+  // Per-thread buffers: queries allocate only their answer.
+  thread_local std::vector<double> e, d2;
+  thread_local std::vector<size_t> ids;
+  e.clear();
+  embed_into(dims_, q, &e);
+  ids.resize(n);
+  d2.resize(n);
   nanoflann::KNNResultSet<double, size_t, size_t> result(n);
   result.init(ids.data(), d2.data());
   index_->tree->findNeighbors(result, e.data(), nanoflann::SearchParams());
-  std::vector<int> out;
-  for (size_t i = 0; i < result.size(); ++i) out.push_back(static_cast<int>(ids[i]));
+  std::vector<int> out(result.size());
+  for (size_t i = 0; i < result.size(); ++i) out[i] = static_cast<int>(ids[i]);
   return out;
 }
 
@@ -138,6 +151,61 @@ double unit(uint64_t& state) {
   return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
 }
 
+// MotionValidator::check_motion(a, b, steps), answered without its per-call
+// and per-configuration allocations: the same configurations (bit for bit:
+// a + f * (b - a) with the shortest turn, for the union of the resolution
+// fractions i / n and the tenths of the steps, merged instead of sorted),
+// checked by the same ValidityChecker in the same bisection order, in buffers
+// kept per thread. This is where a PRM spends its time (profiled: a quarter of
+// check_motion was its own overhead). If check_motion changes, this must too;
+// `mrmp bench prm` compares the roadmaps with OMPL's, which calls check_motion.
+bool check_edge(const MotionValidator& motion, const RobotModel& model, const Config& a,
+                const Config& b, int steps) {
+  struct Scratch {
+    std::vector<double> fractions;
+    std::vector<std::pair<size_t, size_t>> queue;
+    Config d, q;
+  };
+  thread_local Scratch s;
+  const double reach = model.max_displacement(a, b);
+  const long n = std::max<long>(1, static_cast<long>(std::ceil(reach / motion.resolution())));
+  const long sub = 10L * steps;
+  s.fractions.clear();
+  for (long i = 1, j = 1; i < n || j < sub;) {
+    const double fi = i < n ? static_cast<double>(i) / static_cast<double>(n)
+                            : std::numeric_limits<double>::infinity();
+    const double fj = j < sub ? static_cast<double>(j) / static_cast<double>(sub)
+                              : std::numeric_limits<double>::infinity();
+    if (fi <= fj) {
+      s.fractions.push_back(fi);
+      ++i;
+      if (fi == fj) ++j;  // one check for a fraction in both sequences
+    } else {
+      s.fractions.push_back(fj);
+      ++j;
+    }
+  }
+  if (s.fractions.empty()) return true;
+  s.d = model.difference(a, b);
+  const ValidityChecker& checker = motion.checker();
+  // Midpoints first: collisions are found sooner than by a sweep.
+  s.queue.clear();
+  s.queue.emplace_back(0, s.fractions.size());
+  for (size_t head = 0; head < s.queue.size(); ++head) {
+    const auto [lo, hi] = s.queue[head];
+    if (lo >= hi) continue;
+    const size_t mid = lo + (hi - lo) / 2;
+    s.q = a + s.fractions[mid] * s.d;
+    for (Eigen::Index i = 0; i < s.q.size(); ++i) {
+      if (model.is_wrapped(static_cast<int>(i))) s.q[i] = wrap_angle(s.q[i]);
+    }
+    if (!checker.is_valid(s.q)) return false;
+    s.queue.emplace_back(lo, mid);
+    s.queue.emplace_back(mid + 1, hi);
+  }
+  return true;
+}
+
 }  // namespace
 
 Prm::Prm(std::shared_ptr<const MotionValidator> motion, PrmOptions options)
@@ -173,7 +241,7 @@ void Prm::link(int v) {
     if (u == v || roadmap_.has_edge(u, v)) continue;
     const Config& p = roadmap_.vertex(u);
     const int steps = steps_for(p, q);
-    if (motion_->check_motion(p, q, steps))
+    if (check_edge(*motion_, model(), p, q, steps))
       roadmap_.add_edge(u, v, steps, model().motion_time(p, q));
   }
 }

@@ -5,8 +5,12 @@
 //
 // Broadphase: per time step, each agent gets an AABB that contains it over the
 // whole step (its AABB at the step's start, grown by the most any of its points
-// can move during the step); an FCL dynamic AABB tree finds the overlapping
-// pairs, and only those pairs are narrow-phase checked at the step's sub-steps.
+// can move during the step); sweep and prune along x finds the overlapping
+// pairs, and only those pairs are checked at the step's sub-steps: first their
+// exact AABBs at the sub-step, then the FCL narrow phase where those touch.
+// The boxes are filters only (never tighter than the robots), so the answer is
+// the brute-force one. A mobile robot's box is its box at the same rotation,
+// translated, so boxes of robots that do not turn cost a few additions.
 #pragma once
 
 #include <memory>
@@ -32,8 +36,9 @@ class ConflictDetector {
   ConflictDetector& operator=(const ConflictDetector&) = delete;
 
   // samples[a][k]: agent a's configuration at sub-step k, up to its arrival;
-  // it stays at the last one after that. Returns the earliest conflict; ties
-  // go to the lowest (i, j).
+  // it stays at the last one after that. Within each step an agent moves along
+  // a straight segment (roadmap edges last whole steps): the step boxes rely
+  // on it. Returns the earliest conflict; ties go to the lowest (i, j).
   // When `num_conflicts` is given, the scan goes on to the end and counts
   // the agent pairs that collide at some sub-step.
   std::optional<TeamConflict> first_conflict(const std::vector<const std::vector<Config>*>& samples,
@@ -43,6 +48,7 @@ class ConflictDetector {
   std::optional<TeamConflict> first_conflict_brute_force(
       const std::vector<const std::vector<Config>*>& samples) const;
 
+  // FCL narrow-phase calls (robots_collide) so far.
   long narrow_phase_calls() const { return narrow_calls_; }
 
  private:
