@@ -6,7 +6,8 @@
 // independent check (check_mapf_solution) accepts it and its cost matches.
 // With --sweep, a map's sweep over increasing K stops after the first K at
 // which fewer than half of its scens were solved, and the largest K with at
-// least half solved is printed per map. runtime_s is wall-clock time (the
+// least half solved is printed per map; at that last K, the scens left once
+// fewer than half can be solved are not run. runtime_s is wall-clock time (the
 // time limit is on it too); cpu_s is the process CPU time.
 #include <algorithm>
 #include <ctime>
@@ -37,6 +38,7 @@ struct Options {
   std::string paths;
   bool sweep = false;
   bool plain = false;
+  bool no_dg = false;
 };
 
 const char* outcome_name(CbsOutcome o) {
@@ -135,6 +137,7 @@ int run(const Options& opt) {
   gopt.time_limit_s = opt.time_limit;
   gopt.prioritize = !opt.plain;
   gopt.heuristic = !opt.plain;
+  gopt.dependency = !opt.no_dg && !opt.plain;
   bool invalid = false;
   std::vector<std::pair<std::string, int>> summary;  // map, largest K with >= half solved
   for (size_t mi = 0; mi < maps.size(); ++mi) {
@@ -143,7 +146,10 @@ int run(const Options& opt) {
     int best_k = 0;
     for (int k : ks) {
       int solved = 0, ran = 0;
+      const int total = static_cast<int>(scens_of[mi].size());
       for (const auto& [scen_path, rows] : scens_of[mi]) {
+        // With --sweep, a K already below half solved needs no more runs.
+        if (opt.sweep && 2 * (solved + total - ran) < total) break;
         MapfProblem problem;
         try {
           problem = io::mapf_problem(maps[mi].grid, rows, static_cast<size_t>(k), scen_path);
@@ -195,8 +201,8 @@ int run(const Options& opt) {
           }
         }
       }
-      if (2 * solved >= ran) best_k = std::max(best_k, k);
-      if (opt.sweep && 2 * solved < ran) break;
+      if (2 * solved >= total) best_k = std::max(best_k, k);
+      if (opt.sweep && 2 * solved < total) break;
     }
     summary.emplace_back(map_name, best_k);
   }
@@ -227,6 +233,9 @@ void add_bench_mapf(CLI::App& bench, int* exit_code) {
                 "per map, stop after the first K with fewer than half of the scens solved");
   cmd->add_flag("--plain", opt->plain,
                 "plain CBS: split on the earliest conflict, no MDDs or heuristic");
+  cmd->add_flag("--no-dg", opt->no_dg,
+                "without the DG heuristic (pairs whose MDDs admit no conflict-free joint "
+                "path); cardinal pairs only");
   cmd->callback([opt, exit_code] { *exit_code = run(*opt); });
 }
 

@@ -148,19 +148,24 @@ long joint_astar(const GridMap& m, const std::vector<int>& starts, const std::ve
   return -1;
 }
 
-MapfResult cbs(const MapfProblem& p, bool prioritize = true, long node_limit = 200000) {
+// How CBS splits: plain (earliest conflict), cardinal first with the CG
+// heuristic, and that plus the DG heuristic.
+enum class Mode { kPlain, kCardinal, kDependency };
+
+MapfResult cbs(const MapfProblem& p, Mode mode = Mode::kCardinal, long node_limit = 200000) {
   GridMapfOptions o;
   o.time_limit_s = 20;
   o.node_limit = node_limit;
-  o.prioritize = prioritize;
-  o.heuristic = prioritize;
+  o.prioritize = mode != Mode::kPlain;
+  o.heuristic = mode != Mode::kPlain;
+  o.dependency = mode == Mode::kDependency;
   return solve_grid_mapf(p, o);
 }
 
 // CBS's answer: optimal (equal to the joint A*), and accepted by the check.
-void expect_optimal(const MapfProblem& p, const std::string& what, bool prioritize = true) {
+void expect_optimal(const MapfProblem& p, const std::string& what, Mode mode = Mode::kCardinal) {
   const long joint = joint_astar(*p.map, p.starts, p.goals);
-  const MapfResult r = cbs(p, prioritize, joint < 0 ? 2000 : 200000);
+  const MapfResult r = cbs(p, mode, joint < 0 ? 2000 : 200000);
   if (joint < 0) {
     EXPECT_NE(r.outcome, CbsOutcome::kSolved) << what;
     return;
@@ -179,7 +184,8 @@ TEST(GridMapf, CorridorWithPocketNeedsASidestep) {
   MapfProblem p{&m, {m.cell(0, 0), m.cell(3, 0)}, {m.cell(3, 0), m.cell(0, 0)}};
   EXPECT_EQ(joint_astar(m, p.starts, p.goals), 8);
   expect_optimal(p, "pocket");
-  expect_optimal(p, "pocket plain", false);
+  expect_optimal(p, "pocket plain", Mode::kPlain);
+  expect_optimal(p, "pocket dg", Mode::kDependency);
 }
 
 TEST(GridMapf, CrossingNeedsAWait) {
@@ -187,6 +193,7 @@ TEST(GridMapf, CrossingNeedsAWait) {
   MapfProblem p{&m, {m.cell(0, 1), m.cell(1, 0)}, {m.cell(2, 1), m.cell(1, 2)}};
   EXPECT_EQ(joint_astar(m, p.starts, p.goals), 5);  // 2 + 2 + one wait
   expect_optimal(p, "cross");
+  expect_optimal(p, "cross dg", Mode::kDependency);
 }
 
 TEST(GridMapf, AgentAtItsGoalStepsAsideAndBack) {
@@ -197,6 +204,7 @@ TEST(GridMapf, AgentAtItsGoalStepsAsideAndBack) {
   const long joint = joint_astar(m, p.starts, p.goals);
   EXPECT_EQ(joint, 7);  // agent 1: 4; agent 0: out at 2, back at 3
   expect_optimal(p, "goal holding");
+  expect_optimal(p, "goal holding dg", Mode::kDependency);
   const MapfResult r = cbs(p);
   ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
   EXPECT_EQ(grid_arrival(r.paths[0]), 3);
@@ -206,7 +214,7 @@ TEST(GridMapf, HeadOnInACorridorHasNoSolution) {
   const GridMap m = grid_from({"..."});
   MapfProblem p{&m, {m.cell(0, 0), m.cell(2, 0)}, {m.cell(2, 0), m.cell(0, 0)}};
   EXPECT_EQ(joint_astar(m, p.starts, p.goals), -1);
-  const MapfResult r = cbs(p, true, 500);
+  const MapfResult r = cbs(p, Mode::kCardinal, 500);
   EXPECT_NE(r.outcome, CbsOutcome::kSolved);
 }
 
@@ -249,7 +257,7 @@ TEST(GridMapf, MatchesJointAStarOnRandomSmallGrids) {
     if (!pick_cells(m, k, rng, &p.starts, &p.goals)) continue;
     ++compared;
     solved += joint_astar(m, p.starts, p.goals) >= 0 ? 1 : 0;
-    expect_optimal(p, "random grid " + std::to_string(trial), trial % 4 != 0);
+    expect_optimal(p, "random grid " + std::to_string(trial), static_cast<Mode>(trial % 3));
   }
   EXPECT_GT(compared, 100);
   EXPECT_GT(solved, 60);  // most are solvable, so the comparison is about costs
@@ -283,7 +291,8 @@ TEST(GridMapf, MatchesJointAStarOnCutsOfTheBundledMaps) {
       const size_t k = trial % 3 == 0 ? 2 : 3;
       if (!pick_cells(m, k, rng, &p.starts, &p.goals)) continue;
       ++compared;
-      expect_optimal(p, std::string(name) + " cut " + std::to_string(trial));
+      expect_optimal(p, std::string(name) + " cut " + std::to_string(trial),
+                     trial % 2 == 0 ? Mode::kCardinal : Mode::kDependency);
     }
   }
   EXPECT_GT(compared, 40);

@@ -1,6 +1,7 @@
 #include "mrmp/core/grid_mapf.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -427,6 +428,8 @@ const GridMapfEnv::Mdd& GridMapfEnv::mdd(size_t agent, const std::vector<Constra
   std::vector<uint8_t> next(static_cast<size_t>(cells), 0);
   next[static_cast<size_t>(goal)] = 1;
   out.single[static_cast<size_t>(arrival)] = goal;
+  out.layers.assign(static_cast<size_t>(arrival) + 1, {});
+  out.layers[static_cast<size_t>(arrival)] = {goal};
   for (int t = arrival - 1; t >= 0; --t) {
     std::vector<int> kept;
     for (int c : layer[static_cast<size_t>(t)]) {
@@ -443,6 +446,7 @@ const GridMapfEnv::Mdd& GridMapfEnv::mdd(size_t agent, const std::vector<Constra
     for (int c : layer[static_cast<size_t>(t) + 1]) next[static_cast<size_t>(c)] = 0;
     for (int c : kept) next[static_cast<size_t>(c)] = 1;
     if (kept.size() == 1) out.single[static_cast<size_t>(t)] = kept.front();
+    out.layers[static_cast<size_t>(t)] = kept;
   }
   return mdds_.emplace(std::move(key), std::move(out)).first->second;
 }
@@ -496,6 +500,58 @@ long min_vertex_cover(const std::vector<std::pair<int, int>>& edges) {
 
 }  // namespace
 
+// Whether no pair of paths, one from each MDD, is free of conflicts between
+// the two: a search over joint (cell of a, cell of b) states per step. Either
+// agent stays at its goal after its arrival.
+bool GridMapfEnv::dependent(size_t a, const Mdd& ma, const std::vector<Constraint>& ca, size_t b,
+                            const Mdd& mb, const std::vector<Constraint>& cb) {
+  auto it = dependent_.find({&ma, &mb});
+  if (it != dependent_.end()) return it->second;
+  ++stats_.dependency_checks;
+  const GridMap& m = *problem_.map;
+  const int cells = m.cells();
+  const ConstraintSet sa(ca, cells, m.width, problem_.goals[a]);
+  const ConstraintSet sb(cb, cells, m.width, problem_.goals[b]);
+  const int ta = static_cast<int>(ma.layers.size()) - 1;
+  const int tb = static_cast<int>(mb.layers.size()) - 1;
+  const int horizon = std::max(ta, tb);
+  auto layer = [](const Mdd& md, int t) -> const std::vector<int>& {
+    return md.layers[static_cast<size_t>(std::min(t, static_cast<int>(md.layers.size()) - 1))];
+  };
+  auto adjacent = [&](int u, int v) {
+    const int d = std::abs(u - v);
+    return d == 0 || d == m.width || (d == 1 && u / m.width == v / m.width);
+  };
+  std::vector<std::pair<int, int>> frontier{{problem_.starts[a], problem_.starts[b]}};
+  std::unordered_set<long> seen;
+  long work = 0;
+  bool result = false;
+  for (int t = 0; t < horizon && !result; ++t) {
+    std::vector<std::pair<int, int>> next;
+    seen.clear();
+    const auto& la = layer(ma, t + 1);
+    const auto& lb = layer(mb, t + 1);
+    for (const auto& [u, v] : frontier) {
+      for (int u2 : la) {
+        if (!adjacent(u, u2) || !sa.edge_ok(u, u2, t, cells, m.width)) continue;
+        for (int v2 : lb) {
+          if (++work > 400000) {
+            dependent_[{&ma, &mb}] = false;  // unknown: claim nothing
+            return false;
+          }
+          if (u2 == v2 || (u2 == v && v2 == u && u != u2)) continue;
+          if (!adjacent(v, v2) || !sb.edge_ok(v, v2, t, cells, m.width)) continue;
+          if (seen.insert(static_cast<long>(u2) * cells + v2).second) next.push_back({u2, v2});
+        }
+      }
+    }
+    frontier = std::move(next);
+    if (frontier.empty()) result = true;
+  }
+  dependent_[{&ma, &mb}] = result;
+  return result;
+}
+
 std::optional<GridConflict> GridMapfEnv::choose_conflict(
     const std::vector<Path>& paths, const std::vector<std::vector<Constraint>>& constraints,
     long* num_conflicts, long* heuristic) {
@@ -536,9 +592,18 @@ std::optional<GridConflict> GridMapfEnv::choose_conflict(
   } else {
     ++stats_.non_cardinal_splits;
   }
-  if (options_.heuristic && !cardinal_pairs.empty()) {
+  std::set<std::pair<size_t, size_t>> edge_pairs = cardinal_pairs;
+  if (options_.heuristic && options_.dependency) {
+    for (const auto& [a, b] : pairs) {
+      if (edge_pairs.count({a, b}) != 0) continue;
+      const Mdd& ma = mdd(a, constraints[a], paths[a]);
+      const Mdd& mb = mdd(b, constraints[b], paths[b]);
+      if (dependent(a, ma, constraints[a], b, mb, constraints[b])) edge_pairs.insert({a, b});
+    }
+  }
+  if (options_.heuristic && !edge_pairs.empty()) {
     std::vector<std::pair<int, int>> edges;
-    for (const auto& [a, b] : cardinal_pairs)
+    for (const auto& [a, b] : edge_pairs)
       edges.push_back({static_cast<int>(a), static_cast<int>(b)});
     *heuristic = min_vertex_cover(edges);
   }

@@ -32,6 +32,23 @@
 //   // Deadline or cancellation.
 //   bool stop() const;
 //
+// Optional member (used when present, else first_conflict):
+//
+//   // The conflict to split on (e.g. a cardinal one first), in
+//   // `num_conflicts` the conflicting pairs, and in `heuristic` an admissible
+//   // estimate h >= 0: every conflict-free set of paths below the node (the
+//   // node's constraints and more) costs at least the node's cost + h.
+//   // `constraints` are the node's, per agent.
+//   std::optional<Conflict> choose_conflict(
+//       const std::vector<Path>& paths,
+//       const std::vector<std::vector<Constraint>>& constraints,
+//       long* num_conflicts, long* heuristic);
+//
+// With it, nodes are ordered by cost + h (a child's key is at least its
+// parent's, as its subtree is part of the parent's), `cutoff` and
+// `lower_bound` apply to that key, and a bypassed node is evaluated again
+// under its own constraints. Without it h = 0 and the search is as below.
+//
 // The conflict tree is explored lowest cost first; among equal costs the node
 // with fewer conflicting pairs goes first (ties broken this way keep the
 // answer optimal and shrink the tree), then the node generated first, so the
@@ -51,10 +68,22 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace mrmp {
+
+namespace cbs_detail {
+template <class E, class = void>
+struct HasChooseConflict : std::false_type {};
+template <class E>
+struct HasChooseConflict<
+    E, std::void_t<decltype(std::declval<E&>().choose_conflict(
+           std::declval<const std::vector<typename E::Path>&>(),
+           std::declval<const std::vector<std::vector<typename E::Constraint>>&>(),
+           std::declval<long*>(), std::declval<long*>()))>> : std::true_type {};
+}  // namespace cbs_detail
 
 enum class CbsCost { kSumOfCosts, kMakespan };
 
@@ -118,9 +147,9 @@ class Cbs {
       root->costs[a] = env_.path_cost(root->paths[a]);
     }
     root->cost = team_cost(root->costs);
-    root->conflict = env_.first_conflict(root->paths, &root->num_conflicts);
+    evaluate(*root);
     root->id = result.generated++;
-    if (root->cost >= cutoff_) return result;
+    if (root->key() >= cutoff_) return result;
     OpenList open(suboptimality_);
     open.push(root);
     while (!open.empty()) {
@@ -137,7 +166,8 @@ class Cbs {
       if (!node->planned) {
         // A lazy child reached at its parent's cost: plan it now, and put it
         // back under its real cost.
-        if (plan_child(*node) && node->cost < cutoff_) {
+        const long parent_key = node->key();
+        if (plan_child(*node) && pathmax(*node, parent_key) < cutoff_) {
           node->planned = true;
           node->id = result.generated++;
           open.push(std::move(node));
@@ -183,8 +213,14 @@ class Cbs {
           const size_t agent = child->replan.front();
           node->paths[agent] = std::move(child->paths[agent]);
           node->costs[agent] = child->costs[agent];
-          node->conflict = std::move(child->conflict);
-          node->num_conflicts = child->num_conflicts;
+          if constexpr (kHasChoose) {
+            const long key = node->key();
+            evaluate(*node);
+            node->h = std::max(node->h, key - node->cost);
+          } else {
+            node->conflict = std::move(child->conflict);
+            node->num_conflicts = child->num_conflicts;
+          }
           open.push(node);
           --result.expanded;  // the node goes back to the open list
           bypassed = true;
@@ -194,7 +230,10 @@ class Cbs {
       }
       if (bypassed) continue;
       for (auto& child : children) {
-        if (child->cost >= cutoff_) continue;
+        if constexpr (kHasChoose) {
+          if (child->planned) child->h = std::max(child->h, node->key() - child->cost);
+        }
+        if (child->key() >= cutoff_) continue;
         child->id = result.generated++;
         open.push(std::move(child));
       }
@@ -209,12 +248,32 @@ class Cbs {
     std::vector<Path> paths;
     std::vector<long> costs;
     long cost = 0;
+    long h = 0;  // from choose_conflict; 0 without it
     std::optional<typename Environment::Conflict> conflict;
     long num_conflicts = 0;
     long id = 0;
     bool planned = true;
     std::vector<size_t> replan;  // agents whose constraints this node added
+    long key() const { return cost + h; }
   };
+
+  static constexpr bool kHasChoose = cbs_detail::HasChooseConflict<Environment>::value;
+
+  // The node's key, raised to its parent's (with choose_conflict only).
+  static long pathmax(Node& node, long parent_key) {
+    if constexpr (kHasChoose) node.h = std::max(node.h, parent_key - node.cost);
+    return node.key();
+  }
+
+  void evaluate(Node& node) {
+    if constexpr (kHasChoose) {
+      node.h = 0;
+      node.conflict =
+          env_.choose_conflict(node.paths, node.constraints, &node.num_conflicts, &node.h);
+    } else {
+      node.conflict = env_.first_conflict(node.paths, &node.num_conflicts);
+    }
+  }
 
   // Open nodes ordered by (cost, conflicts, id); with w > 1 the pick is the
   // fewest conflicts among those within w of the smallest cost.
@@ -222,14 +281,14 @@ class Cbs {
    public:
     explicit OpenList(double w) : w_(w) {}
     bool empty() const { return nodes_.empty(); }
-    long min_cost() const { return (*nodes_.begin())->cost; }
+    long min_cost() const { return (*nodes_.begin())->key(); }
     void push(std::shared_ptr<Node> n) { nodes_.insert(std::move(n)); }
     std::shared_ptr<Node> pop() {
       auto best = nodes_.begin();
       if (w_ > 1.0) {
         const double bound = w_ * static_cast<double>(min_cost());
         for (auto it = nodes_.begin();
-             it != nodes_.end() && static_cast<double>((*it)->cost) <= bound; ++it) {
+             it != nodes_.end() && static_cast<double>((*it)->key()) <= bound; ++it) {
           if ((*it)->num_conflicts < (*best)->num_conflicts) best = it;
         }
       }
@@ -241,7 +300,7 @@ class Cbs {
    private:
     struct Less {
       bool operator()(const std::shared_ptr<Node>& a, const std::shared_ptr<Node>& b) const {
-        if (a->cost != b->cost) return a->cost < b->cost;
+        if (a->key() != b->key()) return a->key() < b->key();
         if (a->num_conflicts != b->num_conflicts) return a->num_conflicts < b->num_conflicts;
         return a->id < b->id;
       }
@@ -258,7 +317,7 @@ class Cbs {
       child.costs[agent] = env_.path_cost(child.paths[agent]);
     }
     child.cost = team_cost(child.costs);
-    child.conflict = env_.first_conflict(child.paths, &child.num_conflicts);
+    evaluate(child);
     return true;
   }
 

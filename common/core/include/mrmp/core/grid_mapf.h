@@ -13,14 +13,17 @@
 // paths it prefers fewer conflicts with the other agents' current paths. The
 // high level splits on cardinal conflicts first (from MDDs: every shortest
 // path of the agent under its constraints passes there), then semi-cardinal,
-// and adds the CBSH heuristic (a minimum vertex cover of the cardinal conflict
-// graph), which is admissible, so the answer stays optimal.
+// and orders nodes by cost + h with the CBSH heuristic h: a minimum vertex
+// cover of the graph of agent pairs that cannot both keep their costs (a
+// cardinal conflict, or, with `dependency`, MDDs that admit no conflict-free
+// joint path: the DG heuristic). h is admissible, so the answer stays optimal.
 #pragma once
 
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -95,6 +98,7 @@ struct GridMapfStats {
   long low_level_calls = 0;
   long low_level_expansions = 0;
   long mdds_built = 0;
+  long dependency_checks = 0;
   double low_level_s = 0;
   double conflicts_s = 0;  // finding, classifying conflicts and the heuristic (MDDs included)
   long cardinal_splits = 0;
@@ -109,6 +113,9 @@ struct GridMapfOptions {
   // splitting on the earliest conflict.
   bool prioritize = true;
   bool heuristic = true;
+  // Also count pairs whose MDDs admit no conflict-free joint path at their
+  // current costs (the DG heuristic of CBSH), not only cardinal pairs.
+  bool dependency = true;
 };
 
 // The environment for Cbs<GridMapfEnv> (see the contract at the top of cbs.h).
@@ -139,7 +146,8 @@ class GridMapfEnv {
 
  private:
   struct Mdd {
-    std::vector<int> single;  // per step 0..arrival: the only cell of that layer, or -1
+    std::vector<int> single;               // per step 0..arrival: the only cell, or -1
+    std::vector<std::vector<int>> layers;  // per step 0..arrival: the cells
   };
   struct MddKey {
     size_t agent;
@@ -154,6 +162,8 @@ class GridMapfEnv {
 
   const Mdd& mdd(size_t agent, const std::vector<Constraint>& constraints, const Path& path);
   std::vector<Conflict> all_conflicts(const std::vector<Path>& paths) const;
+  bool dependent(size_t a, const Mdd& ma, const std::vector<Constraint>& ca, size_t b,
+                 const Mdd& mb, const std::vector<Constraint>& cb);
 
   const MapfProblem& problem_;
   GridMapfOptions options_;
@@ -161,7 +171,8 @@ class GridMapfEnv {
   mutable long stop_counter_ = 0;
   mutable bool stopped_ = false;
   std::unordered_map<int, std::vector<int>> distances_;
-  std::unordered_map<MddKey, Mdd, MddKeyHash> mdds_;
+  std::unordered_map<MddKey, Mdd, MddKeyHash> mdds_;  // node-based: references stay valid
+  std::map<std::pair<const Mdd*, const Mdd*>, bool> dependent_;
   GridMapfStats stats_;
   // Low-level scratch, indexed by step * cells + cell, reused between calls.
   std::vector<uint32_t> stamp_;
