@@ -12,7 +12,7 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 
 # Under the sanitizers: every unit test but the CLI ones (the CLI is not built
 # there) and the three largest searches, which the plain build runs.
-asan_exclude='^cli\.|3agents|crossing_16|Property'
+asan_exclude='^cli\.|^service\.|3agents|crossing_16|Property'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF

@@ -8,6 +8,8 @@ target_link_libraries(mrmp_unit_tests PRIVATE mrmp_core mrmp_io GTest::gtest GTe
 target_compile_options(mrmp_unit_tests PRIVATE ${MRMP_WARNINGS})
 target_compile_definitions(mrmp_unit_tests PRIVATE MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
+# mrmpd and its clients over loopback DDS (real processes).
+add_subdirectory(service)
 # rapidcheck: fewer cases per property keep the suite (and its sanitizer run) within minutes.
 gtest_discover_tests(mrmp_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "RC_PARAMS=max_success=30")
 

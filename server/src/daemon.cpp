@@ -71,6 +71,7 @@ struct Job {
   std::atomic<bool> cancel{false};
   Progress progress;
   Clock::time_point received = Clock::now();
+  bool from_robot_goals = false;  // some agent's goal came from mrmp/robot_goal
   std::mutex status_mutex;  // orders progress updates before the final status
   bool finished = false;
   bool started = false;
@@ -362,6 +363,16 @@ void Daemon::Impl::flush_batches(bool all) {
     r.request_id = "auto-" + it->first + "-" + std::to_string(++auto_requests);
     r.client_id = config.server_id;
     r.workspace = it->first;
+    {
+      // Auto requests plan with the workspace's planner defaults.
+      std::lock_guard<std::mutex> lock(workspaces_mutex);
+      auto ws = workspaces.find(it->first);
+      if (ws != workspaces.end()) {
+        r.options.time_limit = ws->second->base.planner.time_limit;
+        r.options.seed = ws->second->base.planner.seed;
+        r.options.allow_wait = ws->second->base.planner.allow_wait;
+      }
+    }
     for (const std::string& robot : it->second.robots) {
       msg::AgentSpec a;
       a.id = robot;
@@ -405,7 +416,10 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
   };
   if (!r.team_id.empty()) {
     for (const auto& [key, g] : goals) {
-      if (key.first == r.workspace && g.team_id == r.team_id) sc.agents.push_back(agent_from_goal(g));
+      if (key.first == r.workspace && g.team_id == r.team_id) {
+        sc.agents.push_back(agent_from_goal(g));
+        job->from_robot_goals = true;
+      }
     }
     if (sc.agents.empty()) {
       return RequestError{"unknown_team", "no robot of workspace '" + r.workspace +
@@ -423,6 +437,7 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
                             s.id};
       }
       sc.agents.push_back(agent_from_goal(it->second));
+      job->from_robot_goals = true;
     } else {
       Agent a;
       a.id = s.id;
@@ -636,9 +651,10 @@ void Daemon::Impl::run_job(Job& job) {
 }
 
 void Daemon::Impl::publish_plans(Job& job, const Plan& plan) {
-  // Invalid requests never reach the robots' plan topics: their previous
-  // plans stay valid. Every other outcome tells each robot what happened.
-  if (plan.status == Status::kInvalidRequest) return;
+  // An invalid request from a planner front end never reaches the robots'
+  // plan topics, so their previous plans stay. Every other outcome, and any
+  // outcome of a request built from the robots' own goals, tells each robot.
+  if (plan.status == Status::kInvalidRequest && !job.from_robot_goals) return;
   for (const Agent& a : job.scenario.agents) {
     msg::RobotPlan rp;
     rp.workspace = job.workspace_name;
@@ -831,6 +847,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
   d.publish_server_status();
   auto next_status = Clock::now();
   auto next_progress = Clock::now();
+  uint64_t last_served = 0;
   while (!stop.load()) {
     waitset.wait(std::chrono::milliseconds(20));
     d.ping_reader.take([&](const mrmp_msg_Ping& p, const dds_sample_info_t&) {
@@ -854,7 +871,9 @@ void Daemon::run(const std::atomic<bool>& stop) {
       d.publish_progress();
       next_progress = now + milliseconds(static_cast<long>(d.config.progress_period_s * 1000));
     }
-    if (now >= next_status) {
+    const uint64_t served_now = d.served.load();
+    if (now >= next_status || served_now != last_served) {
+      last_served = served_now;
       d.publish_server_status();
       d.expire_statuses();
       next_status = now + milliseconds(static_cast<long>(d.config.status_period_s * 1000));

@@ -1,0 +1,558 @@
+// Integration tests of the planning service: real mrmpd processes, real
+// client processes (the mrmp CLI) and this process as a DDS participant, over
+// loopback Cyclone DDS (deploy/cyclonedds-loopback.xml). Each test gets its
+// own domain id and discovery tag, so that tests run in parallel stay apart.
+// Every plan goes through the independent validator.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "mrmp/client/clients.h"
+#include "mrmp/core/plan_validator.h"
+#include "mrmp/io/plan_json.h"
+#include "mrmp/io/scenario_loader.h"
+
+namespace mrmp {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+std::string example(const std::string& name) {
+  return std::string(MRMP_SOURCE_DIR) + "/examples/" + name;
+}
+
+// A child process with its output in a log file; killed if still running
+// when it goes out of scope.
+class Process {
+ public:
+  Process(const std::vector<std::string>& argv, const std::string& log) : log_(log) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        dup2(fd, 1);
+        dup2(fd, 2);
+      }
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+  }
+  ~Process() {
+    if (pid_ > 0 && running()) {
+      kill(pid_, SIGKILL);
+      wait_for(5s);
+    }
+  }
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  bool running() {
+    if (exited_) return false;
+    int st = 0;
+    const pid_t r = waitpid(pid_, &st, WNOHANG);
+    if (r == pid_) {
+      exited_ = true;
+      status_ = st;
+      return false;
+    }
+    return true;
+  }
+  // Exit code, or -1 if still running after `timeout`, or 128+signal.
+  int wait_for(std::chrono::milliseconds timeout) {
+    const auto end = Clock::now() + timeout;
+    while (running()) {
+      if (Clock::now() > end) return -1;
+      std::this_thread::sleep_for(10ms);
+    }
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
+  }
+  void signal(int sig) const { kill(pid_, sig); }
+  std::string log() const {
+    std::ifstream in(log_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
+  std::string log_;
+};
+
+class Service : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    name_ = std::string(info->test_suite_name()) + "." + info->name();
+    uint64_t h = 1469598103934665603ULL;
+    for (unsigned char c : name_) h = (h ^ c) * 1099511628211ULL;
+    const int domain = 20 + static_cast<int>(h % 200);
+    const std::string uri = std::string("file://") + MRMP_SOURCE_DIR + "/deploy/cyclonedds-loopback.xml";
+    setenv("CYCLONEDDS_URI", uri.c_str(), 1);
+    setenv("MRMP_DDS_DOMAIN", std::to_string(domain).c_str(), 1);
+    std::string tag = name_;
+    for (char& c : tag) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    setenv("MRMP_DDS_TAG", tag.c_str(), 1);
+    dir_ = fs::path(MRMP_BINARY_DIR) / "service-tests" / tag;
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+
+  std::unique_ptr<Process> start_daemon(std::vector<std::string> extra = {},
+                                        bool with_demo = true) {
+    std::vector<std::string> argv = {MRMPD, "--state-dir", (dir_ / "state").string(),
+                                     "--server-id", "mrmpd-test", "--log-level", "debug"};
+    if (with_demo) {
+      for (const char* w : {"demo.yaml", "crossing-8.yaml", "crossing-16.yaml"}) {
+        argv.push_back("--workspace");
+        argv.push_back(example(w));
+      }
+    }
+    for (auto& e : extra) argv.push_back(e);
+    auto p = std::make_unique<Process>(argv, (dir_ / ("mrmpd-" + std::to_string(++daemons_) + ".log")).string());
+    return p;
+  }
+
+  // Runs the mrmp CLI to completion; returns its exit code, output in *out.
+  int cli(const std::vector<std::string>& args, std::string* out = nullptr,
+          std::chrono::milliseconds timeout = 120s) {
+    std::vector<std::string> argv = {MRMP};
+    for (const auto& a : args) argv.push_back(a);
+    Process p(argv, (dir_ / ("cli-" + std::to_string(++clis_) + ".log")).string());
+    const int rc = p.wait_for(timeout);
+    if (out) *out = p.log();
+    return rc;
+  }
+
+  std::unique_ptr<Process> cli_async(const std::vector<std::string>& args, const std::string& log) {
+    std::vector<std::string> argv = {MRMP};
+    for (const auto& a : args) argv.push_back(a);
+    return std::make_unique<Process>(argv, (dir_ / log).string());
+  }
+
+  static msg::TeamRequest request_from(const Scenario& sc, double time_limit = 60.0) {
+    msg::TeamRequest r;
+    r.workspace = sc.workspace.name;
+    for (const Agent& a : sc.agents) {
+      msg::AgentSpec s;
+      s.id = a.id;
+      s.model = a.model;
+      s.start = a.start;
+      s.goal = a.goal;
+      r.agents.push_back(s);
+    }
+    r.options.algorithm = to_string(sc.planner.algorithm);
+    r.options.time_limit = time_limit;
+    r.options.seed = sc.planner.seed;
+    return r;
+  }
+
+  // The plan passes the independent validator (obstacles, every pair of
+  // robots, bounds and velocity limits at a tenth of the time step).
+  static void expect_valid(const Scenario& sc, const Plan& plan) {
+    ASSERT_EQ(plan.status, Status::kSolved);
+    ASSERT_EQ(plan.agents.size(), sc.agents.size());
+    const ValidationReport report = validate_plan(sc, plan);
+    EXPECT_FALSE(report.violation.has_value()) << report.violation->message;
+    EXPECT_GT(report.samples, 0);
+    EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
+  }
+
+  std::string name_;
+  fs::path dir_;
+  int daemons_ = 0, clis_ = 0;
+  static constexpr const char* MRMPD = MRMPD_PATH;
+  static constexpr const char* MRMP = MRMP_PATH;
+};
+
+// (a) A team request with inline starts and goals is answered with plans
+// that validate; the daemon reports its roadmaps afterwards.
+TEST_F(Service, TeamRequestIsAnsweredWithValidPlans) {
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  const std::string id = team.submit(request_from(sc));
+  std::set<int> states;
+  auto status = team.wait(id, 90s, [&](const msg::RequestStatus& s) { states.insert(s.state); });
+  ASSERT_TRUE(status) << daemon->log();
+  ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED) << status->error_code << ": " << status->message;
+  EXPECT_GT(status->roadmap_vertices, 0);
+  auto plans = team.plans(*status, 10s);
+  ASSERT_EQ(plans.size(), sc.agents.size());
+  Plan plan = msg::assemble_plan(plans);
+  expect_valid(sc, plan);
+  EXPECT_NEAR(plan.cost, status->best_cost, 1e-9);
+  auto servers = team.servers(3s);
+  ASSERT_FALSE(servers.empty());
+  bool roadmaps = false;
+  for (int i = 0; i < 40 && !roadmaps; ++i) {
+    for (const auto& s : team.servers(1s)) {
+      for (const auto& w : s.workspaces) {
+        if (w.name == sc.workspace.name && !w.roadmaps.empty()) roadmaps = true;
+      }
+    }
+    if (!roadmaps) std::this_thread::sleep_for(100ms);
+  }
+  EXPECT_TRUE(roadmaps) << "server_status never listed the demo's roadmaps";
+}
+
+// (b) Three robot-client processes publish goals with one team_id; a team
+// request names it; each robot receives its own plan, and together they validate.
+TEST_F(Service, RobotsPublishGoalsAndReceiveTheirOwnPlans) {
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
+  Scenario sc = io::load_scenario(example("demo.yaml"));
+  sc.agents.resize(3);  // two shuttles and the AGV
+  std::vector<std::unique_ptr<Process>> robots;
+  for (const Agent& a : sc.agents) {
+    std::vector<std::string> args = {"robot", "--workspace", sc.workspace.name, "--id", a.id,
+                                     "--model", a.model, "--team", "t-1", "--timeout", "90",
+                                     "--out", (dir_ / (a.id + ".json")).string(), "--start"};
+    for (Eigen::Index i = 0; i < a.start.size(); ++i) args.push_back(std::to_string(a.start[i]));
+    args.push_back("--goal");
+    for (Eigen::Index i = 0; i < a.goal.size(); ++i) args.push_back(std::to_string(a.goal[i]));
+    robots.push_back(cli_async(args, a.id + ".log"));
+  }
+  // Give the robots' goals time to arrive, then name the team.
+  const auto end = Clock::now() + 20s;
+  std::optional<msg::RequestStatus> status;
+  while (Clock::now() < end) {
+    std::this_thread::sleep_for(500ms);
+    msg::TeamRequest r;
+    r.workspace = sc.workspace.name;
+    r.team_id = "t-1";
+    r.options.time_limit = 60;
+    r.options.seed = 1;
+    status = team.wait(team.submit(r), 90s);
+    ASSERT_TRUE(status);
+    if (status->state == mrmp_msg_STATE_SOLVED && status->robots.size() == 3) break;
+  }
+  ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
+  ASSERT_EQ(status->robots.size(), 3u) << "not every robot's goal arrived in time";
+  Plan plan;
+  for (size_t i = 0; i < robots.size(); ++i) {
+    ASSERT_EQ(robots[i]->wait_for(60s), 0) << robots[i]->log();
+    Plan one = io::load_plan((dir_ / (sc.agents[i].id + ".json")).string());
+    ASSERT_EQ(one.agents.size(), 1u);
+    EXPECT_EQ(one.agents[0].id, sc.agents[i].id);  // its own plan, no other robot's
+    if (i == 0) {
+      plan = one;
+    } else {
+      plan.agents.push_back(one.agents[0]);
+    }
+  }
+  // The plans were published in one request in robot-id order; match the scenario's order.
+  expect_valid(sc, plan);
+}
+
+// (c) A subscriber that joins after the plan was published still receives it.
+TEST_F(Service, LateJoiningRobotReceivesItsLatestPlan) {
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  const std::string id = team.submit(request_from(sc));
+  auto status = team.wait(id, 90s);
+  ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
+  // A separate process, started only now.
+  std::string out;
+  ASSERT_EQ(cli({"robot", "--workspace", sc.workspace.name, "--id", "agv-1", "--no-goal",
+                 "--timeout", "10", "--out", (dir_ / "late.json").string()},
+                &out),
+            0)
+      << out;
+  EXPECT_NE(out.find(id), std::string::npos) << out;
+  Plan late = io::load_plan((dir_ / "late.json").string());
+  ASSERT_EQ(late.agents.size(), 1u);
+  EXPECT_EQ(late.agents[0].id, "agv-1");
+  // And an in-process subscriber created now too.
+  client::RobotClient robot(sc.workspace.name, "drone-1");
+  auto plan = robot.wait_for_plan(10s);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->request_id, id);
+  EXPECT_FALSE(plan->waypoints.empty());
+}
+
+// (d) Bad requests each get the right typed status; the daemon then still
+// answers a good request.
+TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
+  auto daemon = start_daemon({"--max-agents", "16"});
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  const msg::TeamRequest good = request_from(sc, 30);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    std::string what;
+    msg::TeamRequest request;
+    std::string code;
+    std::string agent;
+  };
+  std::vector<Case> cases;
+  auto add = [&](std::string what, std::string code, std::string agent, auto mutate) {
+    msg::TeamRequest r = good;
+    mutate(r);
+    cases.push_back({std::move(what), std::move(r), std::move(code), std::move(agent)});
+  };
+  add("unknown workspace", "unknown_workspace", "", [](auto& r) { r.workspace = "nowhere"; });
+  add("unknown robot", "unknown_robot", "ghost", [](auto& r) {
+    msg::AgentSpec a;
+    a.id = "ghost";
+    a.use_robot_goal = true;
+    r.agents.push_back(a);
+  });
+  add("unknown model", "unknown_model", "agv-1", [](auto& r) { r.agents[2].model = "tank"; });
+  add("wrong dimension", "wrong_dimension", "agv-1",
+      [](auto& r) { r.agents[2].start = Config::Zero(2); });
+  add("NaN start", "non_finite", "shuttle-1", [&](auto& r) { r.agents[0].start[0] = nan; });
+  add("NaN goal", "non_finite", "drone-1", [&](auto& r) { r.agents[3].goal[2] = nan; });
+  add("start in collision", "start_collision", "shuttle-1",
+      [](auto& r) { r.agents[0].start = r.agents[2].start.head(2); });
+  add("goal outside the bounds", "invalid_goal", "shuttle-2",
+      [](auto& r) { r.agents[1].goal[0] = 500.0; });
+  add("duplicate robot", "duplicate_agent", "shuttle-1",
+      [](auto& r) { r.agents[1].id = r.agents[0].id; });
+  add("empty team", "empty_team", "", [](auto& r) { r.agents.clear(); });
+  add("team over the limit", "team_too_large", "", [](auto& r) {
+    for (int i = 0; i < 20; ++i) {
+      msg::AgentSpec a = r.agents[0];
+      a.id = "extra-" + std::to_string(i);
+      r.agents.push_back(a);
+    }
+  });
+  add("time limit 0", "invalid_time_limit", "", [](auto& r) { r.options.time_limit = 0; });
+  add("negative time limit", "invalid_time_limit", "", [](auto& r) { r.options.time_limit = -5; });
+  add("unknown algorithm", "unknown_algorithm", "", [](auto& r) { r.options.algorithm = "rrt"; });
+  add("unknown objective", "unknown_objective", "", [](auto& r) { r.options.objective = "speed"; });
+  add("unknown team", "unknown_team", "", [](auto& r) {
+    r.agents.clear();
+    r.team_id = "no-such-team";
+  });
+  add("goal in an obstacle", "goal_in_collision", "shuttle-1",
+      [](auto& r) { r.agents[0].goal = Eigen::Vector2d(5.0, 4.0); });
+  ASSERT_GE(cases.size(), 12u);
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    auto status = team.wait(team.submit(c.request), 30s);
+    ASSERT_TRUE(status) << "no final status";
+    EXPECT_EQ(status->state, mrmp_msg_STATE_FAILED);
+    EXPECT_EQ(status->error_code, c.code) << status->message;
+    EXPECT_EQ(status->status, c.code == "goal_in_collision" ? mrmp_msg_STATUS_INFEASIBLE
+                                                             : mrmp_msg_STATUS_INVALID_REQUEST);
+    EXPECT_FALSE(status->message.empty());
+    if (!c.agent.empty()) {
+      EXPECT_EQ(status->agent, c.agent) << status->message;
+    }
+  }
+  ASSERT_TRUE(daemon->running()) << daemon->log();
+  auto status = team.wait(team.submit(good), 90s);
+  ASSERT_TRUE(status);
+  ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED) << status->message;
+  expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
+  // The log names each rejection with its code.
+  const std::string log = daemon->log();
+  EXPECT_NE(log.find("unknown_workspace"), std::string::npos);
+  EXPECT_NE(log.find("invalid_time_limit"), std::string::npos);
+}
+
+// A request long enough to cancel or time out: CompositePRM on the
+// 16-robot crossing (it does not solve it within minutes).
+msg::TeamRequest long_request(double time_limit) {
+  const Scenario sc = io::load_scenario(example("crossing-16.yaml"));
+  msg::TeamRequest r;
+  r.workspace = sc.workspace.name;
+  for (const Agent& a : sc.agents) {
+    msg::AgentSpec s;
+    s.id = a.id;
+    s.model = a.model;
+    s.start = a.start;
+    s.goal = a.goal;
+    r.agents.push_back(s);
+  }
+  r.options.algorithm = "composite-prm";
+  r.options.time_limit = time_limit;
+  return r;
+}
+
+// (e) Cancel stops a long request within 1 s.
+TEST_F(Service, CancelStopsALongRequestWithinOneSecond) {
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  const std::string id = team.submit(long_request(120));
+  bool planning = false;
+  team.wait(id, 3s, [&](const msg::RequestStatus& s) {
+    planning = planning || s.state == mrmp_msg_STATE_PLANNING;
+  });
+  ASSERT_TRUE(planning) << "the request never started planning";
+  const auto t0 = Clock::now();
+  team.cancel(id);
+  auto status = team.wait(id, 5s);
+  const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state, mrmp_msg_STATE_CANCELLED);
+  EXPECT_EQ(status->status, mrmp_msg_STATUS_CANCELLED);
+  EXPECT_LT(took, 1.0) << "cancel took " << took << " s";
+  EXPECT_TRUE(daemon->running());
+}
+
+// (f) A deadline gives `timeout`.
+TEST_F(Service, DeadlineGivesTimeout) {
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  const auto t0 = Clock::now();
+  auto status = team.wait(team.submit(long_request(1.5)), 20s);
+  const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->state, mrmp_msg_STATE_FAILED);
+  EXPECT_EQ(status->status, mrmp_msg_STATUS_TIMEOUT) << status->error_code;
+  EXPECT_GE(took, 1.4);
+  EXPECT_LT(took, 5.0);
+}
+
+// (g) SIGTERM during planning: a clean exit and a final status.
+TEST_F(Service, SigtermDuringPlanningExitsCleanlyWithAFinalStatus) {
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  const std::string running = team.submit(long_request(120));
+  const std::string queued1 = team.submit(long_request(120));
+  const std::string queued2 = team.submit(long_request(120));
+  const std::string queued3 = team.submit(long_request(120));
+  bool planning = false;
+  team.wait(running, 3s, [&](const msg::RequestStatus& s) {
+    planning = planning || s.state == mrmp_msg_STATE_PLANNING;
+  });
+  ASSERT_TRUE(planning);
+  daemon->signal(SIGTERM);
+  EXPECT_EQ(daemon->wait_for(10s), 0) << daemon->log();
+  for (const std::string& id : {running, queued1, queued2, queued3}) {
+    auto status = team.wait(id, 3s);
+    ASSERT_TRUE(status) << id << " got no final status";
+    EXPECT_EQ(status->state, mrmp_msg_STATE_CANCELLED) << id;
+  }
+  EXPECT_NE(daemon->log().find("stopped after"), std::string::npos);
+}
+
+// (h) 20 concurrent requests against a queue of 8: each gets a plan or busy,
+// and none is lost.
+TEST_F(Service, ConcurrentRequestsGetAPlanOrBusyAndNoneIsLost) {
+  auto daemon = start_daemon({"--queue", "8", "--workers", "2"});
+  ASSERT_TRUE(client::TeamClient().wait_for_server(10s));
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  Scenario two = sc;
+  two.agents.resize(2);  // the two shuttles: a small request
+  const msg::TeamRequest r = request_from(two, 60);
+  // Four client processes' worth of load from four participants at once.
+  std::vector<std::unique_ptr<client::TeamClient>> clients;
+  for (int c = 0; c < 4; ++c) clients.push_back(std::make_unique<client::TeamClient>());
+  std::vector<std::pair<int, std::string>> ids;
+  std::vector<std::thread> senders;
+  std::mutex m;
+  for (int c = 0; c < 4; ++c) {
+    senders.emplace_back([&, c] {
+      for (int k = 0; k < 5; ++k) {
+        msg::TeamRequest q = r;
+        q.options.seed = static_cast<uint64_t>(c * 5 + k + 1);
+        const std::string id = clients[c]->submit(q);
+        std::lock_guard<std::mutex> lock(m);
+        ids.emplace_back(c, id);
+      }
+    });
+  }
+  for (auto& t : senders) t.join();
+  ASSERT_EQ(ids.size(), 20u);
+  int solved = 0, busy = 0;
+  for (const auto& [c, id] : ids) {
+    auto status = clients[c]->wait(id, 120s);
+    ASSERT_TRUE(status) << id << " was lost";
+    if (status->state == mrmp_msg_STATE_SOLVED) {
+      ++solved;
+      expect_valid(two, msg::assemble_plan(clients[c]->plans(*status, 10s)));
+    } else {
+      EXPECT_EQ(status->status, mrmp_msg_STATUS_BUSY) << status->error_code;
+      ++busy;
+    }
+  }
+  EXPECT_EQ(solved + busy, 20);
+  EXPECT_GE(solved, 8);  // the queue's 8, plus whatever the workers took at once
+  EXPECT_GE(busy, 1);    // 20 at once cannot all fit
+  std::printf("solved %d, busy %d\n", solved, busy);
+}
+
+// Started with no workspace, the daemon serves; `mrmp plan` publishes the
+// workspace first, then plans through the daemon; the plan JSON validates.
+TEST_F(Service, DaemonWithoutWorkspacesGetsOneFromTheCli) {
+  auto daemon = start_daemon({}, false);
+  std::string out;
+  ASSERT_EQ(cli({"health", "--timeout", "10"}, &out), 0) << out;
+  const std::string plan_file = (dir_ / "plan.json").string();
+  ASSERT_EQ(cli({"plan", example("heterogeneous.yaml"), "--out", plan_file, "--server-timeout", "10"},
+                &out),
+            0)
+      << out << daemon->log();
+  const Scenario sc = io::load_scenario(example("heterogeneous.yaml"));
+  expect_valid(sc, io::load_plan(plan_file));
+  ASSERT_EQ(cli({"status"}, &out), 0);
+  EXPECT_NE(out.find(sc.workspace.name), std::string::npos) << out;
+  // And the standalone validator agrees.
+  ASSERT_EQ(cli({"validate", example("heterogeneous.yaml"), plan_file}, &out), 0) << out;
+}
+
+// Auto mode: goals without a team_id that arrive within the batching window
+// are planned together.
+TEST_F(Service, GoalsWithoutTeamAreBatchedAndPlannedTogether) {
+  auto daemon = start_daemon({"--batch-window", "1.0"});
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  Scenario sc = io::load_scenario(example("demo.yaml"));
+  sc.agents.resize(2);
+  std::vector<std::unique_ptr<client::RobotClient>> robots;
+  for (const Agent& a : sc.agents) {
+    robots.push_back(std::make_unique<client::RobotClient>(sc.workspace.name, a.id));
+    ASSERT_TRUE(robots.back()->wait_for_daemon(10s));
+  }
+  for (size_t i = 0; i < robots.size(); ++i)
+    robots[i]->publish_goal(sc.agents[i].model, sc.agents[i].start, sc.agents[i].goal);
+  Plan plan;
+  std::string request;
+  for (size_t i = 0; i < robots.size(); ++i) {
+    auto p = robots[i]->wait_for_plan(60s);
+    ASSERT_TRUE(p) << daemon->log();
+    ASSERT_EQ(p->status, mrmp_msg_STATUS_SOLVED);
+    EXPECT_EQ(p->team.size(), 2u);
+    if (i == 0) request = p->request_id;
+    EXPECT_EQ(p->request_id, request);  // one request planned both
+    plan.agents.push_back(AgentPath{p->robot, p->waypoints});
+    plan.status = Status::kSolved;
+    plan.time_step = p->time_step;
+    plan.cost = p->team_cost;
+    plan.lower_bound = p->lower_bound;
+  }
+  expect_valid(sc, plan);
+}
+
+}  // namespace
+}  // namespace mrmp
