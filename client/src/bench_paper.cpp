@@ -47,6 +47,14 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// CPU seconds of this process: on a shared machine the fair measure next to
+// wall time (the planners' deadlines are wall time).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct PaperArgs {
   int scenario = 0;
   std::vector<int> sizes;
@@ -77,6 +85,7 @@ struct Run {
   std::string violation;  // the validator's message when rejected
   double time_s = 0;      // the planner's own planning_time_s (IV: the query)
   double wall_s = 0;      // measured around the call
+  double cpu_s = 0;       // CPU time of the call
   double cost = 0, lower_bound = 0;
   long ct_nodes = 0;
   int growths = 0;
@@ -268,7 +277,9 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
         sc.planner.time_limit = a.time_limit;
         sc.planner.suboptimality = a.suboptimality;
         const auto t0 = Clock::now();
+        const double c0 = cpu_seconds();
         const Plan plan = plan_team(sc);
+        r.cpu_s = cpu_seconds() - c0;
         r.wall_s = seconds_since(t0);
         fill_stats(r, plan, sc);
         r.vertices_total = 0;
@@ -342,6 +353,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
         r.samples = static_cast<long>((*roadmaps.begin())->samples_drawn());
         Plan plan;
         const auto t0 = Clock::now();
+        const double c0 = cpu_seconds();
         CbsMpStats stats;
         if (!connected) {
           plan = failed_plan(Status::kInfeasible,
@@ -358,6 +370,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
           plan = query_decoupled_prm(team, stop, false);
         }
         plan.stats.planning_time_s = seconds_since(t0);
+        r.cpu_s = cpu_seconds() - c0;
         if (plan.stats.roadmap_vertices.empty()) plan.stats.roadmap_vertices = team.roadmap_sizes();
         r.wall_s = plan.stats.planning_time_s;
         fill_stats(r, plan, sc);
@@ -375,6 +388,7 @@ struct Summary {
   std::string algorithm;
   int runs = 0, skipped = 0, solved = 0, validated = 0, rejected = 0, timeouts = 0, other = 0;
   std::map<std::string, int> failures;  // status or error code -> count
+  double cpu_solved = std::nan("");
   double time_solved = std::nan(""), time_all = std::nan(""), cost = std::nan(""),
          bound = std::nan(""), vertices = std::nan(""), ct = std::nan(""), low_level = std::nan(""),
          conflict = std::nan(""), growth = std::nan(""),
@@ -393,7 +407,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
       Summary s;
       s.size = size;
       s.algorithm = alg;
-      std::vector<double> ts, ta, c, b, v, ct, ll, cd, gr, sp;
+      std::vector<double> cs, ts, ta, c, b, v, ct, ll, cd, gr, sp;
       for (const Run& r : runs) {
         if (r.size != size || r.algorithm != alg) continue;
         s.robots = r.robots;
@@ -408,6 +422,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
         if (r.success()) {
           ++s.validated;
           ts.push_back(r.time_s);
+          cs.push_back(r.cpu_s);
           c.push_back(r.cost);
           b.push_back(r.lower_bound);
           v.push_back(r.vertices_mean);
@@ -435,6 +450,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
       }
       if (s.runs == 0) continue;
       s.time_solved = median(ts);
+      s.cpu_solved = median(cs);
       s.time_all = median(ta);
       s.cost = median(c);
       s.bound = median(b);
@@ -454,6 +470,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
 void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& runs) {
   std::ofstream f(file);
   f << "scenario,size,robots,algorithm,seed,status,error,solved,validated,success,time_s,wall_s,"
+       "cpu_s,"
        "cost,lower_bound,conflict_tree_nodes,roadmap_growths,roadmap_vertices_mean,"
        "roadmap_vertices_total,roadmap_samples,low_level_s,conflict_detection_s,roadmap_growth_s,"
        "validate_s,violation\n";
@@ -462,7 +479,8 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
       << r.status << "," << csv_field(r.error) << "," << (r.solved ? 1 : 0) << ","
       << (r.validated < 0 ? "" : std::to_string(r.validated)) << "," << (r.success() ? 1 : 0) << ","
       << csv_num(r.status == "skipped" ? std::nan("") : r.time_s) << ","
-      << csv_num(r.status == "skipped" ? std::nan("") : r.wall_s) << "," << csv_num(r.cost) << ","
+      << csv_num(r.status == "skipped" ? std::nan("") : r.wall_s) << ","
+      << csv_num(r.status == "skipped" ? std::nan("") : r.cpu_s) << "," << csv_num(r.cost) << ","
       << csv_num(r.lower_bound) << "," << r.ct_nodes << "," << r.growths << ","
       << csv_num(r.vertices_mean) << "," << r.vertices_total << "," << r.samples << ","
       << csv_num(r.low_level_s) << "," << csv_num(r.conflict_s) << "," << csv_num(r.growth_s) << ","
@@ -473,7 +491,8 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
 void write_summary_csv(const fs::path& file, int scenario, const std::vector<Summary>& sums) {
   std::ofstream f(file);
   f << "scenario,size,robots,algorithm,runs,skipped,solved,validated,rejected,timeouts,"
-       "other_failures,success_rate,median_time_solved_s,median_time_all_s,median_cost,"
+       "other_failures,success_rate,median_time_solved_s,median_cpu_solved_s,median_time_all_s,"
+       "median_cost,"
        "median_lower_bound,median_roadmap_vertices,median_conflict_tree_nodes,"
        "median_low_level_s,median_conflict_detection_s,median_roadmap_growth_s,"
        "median_speedup_of_cbs_mp,speedup_pairs\n";
@@ -483,10 +502,10 @@ void write_summary_csv(const fs::path& file, int scenario, const std::vector<Sum
       << s.skipped << "," << s.solved << "," << s.validated << "," << s.rejected << ","
       << s.timeouts << "," << s.other << ","
       << csv_num(ran > 0 ? static_cast<double>(s.validated) / ran : std::nan("")) << ","
-      << csv_num(s.time_solved) << "," << csv_num(s.time_all) << "," << csv_num(s.cost) << ","
-      << csv_num(s.bound) << "," << csv_num(s.vertices) << "," << csv_num(s.ct) << ","
-      << csv_num(s.low_level) << "," << csv_num(s.conflict) << "," << csv_num(s.growth) << ","
-      << csv_num(s.speedup) << "," << s.speedup_pairs << "\n";
+      << csv_num(s.time_solved) << "," << csv_num(s.cpu_solved) << "," << csv_num(s.time_all) << ","
+      << csv_num(s.cost) << "," << csv_num(s.bound) << "," << csv_num(s.vertices) << ","
+      << csv_num(s.ct) << "," << csv_num(s.low_level) << "," << csv_num(s.conflict) << ","
+      << csv_num(s.growth) << "," << csv_num(s.speedup) << "," << s.speedup_pairs << "\n";
   }
 }
 
@@ -563,21 +582,24 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
     << "; validated by `validate_plan` at a tenth of the time step: " << validated << " passed, "
     << rejected << " rejected\n\n";
   f << "Success = solved and validated, out of the runs made. Times, costs and roadmap sizes are "
-       "medians over the successful seeds; \"time, all\" is the median wall time over every run "
+       "medians over the successful seeds (time: wall clock; CPU: this process's CPU time, "
+       "the fair measure on a shared machine); \"time, all\" is the median wall time over every "
+       "run "
        "made, failures included. Roadmap vertices: mean over the agents' roadmaps. Speed-up: "
        "median over seeds where both succeed of (this algorithm's time / CBS-MP's).\n\n";
   f << "| " << (iv ? "roadmap samples" : "robots") << " | algorithm | success | failures | "
-    << (iv ? "query" : "planning") << " time [s] | time, all [s] | cost [s] | lower bound [s] | "
+    << (iv ? "query" : "planning")
+    << " time [s] | CPU [s] | time, all [s] | cost [s] | lower bound [s] | "
     << "roadmap vertices | CT nodes | low level [s] | conflicts [s] | growth [s] | speed-up of "
        "CBS-MP |\n";
-  f << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  f << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Summary& s : sums) {
     const int ran = s.runs - s.skipped;
     f << "| " << s.size << " | " << paper_name(s.algorithm) << " | " << s.validated << "/" << ran
-      << " | " << failure_text(s) << " | " << fmt(s.time_solved) << " | " << fmt(s.time_all)
-      << " | " << fmt(s.cost, 1) << " | " << fmt(s.bound, 1) << " | " << fmt(s.vertices, 0) << " | "
-      << fmt(s.ct, 0) << " | " << fmt(s.low_level) << " | " << fmt(s.conflict) << " | "
-      << fmt(s.growth) << " | "
+      << " | " << failure_text(s) << " | " << fmt(s.time_solved) << " | " << fmt(s.cpu_solved)
+      << " | " << fmt(s.time_all) << " | " << fmt(s.cost, 1) << " | " << fmt(s.bound, 1) << " | "
+      << fmt(s.vertices, 0) << " | " << fmt(s.ct, 0) << " | " << fmt(s.low_level) << " | "
+      << fmt(s.conflict) << " | " << fmt(s.growth) << " | "
       << (s.algorithm == "cbs-mp"
               ? std::string("-")
               : fmt(s.speedup, 1) + "x (" + std::to_string(s.speedup_pairs) + ")")
@@ -666,6 +688,7 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
                                           "conflict tree nodes INTEGER",
                                           "correct solution BOOLEAN",
                                           "cost REAL",
+                                          "cpu time REAL",
                                           "low level time REAL",
                                           "lower bound REAL",
                                           "roadmap growth time REAL",
@@ -698,6 +721,7 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
           std::to_string(r->ct_nodes),
           r->solved ? std::to_string(r->validated == 1 ? 1 : 0) : std::string(),
           r->success() ? num(r->cost) : std::string(),
+          num(r->cpu_s),
           num(r->low_level_s),
           r->success() ? num(r->lower_bound) : std::string(),
           num(r->growth_s),
