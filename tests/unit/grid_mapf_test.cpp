@@ -244,7 +244,7 @@ bool pick_cells(const GridMap& m, size_t k, std::mt19937& rng, std::vector<int>*
 TEST(GridMapf, MatchesJointAStarOnRandomSmallGrids) {
   std::mt19937 rng(12345);
   int solved = 0, compared = 0;
-  for (int trial = 0; trial < 120; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     GridMap m;
     m.width = 3 + static_cast<int>(rng() % 3);
     m.height = 3 + static_cast<int>(rng() % 3);
@@ -259,8 +259,8 @@ TEST(GridMapf, MatchesJointAStarOnRandomSmallGrids) {
     solved += joint_astar(m, p.starts, p.goals) >= 0 ? 1 : 0;
     expect_optimal(p, "random grid " + std::to_string(trial), static_cast<Mode>(trial % 3));
   }
-  EXPECT_GT(compared, 100);
-  EXPECT_GT(solved, 60);  // most are solvable, so the comparison is about costs
+  EXPECT_GT(compared, 250);
+  EXPECT_GT(solved, 150);  // most are solvable, so the comparison is about costs
 }
 
 std::filesystem::path mapf_data() {
@@ -274,7 +274,7 @@ TEST(GridMapf, MatchesJointAStarOnCutsOfTheBundledMaps) {
   int compared = 0;
   for (const char* name : {"random-32-32-10", "room-32-32-4", "maze-32-32-2", "empty-32-32"}) {
     const GridMap full = io::load_movingai_map((dir / (std::string(name) + ".map")).string());
-    for (int trial = 0; trial < 12; ++trial) {
+    for (int trial = 0; trial < 30; ++trial) {
       // A w x h window of the map.
       GridMap m;
       m.width = 5 + static_cast<int>(rng() % 2);
@@ -295,7 +295,7 @@ TEST(GridMapf, MatchesJointAStarOnCutsOfTheBundledMaps) {
                      trial % 2 == 0 ? Mode::kCardinal : Mode::kDependency);
     }
   }
-  EXPECT_GT(compared, 40);
+  EXPECT_GT(compared, 100);
 }
 
 TEST(GridMapf, SolvesABundledScenarioAndTheCheckAcceptsIt) {
