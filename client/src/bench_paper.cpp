@@ -94,7 +94,8 @@ struct Run {
   long samples = 0;          // Scenario IV: samples drawn per roadmap
   double low_level_s = 0, conflict_s = 0, growth_s = 0;
   double validate_s = 0;
-  bool success() const { return solved && validated == 1; }
+  bool late = false;  // solved, but after the time limit: counted as a timeout
+  bool success() const { return solved && validated == 1 && !late; }
 };
 
 std::string paper_name(const std::string& algorithm) {
@@ -171,6 +172,7 @@ std::string cpu_info() {
 int ompl_status(const Run& r) {
   using S = ompl::base::PlannerStatus;
   if (r.success()) return S::EXACT_SOLUTION;
+  if (r.late) return S::TIMEOUT;
   if (r.status == "solved") return S::APPROXIMATE_SOLUTION;  // a plan the validator rejected
   if (r.status == "timeout") return S::TIMEOUT;
   if (r.status == "invalid_request") return S::INVALID_START;
@@ -282,6 +284,7 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
         r.cpu_s = cpu_seconds() - c0;
         r.wall_s = seconds_since(t0);
         fill_stats(r, plan, sc);
+        r.late = r.solved && r.wall_s > a.time_limit;
         r.vertices_total = 0;
         {
           std::set<std::string> models;
@@ -374,6 +377,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
         if (plan.stats.roadmap_vertices.empty()) plan.stats.roadmap_vertices = team.roadmap_sizes();
         r.wall_s = plan.stats.planning_time_s;
         fill_stats(r, plan, sc);
+        r.late = r.solved && r.wall_s > a.time_limit;
         validate(r, sc, plan, out);
         print_run(4, r);
         runs.push_back(r);
@@ -438,6 +442,9 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
               }
             }
           }
+        } else if (r.late && r.validated == 1) {
+          ++s.timeouts;
+          ++s.failures["solved after the limit"];
         } else if (r.status == "timeout") {
           ++s.timeouts;
           ++s.failures[r.error.empty() || r.error == "timeout" ? "timeout" : "timeout/" + r.error];
@@ -473,7 +480,7 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
        "cpu_s,"
        "cost,lower_bound,conflict_tree_nodes,roadmap_growths,roadmap_vertices_mean,"
        "roadmap_vertices_total,roadmap_samples,low_level_s,conflict_detection_s,roadmap_growth_s,"
-       "validate_s,violation\n";
+       "validate_s,violation,late\n";
   for (const Run& r : runs) {
     f << scenario << "," << r.size << "," << r.robots << "," << r.algorithm << "," << r.seed << ","
       << r.status << "," << csv_field(r.error) << "," << (r.solved ? 1 : 0) << ","
@@ -484,7 +491,7 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
       << csv_num(r.lower_bound) << "," << r.ct_nodes << "," << r.growths << ","
       << csv_num(r.vertices_mean) << "," << r.vertices_total << "," << r.samples << ","
       << csv_num(r.low_level_s) << "," << csv_num(r.conflict_s) << "," << csv_num(r.growth_s) << ","
-      << csv_num(r.validate_s) << "," << csv_field(r.violation) << "\n";
+      << csv_num(r.validate_s) << "," << csv_field(r.violation) << "," << (r.late ? 1 : 0) << "\n";
   }
 }
 
@@ -600,7 +607,7 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
       << " | " << fmt(s.time_all) << " | " << fmt(s.cost, 1) << " | " << fmt(s.bound, 1) << " | "
       << fmt(s.vertices, 0) << " | " << fmt(s.ct, 0) << " | " << fmt(s.low_level) << " | "
       << fmt(s.conflict) << " | " << fmt(s.growth) << " | "
-      << (s.algorithm == "cbs-mp"
+      << (s.algorithm == "cbs-mp" || s.speedup_pairs == 0
               ? std::string("-")
               : fmt(s.speedup, 1) + "x (" + std::to_string(s.speedup_pairs) + ")")
       << " |\n";
