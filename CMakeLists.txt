@@ -42,6 +42,11 @@ find_package(ompl REQUIRED)
 add_library(mrmp_thirdparty INTERFACE)
 target_link_libraries(mrmp_thirdparty INTERFACE Eigen3::Eigen fcl nanoflann::nanoflann Threads::Threads)
 
+# Before any add_subdirectory, so that ctest sees every directory's tests.
+if(MRMP_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(client)

@@ -16,7 +16,7 @@ asan_exclude='^cli\.|^service\.|3agents|crossing_16|Property'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
-  cmake --build build-asan -j"$jobs" --target mrmp_unit_tests
+  cmake --build build-asan -j"$jobs" --target mrmp_unit_tests mrmp_store_tests
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$asan_exclude"
 fi

@@ -23,6 +23,7 @@
 #include "mrmp/core/planner.h"
 #include "mrmp/io/scenario_loader.h"
 #include "mrmp/io/workspace_bundle.h"
+#include "mrmp/store/roadmap_persistence.h"
 
 namespace mrmp::server {
 
@@ -80,6 +81,15 @@ struct Job {
 struct RequestError {
   std::string code, message, agent;
 };
+
+std::vector<msg::RoadmapInfo> roadmap_info_of(const RoadmapSet& set) {
+  std::vector<msg::RoadmapInfo> info;
+  for (const auto& [key, prm] : set.roadmaps()) {
+    info.push_back(msg::RoadmapInfo{key, prm->roadmap().num_vertices(), prm->roadmap().num_edges(),
+                                    prm->roadmap().num_components()});
+  }
+  return info;
+}
 
 }  // namespace
 
@@ -192,6 +202,7 @@ struct Daemon::Impl {
   std::mutex finished_mutex;
 
   std::vector<std::thread> workers;
+  std::unique_ptr<store::RoadmapPersistence> persistence;  // state_dir/roadmaps
 
   // Workspaces.
   void add_workspace(Scenario sc, uint64_t revision, const std::string& origin);
@@ -250,6 +261,7 @@ Daemon::Impl::Impl(DaemonConfig c)
     config.state_dir = (fs::temp_directory_path() / config.server_id).string();
   }
   fs::create_directories(config.state_dir);
+  persistence = std::make_unique<store::RoadmapPersistence>(fs::path(config.state_dir) / "roadmaps");
   for (const std::string& f : config.workspace_files) load_workspace_file(f);
 }
 
@@ -258,11 +270,19 @@ void Daemon::Impl::add_workspace(Scenario sc, uint64_t revision, const std::stri
   for (const auto& [name, m] : sc.robot_models) models.push_back(name);
   const std::string name = sc.workspace.name;
   auto state = std::make_shared<WorkspaceState>(std::move(sc), revision, models);
+  persistence->attach(&state->roadmaps);
+  const int loaded = persistence->preload(state->base, &state->roadmaps);
+  state->roadmap_info = roadmap_info_of(state->roadmaps);
+  if (loaded > 0) {
+    spdlog::info("workspace '{}': {} stored roadmaps loaded, {} vertices", name, loaded,
+                 state->roadmaps.total_vertices());
+  }
   {
     std::lock_guard<std::mutex> lock(workspaces_mutex);
     auto it = workspaces.find(name);
     if (it != workspaces.end()) {
-      spdlog::info("workspace '{}': revision {} replaces {} ({}); its roadmaps are rebuilt", name,
+      spdlog::info("workspace '{}': revision {} replaces {} ({}); stored roadmaps are revalidated",
+                   name,
                    hex(revision), hex(it->second->revision), origin);
     } else {
       spdlog::info("workspace '{}': revision {} added ({}), {} robot models", name, hex(revision),
@@ -609,6 +629,7 @@ void Daemon::Impl::run_job(Job& job) {
     job.started = true;
   }
   Plan plan;
+  std::vector<store::RoadmapPersistence::Pending> snapshots;
   try {
     std::lock_guard<std::mutex> planning(job.workspace->planning);
     PlanContext ctx;
@@ -621,12 +642,9 @@ void Daemon::Impl::run_job(Job& job) {
     } else {
       plan = plan_team(job.scenario, ctx);
     }
-    std::vector<msg::RoadmapInfo> info;
-    for (const auto& [key, prm] : job.workspace->roadmaps.roadmaps()) {
-      info.push_back(msg::RoadmapInfo{key, prm->roadmap().num_vertices(),
-                                      prm->roadmap().num_edges(),
-                                      prm->roadmap().num_components()});
-    }
+    // Copy what changed while planning is locked out; write after.
+    snapshots = persistence->collect(job.workspace->roadmaps);
+    std::vector<msg::RoadmapInfo> info = roadmap_info_of(job.workspace->roadmaps);
     std::lock_guard<std::mutex> lock(job.workspace->info_mutex);
     job.workspace->roadmap_info = std::move(info);
   } catch (const std::exception& e) {
@@ -648,6 +666,7 @@ void Daemon::Impl::run_job(Job& job) {
   }
   publish_plans(job, plan);
   publish_final(job, plan);
+  if (!snapshots.empty()) persistence->write(std::move(snapshots));
 }
 
 void Daemon::Impl::publish_plans(Job& job, const Plan& plan) {

@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
     mrmp::server::Daemon daemon(config);
     std::signal(SIGTERM, on_signal);
     std::signal(SIGINT, on_signal);
+    // A snapshot over RLIMIT_FSIZE fails with EFBIG (logged) instead of killing the daemon.
+    std::signal(SIGXFSZ, SIG_IGN);
     daemon.run(g_stop);
   } catch (const mrmp::io::ScenarioError& e) {
     spdlog::error("bad workspace: {}", e.what());

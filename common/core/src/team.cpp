@@ -164,6 +164,13 @@ Prm& RoadmapSet::get(const std::string& key, const std::shared_ptr<const Mounted
   auto checker = std::make_shared<const ValidityChecker>(world_, robot);
   auto motion = std::make_shared<const MotionValidator>(
       checker, default_motion_resolution(robot->model(), *world_));
+  if (loader_) {
+    if (std::unique_ptr<Prm> stored = loader_(key, robot, options, motion)) {
+      Prm& ref = *stored;
+      roadmaps_.emplace(key, std::move(stored));
+      return ref;
+    }
+  }
   PrmOptions po;
   po.time_step = options.time_step;
   po.neighbors = options.neighbors;

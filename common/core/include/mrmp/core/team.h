@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -84,12 +85,20 @@ class RoadmapSet {
   Prm& get(const std::string& key, const std::shared_ptr<const MountedRobot>& robot,
            const PlannerOptions& options);
   void put(const std::string& key, std::unique_ptr<Prm> prm);
+  // Where a roadmap missing from the set is looked for first (the daemon's
+  // snapshot store): given the key, the robot, the options and the motion
+  // validator the roadmap must use, returns a stored roadmap or nullptr.
+  using Loader = std::function<std::unique_ptr<Prm>(
+      const std::string& key, const std::shared_ptr<const MountedRobot>& robot,
+      const PlannerOptions& options, std::shared_ptr<const MotionValidator> motion)>;
+  void set_loader(Loader loader) { loader_ = std::move(loader); }
   const std::map<std::string, std::unique_ptr<Prm>>& roadmaps() const { return roadmaps_; }
   long total_vertices() const;
 
  private:
   std::shared_ptr<const CollisionWorld> world_;
   std::map<std::string, std::unique_ptr<Prm>> roadmaps_;
+  Loader loader_;
 };
 
 struct TeamAgent {

@@ -1,0 +1,63 @@
+// The daemon's roadmaps on disk: connects a workspace's RoadmapSet to the
+// SnapshotStore. Roadmaps are loaded when a request first needs them (or
+// eagerly at start-up), revalidated when only the obstacles changed, and
+// saved after every request that changed them: copied while the workspace's
+// planning lock is held (collect), written after it is released (write).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mrmp/core/team.h"
+#include "mrmp/store/snapshot_store.h"
+
+namespace mrmp::store {
+
+// The store key of a roadmap: its owner, and the time step its edges count in.
+std::string persistence_key(const RoadmapOwner& owner, double time_step);
+
+struct PersistenceCounters {
+  long loaded = 0, revalidated = 0, discarded = 0, quarantined = 0;
+  long saves = 0, save_errors = 0;
+  uint64_t bytes_written = 0;
+};
+
+class RoadmapPersistence {
+ public:
+  explicit RoadmapPersistence(std::filesystem::path dir, StoreOptions options = {});
+
+  // Makes `set` (of workspace `base`) look in the store for roadmaps it lacks.
+  void attach(RoadmapSet* set);
+  // Loads, now, every stored roadmap of `base`'s workspace for the models it
+  // has, at `base.planner.time_step`. Returns how many were loaded.
+  int preload(const Scenario& base, RoadmapSet* set);
+
+  struct Pending {
+    std::string key;
+    RoadmapSnapshot snapshot;
+    std::pair<int, long> size;  // the roadmap's (vertices, edges) when copied
+  };
+  // Snapshots of the roadmaps of `set` that changed since they were last
+  // saved or loaded. Call with the set's planning lock held.
+  std::vector<Pending> collect(const RoadmapSet& set);
+  // Writes them (no lock needed). Errors are logged and counted; the previous
+  // snapshots stay.
+  void write(std::vector<Pending> pending);
+
+  PersistenceCounters counters() const;
+  SnapshotStore& store() { return store_; }
+
+ private:
+  std::unique_ptr<Prm> load(const std::string& key, const std::shared_ptr<const MountedRobot>& robot,
+                            double time_step, std::shared_ptr<const MotionValidator> motion);
+  SnapshotStore store_;
+  mutable std::mutex mutex_;
+  std::map<std::string, std::pair<int, long>> sizes_;  // key -> (vertices, edges) on disk
+  PersistenceCounters counters_;
+};
+
+}  // namespace mrmp::store

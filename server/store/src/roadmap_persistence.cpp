@@ -1,0 +1,150 @@
+#include "mrmp/store/roadmap_persistence.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cstring>
+#include <sstream>
+
+#include "mrmp/store/signature.h"
+
+namespace mrmp::store {
+
+std::string persistence_key(const RoadmapOwner& owner, double time_step) {
+  uint64_t bits = 0;
+  static_assert(sizeof(bits) == sizeof(time_step));
+  std::memcpy(&bits, &time_step, sizeof(bits));
+  std::ostringstream s;
+  s << key_for(owner) << "-dt" << std::hex << bits;
+  return s.str();
+}
+
+RoadmapPersistence::RoadmapPersistence(std::filesystem::path dir, StoreOptions options)
+    : store_(std::move(dir), std::move(options)) {}
+
+std::unique_ptr<Prm> RoadmapPersistence::load(const std::string& key,
+                                              const std::shared_ptr<const MountedRobot>& robot,
+                                              double time_step,
+                                              std::shared_ptr<const MotionValidator> motion) {
+  const Workspace& ws = motion->checker().world().workspace();
+  const Signatures expected = signatures_of(robot->model(), robot->base_pose(), time_step, ws);
+  LoadResult r = store_.load(key, expected);
+  std::lock_guard<std::mutex> lock(mutex_);
+  switch (r.status) {
+    case LoadStatus::kMissing:
+      return nullptr;
+    case LoadStatus::kQuarantined:
+      ++counters_.quarantined;
+      spdlog::warn("roadmap {}: quarantined and rebuilt: {}", key, r.message);
+      return nullptr;
+    case LoadStatus::kDiscardedModelChanged:
+      ++counters_.discarded;
+      spdlog::warn("roadmap {}: discarded, the robot model, mounting or time step changed: {}", key,
+                   r.message);
+      return nullptr;
+    case LoadStatus::kError:
+      spdlog::error("roadmap {}: cannot be read, rebuilt: {}", key, r.message);
+      return nullptr;
+    case LoadStatus::kObstaclesChanged:
+    case LoadStatus::kLoaded:
+      break;
+  }
+  RoadmapSnapshot& snap = *r.snapshot;
+  if (r.status == LoadStatus::kObstaclesChanged || needs_revalidation(snap)) {
+    const RevalidationReport rep = revalidate(&snap, *motion);
+    ++counters_.revalidated;
+    spdlog::info("roadmap {}: obstacles changed; revalidated: kept {} of {} vertices, {} of {} edges",
+                 key, rep.vertices_kept, rep.vertices_kept + rep.vertices_dropped, rep.edges_kept,
+                 rep.edges_kept + rep.edges_dropped);
+    snap.signatures = expected;
+  }
+  std::string error;
+  std::unique_ptr<Prm> prm = restore_prm(snap, std::move(motion), &error);
+  if (!prm) {
+    spdlog::error("roadmap {}: stored snapshot cannot be restored ({}); rebuilt", key, error);
+    return nullptr;
+  }
+  ++counters_.loaded;
+  // A revalidated roadmap differs from its file: save it again after use.
+  sizes_[key] = r.status == LoadStatus::kLoaded
+                    ? std::make_pair(prm->roadmap().num_vertices(), prm->roadmap().num_edges())
+                    : std::make_pair(-1, -1L);
+  spdlog::info("roadmap {}: loaded{}, {} vertices, {} edges, {} samples drawn", key,
+               r.from_previous ? " from the previous snapshot" : "", prm->roadmap().num_vertices(),
+               prm->roadmap().num_edges(), prm->samples_drawn());
+  return prm;
+}
+
+void RoadmapPersistence::attach(RoadmapSet* set) {
+  set->set_loader([this](const std::string&, const std::shared_ptr<const MountedRobot>& robot,
+                         const PlannerOptions& options,
+                         std::shared_ptr<const MotionValidator> motion) -> std::unique_ptr<Prm> {
+    RoadmapOwner owner;
+    owner.workspace = motion->checker().world().workspace().name;
+    owner.model = robot->model().name();
+    owner.mounting = robot->base_pose();
+    return load(persistence_key(owner, options.time_step), robot, options.time_step,
+                std::move(motion));
+  });
+}
+
+int RoadmapPersistence::preload(const Scenario& base, RoadmapSet* set) {
+  int n = 0;
+  for (const StoredRoadmapInfo& info : store_.list()) {
+    if (info.owner.workspace != base.workspace.name) continue;
+    auto model = base.robot_models.find(info.owner.model);
+    if (model == base.robot_models.end()) {
+      spdlog::info("roadmap {}: model '{}' is no longer in workspace '{}'; left on disk", info.key,
+                   info.owner.model, base.workspace.name);
+      continue;
+    }
+    if (persistence_key(info.owner, base.planner.time_step) != info.key) continue;  // other dt
+    Agent a;
+    a.model = info.owner.model;
+    a.base = info.owner.mounting;
+    auto robot = std::make_shared<const MountedRobot>(model->second, a.base);
+    const long before = set->total_vertices();
+    set->get(roadmap_key(a, robot->model(), base.planner.time_step), robot, base.planner);
+    if (set->total_vertices() > before) ++n;
+  }
+  return n;
+}
+
+std::vector<RoadmapPersistence::Pending> RoadmapPersistence::collect(const RoadmapSet& set) {
+  std::vector<Pending> out;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& [name, prm] : set.roadmaps()) {
+    const RoadmapOwner owner = owner_of(*prm);
+    const std::string key = persistence_key(owner, prm->options().time_step);
+    const auto size = std::make_pair(prm->roadmap().num_vertices(), prm->roadmap().num_edges());
+    auto it = sizes_.find(key);
+    if (it != sizes_.end() && it->second == size) continue;
+    if (size.first == 0) continue;
+    out.push_back(Pending{key, snapshot_of(*prm), size});
+  }
+  return out;
+}
+
+void RoadmapPersistence::write(std::vector<Pending> pending) {
+  for (Pending& p : pending) {
+    const std::pair<int, long> size = p.size;
+    SaveResult r = store_.save(p.key, p.snapshot);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (r.ok) {
+      ++counters_.saves;
+      counters_.bytes_written += r.bytes;
+      sizes_[p.key] = size;
+      spdlog::debug("roadmap {}: saved, {} vertices, {} bytes", p.key, size.first, r.bytes);
+    } else {
+      ++counters_.save_errors;
+      spdlog::error("roadmap {}: snapshot not saved ({}); the previous one is kept", p.key,
+                    r.message);
+    }
+  }
+}
+
+PersistenceCounters RoadmapPersistence::counters() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counters_;
+}
+
+}  // namespace mrmp::store
