@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """Plots of `mrmp bench paper` results, as in the CBS-MP paper's figures.
 
-Usage: /usr/bin/python3 tests/bench/plot_paper.py OUT_DIR
+Usage: /usr/bin/python3 tests/bench/plot_paper.py OUT_DIR [TIME_LIMIT]
 
 Reads OUT_DIR/runs.csv and writes OUT_DIR/plots/{time,success,cost,roadmap,all}.png:
 planning time, success rate, cost and roadmap size against team size (for
 Scenario IV, against roadmap samples). Medians over the successful seeds, with
 bars from the smallest to the largest; success counts solved plans that the
-validator passed, out of the runs made. Needs Debian's python3-matplotlib
+validator passed, out of the runs made (with TIME_LIMIT, also within that many
+seconds of wall time: for runs.csv files written before `late` was recorded). Needs Debian's python3-matplotlib
 (/usr/bin/python3), not the pyenv python3.
 """
 
@@ -27,9 +28,15 @@ STYLE = {"cbs-mp": ("tab:blue", "o"), "decoupled-prm": ("tab:orange", "s"),
 ROMAN = {1: "I", 2: "II", 3: "III", 4: "IV"}
 
 
-def load(path):
+def load(path, limit):
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        late = r.get("late") == "1" or (limit is not None and r["wall_s"] != ""
+                                        and float(r["wall_s"]) > limit)
+        if late:
+            r["success"] = "0"
+    return rows
 
 
 def series(rows, algorithm, field):
@@ -91,11 +98,12 @@ def draw(ax, rows, algorithms, metric, xlabel):
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         sys.stderr.write(__doc__)
         return 2
     out = sys.argv[1]
-    rows = load(os.path.join(out, "runs.csv"))
+    limit = float(sys.argv[2]) if len(sys.argv) == 3 else None
+    rows = load(os.path.join(out, "runs.csv"), limit)
     if not rows:
         sys.stderr.write("plot_paper.py: no runs in %s\n" % out)
         return 1
