@@ -1,5 +1,5 @@
 # Integration tests of mrmpd and its clients over loopback DDS.
-add_executable(mrmp_service_tests service_test.cpp)
+add_executable(mrmp_service_tests service_test.cpp persistence_test.cpp)
 target_link_libraries(mrmp_service_tests PRIVATE mrmp_client mrmp_io GTest::gtest GTest::gtest_main)
 target_compile_options(mrmp_service_tests PRIVATE ${MRMP_WARNINGS})
 target_compile_definitions(mrmp_service_tests PRIVATE

@@ -1,0 +1,269 @@
+// The daemon's persistent roadmaps, end to end: real mrmpd processes with a
+// state directory, restarted, killed, fed damaged files and a full disk.
+#include <random>
+#include <regex>
+
+#include "service_util.h"
+
+namespace mrmp {
+namespace {
+
+using namespace mrmp::test;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+class Persistence : public Service {
+ protected:
+  // The demo planned through the daemon; returns the final status.
+  std::optional<msg::RequestStatus> plan_demo(client::TeamClient& team, const Scenario& sc,
+                                              uint64_t seed = 1) {
+    msg::TeamRequest r = request_from(sc, 60);
+    r.options.seed = seed;
+    return team.wait(team.submit(r), 90s);
+  }
+  // Roadmap sizes the live daemon reports for `workspace`, by key.
+  std::map<std::string, std::pair<long, long>> sizes(client::TeamClient& team,
+                                                     const std::string& workspace) {
+    std::map<std::string, std::pair<long, long>> out;
+    for (const auto& s : team.servers(5s)) {
+      for (const auto& w : s.workspaces) {
+        if (w.name != workspace) continue;
+        for (const auto& r : w.roadmaps) out[r.key] = {r.vertices, r.edges};
+      }
+    }
+    return out;
+  }
+  std::vector<fs::path> files(const std::string& suffix) {
+    std::vector<fs::path> out;
+    const fs::path d = dir_ / "state" / "roadmaps";
+    if (!fs::exists(d)) return out;
+    for (const auto& e : fs::directory_iterator(d)) {
+      const std::string name = e.path().filename().string();
+      if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        out.push_back(e.path());
+    }
+    return out;
+  }
+  static std::string read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  static void write(const fs::path& p, const std::string& bytes) {
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out << bytes;
+  }
+};
+
+// Restart: the roadmaps load with the same sizes, and the same request then
+// needs no growth.
+TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  std::map<std::string, std::pair<long, long>> before;
+  {
+    auto daemon = start_daemon();
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    auto status = plan_demo(team, sc);
+    ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
+    expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
+    for (int i = 0; i < 50 && before.empty(); ++i) {
+      before = sizes(team, sc.workspace.name);
+      std::this_thread::sleep_for(100ms);
+    }
+    daemon->signal(SIGTERM);
+    ASSERT_EQ(daemon->wait_for(10s), 0) << daemon->log();
+  }
+  ASSERT_FALSE(before.empty());
+  ASSERT_EQ(files(".roadmap").size(), before.size());
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  EXPECT_EQ(sizes(team, sc.workspace.name), before) << daemon->log();
+  auto status = plan_demo(team, sc);
+  ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
+  EXPECT_EQ(status->roadmap_growths, 0);
+  expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
+  EXPECT_NE(daemon->log().find("stored roadmaps loaded"), std::string::npos);
+}
+
+// Truncated, bit-flipped, empty, wrong-magic and wrong-version files are each
+// quarantined with a log line, rebuilt, and the daemon keeps serving.
+TEST_F(Persistence, DamagedSnapshotsAreQuarantinedAndTheDaemonServes) {
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  {
+    auto daemon = start_daemon();
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    ASSERT_TRUE(plan_demo(team, sc));
+    daemon->signal(SIGTERM);
+    ASSERT_EQ(daemon->wait_for(10s), 0);
+  }
+  auto snapshots = files(".roadmap");
+  ASSERT_FALSE(snapshots.empty());
+  const fs::path victim = snapshots.front();
+  const std::string good = read(victim);
+  ASSERT_GT(good.size(), 100u);
+  const std::vector<std::pair<std::string, std::function<std::string(std::string)>>> damages = {
+      {"truncated", [](std::string b) { return b.substr(0, b.size() / 2); }},
+      {"bit-flipped", [](std::string b) { b[b.size() * 2 / 3] ^= 0x10; return b; }},
+      {"empty", [](std::string) { return std::string(); }},
+      {"wrong magic", [](std::string b) { b[0] = 'X'; return b; }},
+      {"wrong version", [](std::string b) { b[8] = 99; return b; }},
+  };
+  for (const auto& [what, damage] : damages) {
+    SCOPED_TRACE(what);
+    for (const auto& f : files(".corrupt")) fs::remove(f);
+    for (const auto& f : files(".prev")) fs::remove(f);  // no fallback: the damage must show
+    write(victim, damage(good));
+    auto daemon = start_daemon();
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    auto status = plan_demo(team, sc);
+    ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
+    expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
+    daemon->signal(SIGTERM);
+    ASSERT_EQ(daemon->wait_for(10s), 0);
+    const std::string log = daemon->log();
+    EXPECT_NE(log.find("quarantined"), std::string::npos) << log;
+    bool corrupt = false;
+    for (const auto& e : fs::directory_iterator(dir_ / "state" / "roadmaps"))
+      corrupt = corrupt || e.path().filename().string().find(".corrupt") != std::string::npos;
+    EXPECT_TRUE(corrupt) << "no *.corrupt file";
+    ASSERT_TRUE(fs::exists(victim)) << "rebuilt and saved again";
+  }
+}
+
+// A full disk (RLIMIT_FSIZE on the daemon): the error is logged, the
+// previous snapshot is intact, and planning goes on.
+TEST_F(Persistence, FullDiskKeepsThePreviousSnapshotAndPlanningGoesOn) {
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  {
+    auto daemon = start_daemon();
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    ASSERT_TRUE(plan_demo(team, sc));
+    daemon->signal(SIGTERM);
+    ASSERT_EQ(daemon->wait_for(10s), 0);
+  }
+  std::map<fs::path, std::string> saved;
+  for (const auto& f : files(".roadmap")) saved[f] = read(f);
+  ASSERT_FALSE(saved.empty());
+  {
+    auto daemon = start_daemon({}, true, 4096);  // no snapshot fits in 4 KiB
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    // Other goals: the roadmaps gain start and goal vertices, so they change.
+    Scenario other = sc;
+    other.agents = {sc.agents[2], sc.agents[3]};  // the AGV and the drone, to new goals
+    other.agents[0].goal << 8.0, 6.5, 0.0;
+    other.agents[1].goal << 2.0, 2.0, 1.5, 0.0;
+    auto status = team.wait(team.submit(request_from(other, 60)), 90s);
+    ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
+    expect_valid(other, msg::assemble_plan(team.plans(*status, 10s)));
+    auto again = plan_demo(team, sc, 2);
+    ASSERT_TRUE(again && again->state == mrmp_msg_STATE_SOLVED);
+    daemon->signal(SIGTERM);
+    ASSERT_EQ(daemon->wait_for(10s), 0);
+    EXPECT_NE(daemon->log().find("snapshot not saved"), std::string::npos) << daemon->log();
+  }
+  for (const auto& [path, bytes] : saved) EXPECT_EQ(read(path), bytes) << path;
+  EXPECT_TRUE(files(".tmp").empty());
+  // And the intact snapshots load.
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  EXPECT_EQ(daemon->log().find("quarantined"), std::string::npos);
+  EXPECT_FALSE(sizes(team, sc.workspace.name).empty());
+}
+
+// SIGKILL at random moments while the daemon plans and saves: every restart
+// loads a valid store (nothing quarantined) and serves.
+TEST_F(Persistence, SigkillAtRandomMomentsLeavesAValidStore) {
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  std::mt19937 rng(7);
+  const int kills = std::getenv("MRMP_DAEMON_KILLS") ? std::atoi(std::getenv("MRMP_DAEMON_KILLS")) : 4;
+  for (int k = 0; k < kills; ++k) {
+    SCOPED_TRACE("kill " + std::to_string(k));
+    auto daemon = start_daemon();
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    EXPECT_EQ(daemon->log().find("quarantined"), std::string::npos) << daemon->log();
+    Scenario s = sc;
+    if (k % 2) {
+      s.agents = {sc.agents[2], sc.agents[3]};
+      for (Agent& a : s.agents) std::swap(a.start, a.goal);
+    }
+    msg::TeamRequest r = request_from(s, 60);
+    r.options.seed = static_cast<uint64_t>(k + 1);
+    const std::string id = team.submit(r);
+    // Wait until the request finished (a save is under way) or a random moment.
+    std::uniform_int_distribution<int> delay(0, 40);
+    const int extra = delay(rng);
+    team.wait(id, 60s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(extra));
+    daemon->signal(SIGKILL);
+    daemon->wait_for(5s);
+  }
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  auto status = plan_demo(team, sc);
+  ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
+  expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
+  EXPECT_EQ(daemon->log().find("quarantined"), std::string::npos) << daemon->log();
+  EXPECT_TRUE(files(".corrupt").empty());
+}
+
+// Obstacles added to a workspace: the roadmaps are kept (revalidated, most
+// vertices survive) and no plan collides with the new obstacle.
+TEST_F(Persistence, ObstacleAddedKeepsMostVerticesAndPlansAvoidIt) {
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  auto first = plan_demo(team, sc);
+  ASSERT_TRUE(first && first->state == mrmp_msg_STATE_SOLVED);
+  std::map<std::string, std::pair<long, long>> before;
+  for (int i = 0; i < 50 && before.empty(); ++i) {
+    before = sizes(team, sc.workspace.name);
+    std::this_thread::sleep_for(100ms);
+  }
+  ASSERT_FALSE(before.empty());
+  // The same workspace with a pillar where the shuttles' straight paths cross.
+  fs::create_directories(dir_ / "ws" / "meshes");
+  fs::copy_file(example("meshes/shelf.stl"), dir_ / "ws" / "meshes" / "shelf.stl");
+  std::string doc = read(example("demo.yaml"));
+  const std::string marker = "  obstacles:\n";
+  ASSERT_NE(doc.find(marker), std::string::npos);
+  doc.insert(doc.find(marker) + marker.size(),
+             "    - {shape: box, size: [0.8, 0.8, 1.0], pose: {xyz: [3.0, 2.5, 0.5]}}\n");
+  const fs::path changed = dir_ / "ws" / "demo.yaml";
+  write(changed, doc);
+  std::string out;
+  ASSERT_EQ(cli({"workspace", "apply", changed.string()}, &out), 0) << out;
+  const Scenario sc2 = io::load_scenario(changed.string());
+  ASSERT_EQ(sc2.workspace.obstacles.size(), sc.workspace.obstacles.size() + 1);
+  auto status = team.wait(team.submit(request_from(sc2, 60)), 90s);
+  ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
+  const Plan plan = msg::assemble_plan(team.plans(*status, 10s));
+  expect_valid(sc2, plan);  // validated against the new obstacle
+  const std::string log = daemon->log();
+  EXPECT_NE(log.find("revalidated"), std::string::npos) << log;
+  // Most vertices survived revalidation: "kept K of N vertices" with K >= N / 2.
+  const std::regex kept("revalidated: kept ([0-9]+) of ([0-9]+) vertices");
+  int lines = 0;
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), kept); it != std::sregex_iterator();
+       ++it) {
+    ++lines;
+    const long k = std::stol((*it)[1]), n = std::stol((*it)[2]);
+    EXPECT_GT(n, 0);
+    EXPECT_GE(2 * k, n) << it->str();
+    EXPECT_LT(k, n + 1);
+  }
+  EXPECT_EQ(lines, static_cast<int>(before.size())) << log;
+}
+
+}  // namespace
+}  // namespace mrmp

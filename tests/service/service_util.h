@@ -1,0 +1,194 @@
+// Shared by the service tests: child processes and a fixture that gives each
+// test its own DDS domain, discovery tag and directory.
+#pragma once
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "mrmp/client/clients.h"
+#include "mrmp/core/plan_validator.h"
+#include "mrmp/io/plan_json.h"
+#include "mrmp/io/scenario_loader.h"
+
+namespace mrmp::test {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+inline std::string example(const std::string& name) {
+  return std::string(MRMP_SOURCE_DIR) + "/examples/" + name;
+}
+
+// A child process with its output in a log file; killed if still running
+// when it goes out of scope.
+class Process {
+ public:
+  // fsize_limit > 0: the child runs under RLIMIT_FSIZE (a full disk).
+  Process(const std::vector<std::string>& argv, const std::string& log, long fsize_limit = 0)
+      : log_(log) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      if (fsize_limit > 0) {
+        struct rlimit rl;
+        rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(fsize_limit);
+        setrlimit(RLIMIT_FSIZE, &rl);
+      }
+      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        dup2(fd, 1);
+        dup2(fd, 2);
+      }
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+  }
+  ~Process() {
+    if (pid_ > 0 && running()) {
+      kill(pid_, SIGKILL);
+      wait_for(5s);
+    }
+  }
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  bool running() {
+    if (exited_) return false;
+    int st = 0;
+    const pid_t r = waitpid(pid_, &st, WNOHANG);
+    if (r == pid_) {
+      exited_ = true;
+      status_ = st;
+      return false;
+    }
+    return true;
+  }
+  // Exit code, or -1 if still running after `timeout`, or 128+signal.
+  int wait_for(std::chrono::milliseconds timeout) {
+    const auto end = Clock::now() + timeout;
+    while (running()) {
+      if (Clock::now() > end) return -1;
+      std::this_thread::sleep_for(10ms);
+    }
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
+  }
+  void signal(int sig) const { kill(pid_, sig); }
+  std::string log() const {
+    std::ifstream in(log_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+ private:
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
+  std::string log_;
+};
+
+class Service : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    name_ = std::string(info->test_suite_name()) + "." + info->name();
+    uint64_t h = 1469598103934665603ULL;
+    for (unsigned char c : name_) h = (h ^ c) * 1099511628211ULL;
+    const int domain = 20 + static_cast<int>(h % 200);
+    const std::string uri = std::string("file://") + MRMP_SOURCE_DIR + "/deploy/cyclonedds-loopback.xml";
+    setenv("CYCLONEDDS_URI", uri.c_str(), 1);
+    setenv("MRMP_DDS_DOMAIN", std::to_string(domain).c_str(), 1);
+    std::string tag = name_;
+    for (char& c : tag) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    setenv("MRMP_DDS_TAG", tag.c_str(), 1);
+    dir_ = fs::path(MRMP_BINARY_DIR) / "service-tests" / tag;
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+
+  std::unique_ptr<Process> start_daemon(std::vector<std::string> extra = {},
+                                        bool with_demo = true, long fsize_limit = 0) {
+    std::vector<std::string> argv = {MRMPD, "--state-dir", (dir_ / "state").string(),
+                                     "--server-id", "mrmpd-test", "--log-level", "debug"};
+    if (with_demo) {
+      for (const char* w : {"demo.yaml", "crossing-8.yaml", "crossing-16.yaml"}) {
+        argv.push_back("--workspace");
+        argv.push_back(example(w));
+      }
+    }
+    for (auto& e : extra) argv.push_back(e);
+    auto p = std::make_unique<Process>(
+        argv, (dir_ / ("mrmpd-" + std::to_string(++daemons_) + ".log")).string(), fsize_limit);
+    return p;
+  }
+
+  // Runs the mrmp CLI to completion; returns its exit code, output in *out.
+  int cli(const std::vector<std::string>& args, std::string* out = nullptr,
+          std::chrono::milliseconds timeout = 120s) {
+    std::vector<std::string> argv = {MRMP};
+    for (const auto& a : args) argv.push_back(a);
+    Process p(argv, (dir_ / ("cli-" + std::to_string(++clis_) + ".log")).string());
+    const int rc = p.wait_for(timeout);
+    if (out) *out = p.log();
+    return rc;
+  }
+
+  std::unique_ptr<Process> cli_async(const std::vector<std::string>& args, const std::string& log) {
+    std::vector<std::string> argv = {MRMP};
+    for (const auto& a : args) argv.push_back(a);
+    return std::make_unique<Process>(argv, (dir_ / log).string());
+  }
+
+  static msg::TeamRequest request_from(const Scenario& sc, double time_limit = 60.0) {
+    msg::TeamRequest r;
+    r.workspace = sc.workspace.name;
+    for (const Agent& a : sc.agents) {
+      msg::AgentSpec s;
+      s.id = a.id;
+      s.model = a.model;
+      s.start = a.start;
+      s.goal = a.goal;
+      r.agents.push_back(s);
+    }
+    r.options.algorithm = to_string(sc.planner.algorithm);
+    r.options.time_limit = time_limit;
+    r.options.seed = sc.planner.seed;
+    return r;
+  }
+
+  // The plan passes the independent validator (obstacles, every pair of
+  // robots, bounds and velocity limits at a tenth of the time step).
+  static void expect_valid(const Scenario& sc, const Plan& plan) {
+    ASSERT_EQ(plan.status, Status::kSolved);
+    ASSERT_EQ(plan.agents.size(), sc.agents.size());
+    const ValidationReport report = validate_plan(sc, plan);
+    EXPECT_FALSE(report.violation.has_value()) << report.violation->message;
+    EXPECT_GT(report.samples, 0);
+    EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
+  }
+
+  std::string name_;
+  fs::path dir_;
+  int daemons_ = 0, clis_ = 0;
+  static constexpr const char* MRMPD = MRMPD_PATH;
+  static constexpr const char* MRMP = MRMP_PATH;
+};
+
+}  // namespace mrmp::test
