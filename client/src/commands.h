@@ -13,6 +13,7 @@ void add_bench_command(CLI::App& app, int* exit_code);
 // status, health, watch, cancel, workspace apply: the daemon over DDS.
 void add_service_commands(CLI::App& app, int* exit_code);
 void add_robot_command(CLI::App& app, int* exit_code);
+void add_roadmap_command(CLI::App& app, int* exit_code);
 
 // Sub-commands of `mrmp bench`, one file each (bench_<name>.cpp).
 void add_bench_mapf(CLI::App& bench, int* exit_code);

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   mrmp::cli::add_bench_command(app, &exit_code);
   mrmp::cli::add_service_commands(app, &exit_code);
   mrmp::cli::add_robot_command(app, &exit_code);
+  mrmp::cli::add_roadmap_command(app, &exit_code);
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
   try {
     app.parse(argc, argv);
