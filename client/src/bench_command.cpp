@@ -5,7 +5,8 @@
 namespace mrmp::cli {
 
 void add_bench_command(CLI::App& app, int* exit_code) {
-  auto* bench = app.add_subcommand("bench", "Run a benchmark; prints a table, can write CSV and plots");
+  auto* bench =
+      app.add_subcommand("bench", "Run a benchmark; prints a table, can write CSV and plots");
   bench->require_subcommand(1);
   add_bench_mapf(*bench, exit_code);
   add_bench_paper(*bench, exit_code);

@@ -104,8 +104,8 @@ int run_bench_warm(const WarmArgs& a) {
       warm_t.push_back(warm.seconds);
     }
     std::printf("%5d | %9.3f %7d %9.2f %8ld | %9.3f %7d %9.2f %8ld | %6.1fx %s\n", seed,
-                cold.seconds, cold.plan.stats.roadmap_growths, cold.plan.cost, cold_v,
-                warm.seconds, warm.plan.stats.roadmap_growths, warm.plan.cost, warm_v, ratio,
+                cold.seconds, cold.plan.stats.roadmap_growths, cold.plan.cost, cold_v, warm.seconds,
+                warm.plan.stats.roadmap_growths, warm.plan.cost, warm_v, ratio,
                 both ? "yes" : "NO");
     if (csv) {
       csv << seed << "," << cold.seconds << "," << cold.plan.stats.roadmap_growths << ","
@@ -114,9 +114,10 @@ int run_bench_warm(const WarmArgs& a) {
           << to_string(warm.plan.status) << "," << ratio << "\n";
     }
   }
-  std::printf("median cold %.3f s, warm %.3f s, median ratio %.1fx over %zu seeds solved both ways; "
-              "%d seeds not solved or not valid\n",
-              median(cold_t), median(warm_t), median(ratios), ratios.size(), invalid);
+  std::printf(
+      "median cold %.3f s, warm %.3f s, median ratio %.1fx over %zu seeds solved both ways; "
+      "%d seeds not solved or not valid\n",
+      median(cold_t), median(warm_t), median(ratios), ratios.size(), invalid);
   return invalid == 0 ? kExitOk : kExitNotSolved;
 }
 
@@ -124,7 +125,8 @@ int run_bench_warm(const WarmArgs& a) {
 
 void add_bench_warm(CLI::App& bench, int* exit_code) {
   auto a = std::make_shared<WarmArgs>();
-  auto* cmd = bench.add_subcommand("warm", "The same request on cold and on stored (warm) roadmaps");
+  auto* cmd =
+      bench.add_subcommand("warm", "The same request on cold and on stored (warm) roadmaps");
   cmd->add_option("--scenario", a->scenario, "scenario file")->capture_default_str();
   cmd->add_option("--seeds", a->seeds, "seeds 1..N")->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit, "override planner.time_limit");

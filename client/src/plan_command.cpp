@@ -1,12 +1,10 @@
 #include <spdlog/spdlog.h>
-
-#include <cstdio>
-#include <iostream>
-#include <optional>
-
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "daemon_link.h"

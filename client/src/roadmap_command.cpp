@@ -36,8 +36,8 @@ int run_stats(const std::string& state_dir) {
     return kExitBadInput;
   }
   store::SnapshotStore st(dir);
-  std::printf("%-24s %-14s %-28s %9s %9s %6s %10s  %s\n", "workspace", "model", "mounting", "vertices",
-              "edges", "comps", "bytes", "last growth (UTC)");
+  std::printf("%-24s %-14s %-28s %9s %9s %6s %10s  %s\n", "workspace", "model", "mounting",
+              "vertices", "edges", "comps", "bytes", "last growth (UTC)");
   for (const store::StoredRoadmapInfo& r : st.list()) {
     std::ostringstream mount;
     mount.precision(3);
@@ -93,8 +93,9 @@ void add_roadmap_command(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand("roadmap", "Inspect and export the daemon's stored roadmaps");
   cmd->require_subcommand(1);
   auto state_dir = std::make_shared<std::string>();
-  auto* stats = cmd->add_subcommand("stats", "Per workspace and model: vertices, edges, "
-                                             "components, file size, last growth");
+  auto* stats = cmd->add_subcommand("stats",
+                                    "Per workspace and model: vertices, edges, "
+                                    "components, file size, last growth");
   stats->add_option("--state-dir", *state_dir, "the daemon's --state-dir")->required();
   stats->callback([=] { *exit_code = run_stats(*state_dir); });
   auto key = std::make_shared<std::string>();

@@ -58,8 +58,8 @@ int run_robot(const RobotArgs& a) {
       robot.publish_goal(a.model, to_config(a.start), to_config(a.goal), a.team_id, base);
       spdlog::info("robot {}: goal published (team '{}')", a.id, a.team_id);
     }
-    auto plan =
-        robot.wait_for_plan(std::chrono::milliseconds(static_cast<long>(a.timeout * 1000)), newer_than);
+    auto plan = robot.wait_for_plan(std::chrono::milliseconds(static_cast<long>(a.timeout * 1000)),
+                                    newer_than);
     if (!plan) {
       std::cerr << "mrmp robot: no plan for " << a.id << " within " << a.timeout << " s\n";
       return kExitNoDaemon;

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include "commands.h"
@@ -17,10 +18,21 @@ namespace {
 
 using std::chrono::milliseconds;
 
-milliseconds ms(double seconds) { return milliseconds(static_cast<long>(seconds * 1000)); }
+milliseconds ms(double seconds) {
+  return milliseconds(static_cast<long>(seconds * 1000));
+}
+
+// Durations on the command line: "2", "2s" or "500ms".
+const CLI::Validator& seconds_with_unit() {
+  static const CLI::AsNumberWithUnit v(std::map<std::string, double>{{"s", 1.0}, {"ms", 0.001}},
+                                       CLI::AsNumberWithUnit::CASE_SENSITIVE);
+  return v;
+}
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+extern "C" void on_interrupt(int) {
+  g_interrupted.store(true);
+}
 
 int run_status(double timeout) {
   check_dds_environment();
@@ -31,10 +43,10 @@ int run_status(double timeout) {
     return kExitNoDaemon;
   }
   for (const msg::ServerStatus& s : servers) {
-    std::printf("server %s  version %s  up %.0f s  workers %d (%d busy)  queue %d/%d  served %llu\n",
-                s.server_id.c_str(), s.version.c_str(), s.uptime_s, s.workers, s.busy_workers,
-                s.queue_depth, s.queue_capacity,
-                static_cast<unsigned long long>(s.requests_served));
+    std::printf(
+        "server %s  version %s  up %.0f s  workers %d (%d busy)  queue %d/%d  served %llu\n",
+        s.server_id.c_str(), s.version.c_str(), s.uptime_s, s.workers, s.busy_workers,
+        s.queue_depth, s.queue_capacity, static_cast<unsigned long long>(s.requests_served));
     for (const msg::WorkspaceInfo& w : s.workspaces) {
       std::printf("  workspace %-24s revision %016llx  models:", w.name.c_str(),
                   static_cast<unsigned long long>(w.revision));
@@ -79,11 +91,12 @@ int run_watch(const std::string& robot, const std::string& workspace, double dur
     reader.take([&](const mrmp_msg_RobotPlan& m, const dds_sample_info_t&) {
       if (!robot.empty() && robot != m.robot) return;
       if (!workspace.empty() && workspace != m.workspace) return;
-      const double arrival = m.waypoints._length ? m.waypoints._buffer[m.waypoints._length - 1].t : 0;
-      std::printf("%s/%s  request %s  revision %llu  %s  %u waypoints  arrival %.2f s  team cost %.3f\n",
-                  m.workspace, m.robot, m.request_id,
-                  static_cast<unsigned long long>(m.plan_revision), msg::to_string(m.status),
-                  m.waypoints._length, arrival, m.team_cost);
+      const double arrival =
+          m.waypoints._length ? m.waypoints._buffer[m.waypoints._length - 1].t : 0;
+      std::printf(
+          "%s/%s  request %s  revision %llu  %s  %u waypoints  arrival %.2f s  team cost %.3f\n",
+          m.workspace, m.robot, m.request_id, static_cast<unsigned long long>(m.plan_revision),
+          msg::to_string(m.status), m.waypoints._length, arrival, m.team_cost);
       std::fflush(stdout);
     });
   }
@@ -125,11 +138,15 @@ int run_apply(const std::string& file, double timeout) {
 void add_service_commands(CLI::App& app, int* exit_code) {
   auto timeout = std::make_shared<double>(2.0);
   auto* status = app.add_subcommand("status", "Show live daemons, workspaces and roadmap sizes");
-  status->add_option("--timeout", *timeout, "seconds to wait for a daemon")->capture_default_str();
+  status->add_option("--timeout", *timeout, "time to wait for a daemon (2, 2s, 500ms)")
+      ->transform(seconds_with_unit())
+      ->capture_default_str();
   status->callback([=] { *exit_code = run_status(*timeout); });
 
   auto* health = app.add_subcommand("health", "Exit 0 only if a live daemon answers");
-  health->add_option("--timeout", *timeout, "seconds to wait")->capture_default_str();
+  health->add_option("--timeout", *timeout, "time to wait (2, 2s, 500ms)")
+      ->transform(seconds_with_unit())
+      ->capture_default_str();
   health->callback([=] { *exit_code = run_health(*timeout); });
 
   auto robot = std::make_shared<std::string>();
@@ -145,7 +162,8 @@ void add_service_commands(CLI::App& app, int* exit_code) {
   auto cancel_timeout = std::make_shared<double>(5.0);
   auto* cancel = app.add_subcommand("cancel", "Cancel a queued or running request");
   cancel->add_option("id", *id, "request id")->required();
-  cancel->add_option("--timeout", *cancel_timeout, "seconds to wait for the final status")
+  cancel->add_option("--timeout", *cancel_timeout, "time to wait for the final status")
+      ->transform(seconds_with_unit())
       ->capture_default_str();
   cancel->callback([=] { *exit_code = run_cancel(*id, *cancel_timeout); });
 
@@ -154,8 +172,12 @@ void add_service_commands(CLI::App& app, int* exit_code) {
   auto* ws = app.add_subcommand("workspace", "Manage the daemon's workspaces");
   ws->require_subcommand(1);
   auto* apply = ws->add_subcommand("apply", "Publish a workspace file (and the files it names)");
-  apply->add_option("file", *file, "workspace or scenario YAML")->required()->check(CLI::ExistingFile);
-  apply->add_option("--timeout", *apply_timeout, "seconds")->capture_default_str();
+  apply->add_option("file", *file, "workspace or scenario YAML")
+      ->required()
+      ->check(CLI::ExistingFile);
+  apply->add_option("--timeout", *apply_timeout, "time to wait (10, 10s)")
+      ->transform(seconds_with_unit())
+      ->capture_default_str();
   apply->callback([=] { *exit_code = run_apply(*file, *apply_timeout); });
 }
 

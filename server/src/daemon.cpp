@@ -54,7 +54,10 @@ std::string default_server_id() {
 // A workspace and the roadmaps kept for it across requests.
 struct WorkspaceState {
   WorkspaceState(Scenario s, uint64_t rev, std::vector<std::string> model_names)
-      : base(std::move(s)), revision(rev), models(std::move(model_names)), roadmaps(base.workspace) {}
+      : base(std::move(s)),
+        revision(rev),
+        models(std::move(model_names)),
+        roadmaps(base.workspace) {}
   Scenario base;  // workspace, robot models, planner defaults
   uint64_t revision;
   std::vector<std::string> models;
@@ -73,7 +76,7 @@ struct Job {
   Progress progress;
   Clock::time_point received = Clock::now();
   bool from_robot_goals = false;  // some agent's goal came from mrmp/robot_goal
-  std::mutex status_mutex;  // orders progress updates before the final status
+  std::mutex status_mutex;        // orders progress updates before the final status
   bool finished = false;
   bool started = false;
 };
@@ -261,7 +264,8 @@ Daemon::Impl::Impl(DaemonConfig c)
     config.state_dir = (fs::temp_directory_path() / config.server_id).string();
   }
   fs::create_directories(config.state_dir);
-  persistence = std::make_unique<store::RoadmapPersistence>(fs::path(config.state_dir) / "roadmaps");
+  persistence =
+      std::make_unique<store::RoadmapPersistence>(fs::path(config.state_dir) / "roadmaps");
   for (const std::string& f : config.workspace_files) load_workspace_file(f);
 }
 
@@ -282,8 +286,7 @@ void Daemon::Impl::add_workspace(Scenario sc, uint64_t revision, const std::stri
     auto it = workspaces.find(name);
     if (it != workspaces.end()) {
       spdlog::info("workspace '{}': revision {} replaces {} ({}); stored roadmaps are revalidated",
-                   name,
-                   hex(revision), hex(it->second->revision), origin);
+                   name, hex(revision), hex(it->second->revision), origin);
     } else {
       spdlog::info("workspace '{}': revision {} added ({}), {} robot models", name, hex(revision),
                    origin, models.size());
@@ -337,8 +340,8 @@ void Daemon::Impl::on_workspace(const msg::WorkspaceSpec& spec) {
       out.write(f.data.data(), static_cast<std::streamsize>(f.data.size()));
       if (!out) throw std::runtime_error("cannot write " + (dir / f.path).string());
     }
-    Scenario sc = io::parse_scenario(spec.document, "mrmp/workspace:" + spec.workspace,
-                                     dir.string(), false);
+    Scenario sc =
+        io::parse_scenario(spec.document, "mrmp/workspace:" + spec.workspace, dir.string(), false);
     if (sc.workspace.name != spec.workspace) {
       return fail("invalid_workspace", "the document names workspace '" + sc.workspace.name +
                                            "', the sample '" + spec.workspace + "'");
@@ -442,8 +445,9 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
       }
     }
     if (sc.agents.empty()) {
-      return RequestError{"unknown_team", "no robot of workspace '" + r.workspace +
-                                              "' published a goal with team_id '" + r.team_id + "'",
+      return RequestError{"unknown_team",
+                          "no robot of workspace '" + r.workspace +
+                              "' published a goal with team_id '" + r.team_id + "'",
                           ""};
     }
   }
@@ -451,10 +455,9 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
     if (s.use_robot_goal) {
       auto it = goals.find({r.workspace, s.id});
       if (it == goals.end()) {
-        return RequestError{"unknown_robot",
-                            "robot '" + s.id + "' has published no goal in workspace '" +
-                                r.workspace + "'",
-                            s.id};
+        return RequestError{
+            "unknown_robot",
+            "robot '" + s.id + "' has published no goal in workspace '" + r.workspace + "'", s.id};
       }
       sc.agents.push_back(agent_from_goal(it->second));
       job->from_robot_goals = true;
@@ -471,9 +474,9 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
   for (const Agent& a : sc.agents) {
     if (a.id.empty()) return RequestError{"invalid_request", "an agent has an empty id", ""};
     if (!sc.robot_models.count(a.model)) {
-      return RequestError{"unknown_model", "unknown robot model '" + a.model + "' in workspace '" +
-                                               r.workspace + "'",
-                          a.id};
+      return RequestError{
+          "unknown_model",
+          "unknown robot model '" + a.model + "' in workspace '" + r.workspace + "'", a.id};
     }
     job->robots.push_back(a.id);
   }
@@ -491,9 +494,9 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
   if (!o.objective.empty()) {
     auto obj = objective_from_string(o.objective);
     if (!obj) {
-      return RequestError{"unknown_objective",
-                          "unknown objective '" + o.objective + "' (expected sum_of_costs or makespan)",
-                          ""};
+      return RequestError{
+          "unknown_objective",
+          "unknown objective '" + o.objective + "' (expected sum_of_costs or makespan)", ""};
     }
     sc.planner.objective = *obj;
   }
@@ -654,15 +657,16 @@ void Daemon::Impl::run_job(Job& job) {
   if (plan.stats.planning_time_s == 0.0)
     plan.stats.planning_time_s = seconds_between(job.received, Clock::now());
   if (plan.status == Status::kSolved) {
-    spdlog::info("request {}: solved by {} in {:.3f} s, cost {:.3f} (bound {:.3f}), {} CT nodes, "
-                 "{} growths",
-                 job.request_id, to_string(plan.algorithm), plan.stats.planning_time_s, plan.cost,
-                 plan.lower_bound, plan.stats.conflict_tree_nodes, plan.stats.roadmap_growths);
+    spdlog::info(
+        "request {}: solved by {} in {:.3f} s, cost {:.3f} (bound {:.3f}), {} CT nodes, "
+        "{} growths",
+        job.request_id, to_string(plan.algorithm), plan.stats.planning_time_s, plan.cost,
+        plan.lower_bound, plan.stats.conflict_tree_nodes, plan.stats.roadmap_growths);
   } else {
-    spdlog::warn("request {}: {}: {}{}", job.request_id, to_string(plan.status),
-                 plan.error ? plan.error->code + ": " + plan.error->message : "",
-                 plan.error && !plan.error->agent.empty() ? " (agent " + plan.error->agent + ")"
-                                                          : "");
+    spdlog::warn(
+        "request {}: {}: {}{}", job.request_id, to_string(plan.status),
+        plan.error ? plan.error->code + ": " + plan.error->message : "",
+        plan.error && !plan.error->agent.empty() ? " (agent " + plan.error->agent + ")" : "");
   }
   publish_plans(job, plan);
   publish_final(job, plan);
@@ -852,7 +856,8 @@ Daemon::~Daemon() = default;
 
 void Daemon::run(const std::atomic<bool>& stop) {
   Impl& d = *impl_;
-  for (int i = 0; i < std::max(1, d.config.workers); ++i) d.workers.emplace_back([&d] { d.work(); });
+  for (int i = 0; i < std::max(1, d.config.workers); ++i)
+    d.workers.emplace_back([&d] { d.work(); });
   dds::WaitSet waitset(d.participant);
   dds::ReadCondition c_ws(d.workspace_reader), c_goal(d.goal_reader), c_req(d.request_reader),
       c_cancel(d.cancel_reader), c_ping(d.ping_reader);

@@ -22,8 +22,8 @@ struct DaemonConfig {
   std::string state_dir;                     // workspace files received over DDS go here
   int workers = 2;
   int queue_capacity = 8;
-  double batch_window_s = 0.5;     // auto mode: goals within this window are planned together
-  double status_period_s = 1.0;    // server_status heartbeat
+  double batch_window_s = 0.5;   // auto mode: goals within this window are planned together
+  double status_period_s = 1.0;  // server_status heartbeat
   double liveliness_lease_s = 2.0;
   double progress_period_s = 0.25;  // request_status while planning
   double status_retention_s = 300;  // final request statuses stay readable this long

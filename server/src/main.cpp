@@ -14,7 +14,9 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 
-extern "C" void on_signal(int) { g_stop.store(true); }
+extern "C" void on_signal(int) {
+  g_stop.store(true);
+}
 
 }  // namespace
 
@@ -26,7 +28,8 @@ int main(int argc, char** argv) {
   int workers = -1, queue = -1, max_agents = -1;
   double batch_window = -1;
   app.add_option("--config", config_file, "daemon config (YAML)")->check(CLI::ExistingFile);
-  app.add_option("--workspace", workspaces, "workspace file (YAML, the scenario schema); repeatable")
+  app.add_option("--workspace", workspaces,
+                 "workspace file (YAML, the scenario schema); repeatable")
       ->check(CLI::ExistingFile);
   app.add_option("--state-dir", flags.state_dir, "directory for state (workspace files, roadmaps)");
   app.add_option("--server-id", flags.server_id, "id on mrmp/server_status");
@@ -34,7 +37,8 @@ int main(int argc, char** argv) {
   app.add_option("--queue", queue, "request queue capacity; past it requests get busy (default 8)");
   app.add_option("--max-agents", max_agents, "largest team a request may have (default 128)");
   app.add_option("--batch-window", batch_window, "auto mode batching window in seconds (0.5)");
-  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -50,8 +54,9 @@ int main(int argc, char** argv) {
     if (max_agents > 0) config.limits.max_agents = max_agents;
     if (batch_window >= 0) config.batch_window_s = batch_window;
     if (!std::getenv("CYCLONEDDS_URI")) {
-      spdlog::warn("CYCLONEDDS_URI is not set: Cyclone's default config multicasts on the "
-                   "first interface; use deploy/cyclonedds-loopback.xml or -lan.xml");
+      spdlog::warn(
+          "CYCLONEDDS_URI is not set: Cyclone's default config multicasts on the "
+          "first interface; use deploy/cyclonedds-loopback.xml or -lan.xml");
     }
     mrmp::server::Daemon daemon(config);
     std::signal(SIGTERM, on_signal);

@@ -39,7 +39,8 @@ class Persistence : public Service {
     if (!fs::exists(d)) return out;
     for (const auto& e : fs::directory_iterator(d)) {
       const std::string name = e.path().filename().string();
-      if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      if (name.size() >= suffix.size() &&
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
         out.push_back(e.path());
     }
     return out;
@@ -107,10 +108,22 @@ TEST_F(Persistence, DamagedSnapshotsAreQuarantinedAndTheDaemonServes) {
   ASSERT_GT(good.size(), 100u);
   const std::vector<std::pair<std::string, std::function<std::string(std::string)>>> damages = {
       {"truncated", [](std::string b) { return b.substr(0, b.size() / 2); }},
-      {"bit-flipped", [](std::string b) { b[b.size() * 2 / 3] ^= 0x10; return b; }},
+      {"bit-flipped",
+       [](std::string b) {
+         b[b.size() * 2 / 3] ^= 0x10;
+         return b;
+       }},
       {"empty", [](std::string) { return std::string(); }},
-      {"wrong magic", [](std::string b) { b[0] = 'X'; return b; }},
-      {"wrong version", [](std::string b) { b[8] = 99; return b; }},
+      {"wrong magic",
+       [](std::string b) {
+         b[0] = 'X';
+         return b;
+       }},
+      {"wrong version",
+       [](std::string b) {
+         b[8] = 99;
+         return b;
+       }},
   };
   for (const auto& [what, damage] : damages) {
     SCOPED_TRACE(what);
@@ -183,7 +196,8 @@ TEST_F(Persistence, FullDiskKeepsThePreviousSnapshotAndPlanningGoesOn) {
 TEST_F(Persistence, SigkillAtRandomMomentsLeavesAValidStore) {
   const Scenario sc = io::load_scenario(example("demo.yaml"));
   std::mt19937 rng(7);
-  const int kills = std::getenv("MRMP_DAEMON_KILLS") ? std::atoi(std::getenv("MRMP_DAEMON_KILLS")) : 4;
+  const int kills =
+      std::getenv("MRMP_DAEMON_KILLS") ? std::atoi(std::getenv("MRMP_DAEMON_KILLS")) : 4;
   for (int k = 0; k < kills; ++k) {
     SCOPED_TRACE("kill " + std::to_string(k));
     auto daemon = start_daemon();

@@ -54,9 +54,20 @@ TEST_F(Service, RobotsPublishGoalsAndReceiveTheirOwnPlans) {
   sc.agents.resize(3);  // two shuttles and the AGV
   std::vector<std::unique_ptr<Process>> robots;
   for (const Agent& a : sc.agents) {
-    std::vector<std::string> args = {"robot", "--workspace", sc.workspace.name, "--id", a.id,
-                                     "--model", a.model, "--team", "t-1", "--timeout", "90",
-                                     "--out", (dir_ / (a.id + ".json")).string(), "--start"};
+    std::vector<std::string> args = {"robot",
+                                     "--workspace",
+                                     sc.workspace.name,
+                                     "--id",
+                                     a.id,
+                                     "--model",
+                                     a.model,
+                                     "--team",
+                                     "t-1",
+                                     "--timeout",
+                                     "90",
+                                     "--out",
+                                     (dir_ / (a.id + ".json")).string(),
+                                     "--start"};
     for (Eigen::Index i = 0; i < a.start.size(); ++i) args.push_back(std::to_string(a.start[i]));
     args.push_back("--goal");
     for (Eigen::Index i = 0; i < a.goal.size(); ++i) args.push_back(std::to_string(a.goal[i]));
@@ -187,7 +198,7 @@ TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
     EXPECT_EQ(status->state, mrmp_msg_STATE_FAILED);
     EXPECT_EQ(status->error_code, c.code) << status->message;
     EXPECT_EQ(status->status, c.code == "goal_in_collision" ? mrmp_msg_STATUS_INFEASIBLE
-                                                             : mrmp_msg_STATUS_INVALID_REQUEST);
+                                                            : mrmp_msg_STATUS_INVALID_REQUEST);
     EXPECT_FALSE(status->message.empty());
     if (!c.agent.empty()) {
       EXPECT_EQ(status->agent, c.agent) << status->message;
@@ -337,9 +348,10 @@ TEST_F(Service, DaemonWithoutWorkspacesGetsOneFromTheCli) {
   std::string out;
   ASSERT_EQ(cli({"health", "--timeout", "10"}, &out), 0) << out;
   const std::string plan_file = (dir_ / "plan.json").string();
-  ASSERT_EQ(cli({"plan", example("heterogeneous.yaml"), "--out", plan_file, "--server-timeout", "10"},
-                &out),
-            0)
+  ASSERT_EQ(
+      cli({"plan", example("heterogeneous.yaml"), "--out", plan_file, "--server-timeout", "10"},
+          &out),
+      0)
       << out << daemon->log();
   const Scenario sc = io::load_scenario(example("heterogeneous.yaml"));
   expect_valid(sc, io::load_plan(plan_file));

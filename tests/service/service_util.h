@@ -112,7 +112,8 @@ class Service : public ::testing::Test {
     uint64_t h = 1469598103934665603ULL;
     for (unsigned char c : name_) h = (h ^ c) * 1099511628211ULL;
     const int domain = 20 + static_cast<int>(h % 200);
-    const std::string uri = std::string("file://") + MRMP_SOURCE_DIR + "/deploy/cyclonedds-loopback.xml";
+    const std::string uri =
+        std::string("file://") + MRMP_SOURCE_DIR + "/deploy/cyclonedds-loopback.xml";
     setenv("CYCLONEDDS_URI", uri.c_str(), 1);
     setenv("MRMP_DDS_DOMAIN", std::to_string(domain).c_str(), 1);
     std::string tag = name_;
@@ -123,10 +124,11 @@ class Service : public ::testing::Test {
     fs::create_directories(dir_);
   }
 
-  std::unique_ptr<Process> start_daemon(std::vector<std::string> extra = {},
-                                        bool with_demo = true, long fsize_limit = 0) {
-    std::vector<std::string> argv = {MRMPD, "--state-dir", (dir_ / "state").string(),
-                                     "--server-id", "mrmpd-test", "--log-level", "debug"};
+  std::unique_ptr<Process> start_daemon(std::vector<std::string> extra = {}, bool with_demo = true,
+                                        long fsize_limit = 0) {
+    std::vector<std::string> argv = {MRMPD,         "--state-dir", (dir_ / "state").string(),
+                                     "--server-id", "mrmpd-test",  "--log-level",
+                                     "debug"};
     if (with_demo) {
       for (const char* w : {"demo.yaml", "crossing-8.yaml", "crossing-16.yaml"}) {
         argv.push_back("--workspace");

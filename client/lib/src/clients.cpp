@@ -97,7 +97,8 @@ std::optional<msg::RobotPlan> RobotClient::latest() const {
   return latest_;
 }
 
-std::optional<msg::RobotPlan> RobotClient::wait_for_plan(milliseconds timeout, uint64_t newer_than) {
+std::optional<msg::RobotPlan> RobotClient::wait_for_plan(milliseconds timeout,
+                                                         uint64_t newer_than) {
   std::optional<msg::RobotPlan> out;
   poll_until(timeout, [&] {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -130,7 +131,8 @@ TeamClient::TeamClient(std::string client_id)
       cancel_writer_(participant_, cancel_topic_, dds::cancel_qos()),
       status_reader_(participant_, status_topic_, dds::request_status_qos()),
       // The reader asks for no liveliness lease of its own: any lease a daemon offers matches.
-      server_reader_(participant_, server_topic_, dds::Qos().reliable().transient_local().keep_last(1)),
+      server_reader_(participant_, server_topic_,
+                     dds::Qos().reliable().transient_local().keep_last(1)),
       plan_reader_(participant_, plan_topic_, dds::plan_qos()) {}
 
 TeamClient::~TeamClient() = default;
@@ -203,9 +205,8 @@ std::string TeamClient::submit(msg::TeamRequest request, milliseconds match_time
   if (request.request_id.empty()) request.request_id = make_id("req");
   request.client_id = client_id_;
   auto m = msg::to_msg(request);
-  if (!poll_until(match_timeout, [&] {
-        return request_writer_.matched() > 0 && status_reader_.matched() > 0;
-      })) {
+  if (!poll_until(match_timeout,
+                  [&] { return request_writer_.matched() > 0 && status_reader_.matched() > 0; })) {
     throw std::runtime_error("no daemon matched mrmp/team_request within " +
                              std::to_string(match_timeout.count()) + " ms");
   }
@@ -225,8 +226,8 @@ std::optional<msg::RequestStatus> TeamClient::wait(
     drain();
     auto it = statuses_.find(request_id);
     if (it != statuses_.end()) {
-      const bool changed = !last || last->state != it->second.state ||
-                           last->elapsed_s != it->second.elapsed_s;
+      const bool changed =
+          !last || last->state != it->second.state || last->elapsed_s != it->second.elapsed_s;
       last = it->second;
       if (changed && on_status) on_status(*last);
       if (last->final()) return last;

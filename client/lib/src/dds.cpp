@@ -16,8 +16,12 @@ void Entity::reset() {
 }
 
 Qos::Qos() : qos_(dds_create_qos()) {}
-Qos::~Qos() { dds_delete_qos(qos_); }
-Qos::Qos(const Qos& o) : qos_(dds_create_qos()) { dds_copy_qos(qos_, o.qos_); }
+Qos::~Qos() {
+  dds_delete_qos(qos_);
+}
+Qos::Qos(const Qos& o) : qos_(dds_create_qos()) {
+  dds_copy_qos(qos_, o.qos_);
+}
 Qos& Qos::operator=(const Qos& o) {
   if (this != &o) dds_copy_qos(qos_, o.qos_);
   return *this;
@@ -78,8 +82,12 @@ ReadCondition::ReadCondition(const Entity& reader, uint32_t mask)
 
 GuardCondition::GuardCondition(const Participant& p)
     : Entity(check(dds_create_guardcondition(p.get()), "create guard condition")) {}
-void GuardCondition::trigger() const { dds_set_guardcondition(get(), true); }
-void GuardCondition::clear() const { dds_set_guardcondition(get(), false); }
+void GuardCondition::trigger() const {
+  dds_set_guardcondition(get(), true);
+}
+void GuardCondition::clear() const {
+  dds_set_guardcondition(get(), false);
+}
 
 WaitSet::WaitSet(const Participant& p)
     : Entity(check(dds_create_waitset(p.get()), "create waitset")) {}

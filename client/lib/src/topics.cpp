@@ -4,23 +4,32 @@
 
 namespace mrmp::dds {
 
-Qos workspace_qos() { return std::move(Qos().reliable().transient_local().keep_last(1)); }
-Qos robot_goal_qos() { return std::move(Qos().reliable().transient_local().keep_last(1)); }
+Qos workspace_qos() {
+  return std::move(Qos().reliable().transient_local().keep_last(1));
+}
+Qos robot_goal_qos() {
+  return std::move(Qos().reliable().transient_local().keep_last(1));
+}
 Qos team_request_qos() {
   // Bounded KEEP_ALL: requests are not dropped by history, and a writer blocks
   // (then fails) rather than let memory grow without bound.
   return std::move(Qos().reliable().volatile_durability().keep_all(1024, 16));
 }
 Qos plan_qos() {
-  return std::move(
-      Qos().reliable().transient_local().keep_last(1).durability_service_keep_last(1));
+  return std::move(Qos().reliable().transient_local().keep_last(1).durability_service_keep_last(1));
 }
-Qos request_status_qos() { return std::move(Qos().reliable().transient_local().keep_last(1)); }
-Qos cancel_qos() { return std::move(Qos().reliable().volatile_durability().keep_last(1)); }
+Qos request_status_qos() {
+  return std::move(Qos().reliable().transient_local().keep_last(1));
+}
+Qos cancel_qos() {
+  return std::move(Qos().reliable().volatile_durability().keep_last(1));
+}
 Qos server_status_qos(std::chrono::milliseconds lease) {
   return std::move(Qos().reliable().transient_local().keep_last(1).liveliness_automatic(lease));
 }
-Qos ping_qos() { return std::move(Qos().reliable().volatile_durability().keep_last(1)); }
+Qos ping_qos() {
+  return std::move(Qos().reliable().volatile_durability().keep_last(1));
+}
 
 }  // namespace mrmp::dds
 
@@ -267,12 +276,12 @@ void check_bound(size_t n, size_t bound, const char* field) {
 
 }  // namespace
 
-#define MRMP_SEQ(owner, seq, ElemType, n, bound, field) \
-  do {                                                  \
-    check_bound((n), (bound), (field));                 \
-    (seq)._buffer = (owner).template alloc<ElemType>(n); \
+#define MRMP_SEQ(owner, seq, ElemType, n, bound, field)        \
+  do {                                                         \
+    check_bound((n), (bound), (field));                        \
+    (seq)._buffer = (owner).template alloc<ElemType>(n);       \
     (seq)._length = (seq)._maximum = static_cast<uint32_t>(n); \
-    (seq)._release = false;                             \
+    (seq)._release = false;                                    \
   } while (0)
 
 Message<mrmp_msg_RobotGoal> to_msg(const RobotGoal& v) {

@@ -15,8 +15,8 @@
 #include <chrono>
 #include <functional>
 #include <map>
-#include <mutex>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -114,7 +114,7 @@ class TeamClient {
   dds::Reader<mrmp_msg_RequestStatus> status_reader_;
   dds::Reader<mrmp_msg_ServerStatus> server_reader_;
   dds::Reader<mrmp_msg_RobotPlan> plan_reader_;
-  std::map<std::string, msg::RequestStatus> statuses_;  // latest per request
+  std::map<std::string, msg::RequestStatus> statuses_;                   // latest per request
   std::map<std::pair<std::string, std::string>, msg::RobotPlan> plans_;  // (request, robot)
   void drain();
 };

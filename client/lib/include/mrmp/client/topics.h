@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,9 +19,9 @@
 
 namespace mrmp::dds {
 
-#define MRMP_TOPIC(Type, topic_name)                                                        \
-  template <>                                                                               \
-  struct TopicTraits<mrmp_msg_##Type> {                                                     \
+#define MRMP_TOPIC(Type, topic_name)                                                      \
+  template <>                                                                             \
+  struct TopicTraits<mrmp_msg_##Type> {                                                   \
     static const dds_topic_descriptor_t* descriptor() { return &mrmp_msg_##Type##_desc; } \
     static const char* name() { return topic_name; }                                      \
   };
@@ -54,7 +54,7 @@ Qos plan_qos();            // RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1, durability
 Qos request_status_qos();  // RELIABLE, TRANSIENT_LOCAL (see idl/README.md), KEEP_LAST 1
 Qos cancel_qos();          // RELIABLE, VOLATILE, KEEP_LAST 1
 Qos server_status_qos(std::chrono::milliseconds lease);  // + liveliness AUTOMATIC
-Qos ping_qos();            // RELIABLE, VOLATILE, KEEP_LAST 1
+Qos ping_qos();                                          // RELIABLE, VOLATILE, KEEP_LAST 1
 
 }  // namespace mrmp::dds
 
@@ -71,7 +71,9 @@ void set(char (&dst)[N], const std::string& value, const char* field) {
   value.copy(dst, value.size());
   dst[value.size()] = '\0';
 }
-inline std::string get(const char* src) { return std::string(src); }
+inline std::string get(const char* src) {
+  return std::string(src);
+}
 
 // The plan status names of the contract, plus "busy" (queue full).
 const char* to_string(mrmp_msg_PlanStatus s);

@@ -52,8 +52,9 @@ class RoadmapPersistence {
   SnapshotStore& store() { return store_; }
 
  private:
-  std::unique_ptr<Prm> load(const std::string& key, const std::shared_ptr<const MountedRobot>& robot,
-                            double time_step, std::shared_ptr<const MotionValidator> motion);
+  std::unique_ptr<Prm> load(const std::string& key,
+                            const std::shared_ptr<const MountedRobot>& robot, double time_step,
+                            std::shared_ptr<const MotionValidator> motion);
   SnapshotStore store_;
   mutable std::mutex mutex_;
   std::map<std::string, std::pair<int, long>> sizes_;  // key -> (vertices, edges) on disk
