@@ -1,7 +1,12 @@
 # The DDS wire contract: idlc generates C types and topic descriptors.
 idlc_generate(TARGET mrmp_idl_sources FILES mrmp.idl WARNINGS no-implicit-extensibility)
-# A static library of the generated C, compiled without our warning flags
-# (generated code is not ours to fix) and used by the server and the client.
-add_library(mrmp_msg STATIC)
-target_link_libraries(mrmp_msg PUBLIC mrmp_idl_sources CycloneDDS::ddsc)
-set_target_properties(mrmp_msg PROPERTIES LINKER_LANGUAGE C POSITION_INDEPENDENT_CODE ON)
+# The generated C is compiled once, here, into a static library without our
+# warning flags (generated code is not ours to fix); the server, the client
+# library and the CLI link it instead of compiling the sources again.
+get_target_property(MRMP_IDL_GENERATED mrmp_idl_sources INTERFACE_SOURCES)
+get_target_property(MRMP_IDL_INCLUDE mrmp_idl_sources INTERFACE_INCLUDE_DIRECTORIES)
+add_library(mrmp_msg STATIC ${MRMP_IDL_GENERATED})
+add_dependencies(mrmp_msg mrmp_idl_sources_generate)
+target_include_directories(mrmp_msg PUBLIC ${MRMP_IDL_INCLUDE})
+target_link_libraries(mrmp_msg PUBLIC CycloneDDS::ddsc)
+set_target_properties(mrmp_msg PROPERTIES POSITION_INDEPENDENT_CODE ON)

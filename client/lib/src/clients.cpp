@@ -133,7 +133,10 @@ TeamClient::TeamClient(std::string client_id)
       // The reader asks for no liveliness lease of its own: any lease a daemon offers matches.
       server_reader_(participant_, server_topic_,
                      dds::Qos().reliable().transient_local().keep_last(1)),
-      plan_reader_(participant_, plan_topic_, dds::plan_qos()) {}
+      // Deeper than the writer's KEEP_LAST 1: plans of this client's requests
+      // must not be replaced by a later request's plans for the same robots
+      // before they are read (history depth is not a request/offer policy).
+      plan_reader_(participant_, plan_topic_, dds::plan_qos().keep_last(256)) {}
 
 TeamClient::~TeamClient() = default;
 
