@@ -43,9 +43,9 @@ add_test(NAME cli.bench_paper_smoke
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_paper_smoke.cmake)
 set_tests_properties(cli.bench_paper_smoke PROPERTIES TIMEOUT 120)
 
-# `mrmp bench mapf` on a MovingAI map (CI smoke), when the shared MovingAI data
-# sits beside the checkout.
-set(MRMP_MAPF_DATA "${PROJECT_SOURCE_DIR}/../shared/data/mapf" CACHE PATH "MovingAI maps and scens")
+# `mrmp bench mapf` on a MovingAI map (CI smoke): tests/data/mapf holds the
+# few MovingAI files the tests need.
+set(MRMP_MAPF_DATA "${PROJECT_SOURCE_DIR}/tests/data/mapf" CACHE PATH "MovingAI maps and scens")
 if(EXISTS "${MRMP_MAPF_DATA}/empty-32-32.map")
   add_test(NAME cli.mapf_smoke COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DDATA=${MRMP_MAPF_DATA}
            -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mapf_smoke.cmake)

@@ -263,8 +263,12 @@ TEST(GridMapf, MatchesJointAStarOnRandomSmallGrids) {
   EXPECT_GT(solved, 150);  // most are solvable, so the comparison is about costs
 }
 
+// The shared MovingAI folder beside the checkout, else the copy of a few of
+// its files in tests/data/mapf.
 std::filesystem::path mapf_data() {
-  return std::filesystem::path(MRMP_SOURCE_DIR) / ".." / "shared" / "data" / "mapf";
+  const auto shared = std::filesystem::path(MRMP_SOURCE_DIR) / ".." / "shared" / "data" / "mapf";
+  if (std::filesystem::exists(shared / "random-32-32-10.map")) return shared;
+  return std::filesystem::path(MRMP_SOURCE_DIR) / "tests" / "data" / "mapf";
 }
 
 TEST(GridMapf, MatchesJointAStarOnCutsOfTheBundledMaps) {
