@@ -10,9 +10,11 @@ cmake -S . -B build -G Ninja -DMRMP_WERROR=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
-# Under the sanitizers: every unit test but the CLI ones (the CLI is not built
-# there) and the three largest searches, which the plain build runs.
-asan_exclude='^cli\.|^service\.|3agents|crossing_16|Property'
+# Under the sanitizers: the unit and store tests, but not the CLI and service
+# tests (those binaries are not built there) nor the largest searches (3-agent
+# exhaustive, crossing-16, properties, same-seed and three-algorithm crossing
+# runs: minutes each under ASan), which the plain build runs.
+asan_exclude='^cli\.|^service\.|3agents|crossing_16|Property|SameSeedSamePlan|ThreeAlgorithmsWriteTheSamePlanFormat'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
