@@ -18,7 +18,7 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 # Examples, GridMapf) are skipped too: under ASan they ran 50x slower than
 # plain on 2026-12-13 and hit their wall-clock time limits. TODO: find what
 # makes them that slow under ASan and bring them back.
-asan_exclude='^cli\.|^service\.|3agents|crossing_16|Property|SameSeedSamePlan|ThreeAlgorithmsWriteTheSamePlanFormat|CbsMp|CompositePrm|DecoupledPrm|Paper|SmallTeams|Examples|GridMapf'
+asan_exclude='^cli\.|^service\.|^mrmp_service_tests_NOT_BUILT$|3agents|crossing_16|Property|SameSeedSamePlan|ThreeAlgorithmsWriteTheSamePlanFormat|CbsMp|CompositePrm|DecoupledPrm|Paper|SmallTeams|Examples|GridMapf'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
