@@ -104,18 +104,8 @@ int run_bench_service(const ServiceBenchArgs& a) {
   }
 
   // Request -> plan latency: a trivial 2-agent request, sequentially.
-  msg::TeamRequest req;
-  req.workspace = sc.workspace.name;
-  for (const Agent& ag : sc.agents) {
-    msg::AgentSpec s;
-    s.id = ag.id;
-    s.model = ag.model;
-    s.start = ag.start;
-    s.goal = ag.goal;
-    req.agents.push_back(s);
-  }
+  msg::TeamRequest req = msg::team_request_for(sc);
   req.options.time_limit = 30;
-  req.options.seed = sc.planner.seed;
   std::vector<double> latency_ms, planning_ms;
   int failed = 0;
   for (int i = 0; i < a.requests + a.warmup; ++i) {

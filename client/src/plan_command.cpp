@@ -73,25 +73,7 @@ int run_remote(const PlanArgs& args, const Scenario& sc, Plan* out) {
   try {
     client::TeamClient team;
     if (int rc = ensure_workspace(team, bundle, server_timeout); rc != kExitOk) return rc;
-    msg::TeamRequest req;
-    req.workspace = sc.workspace.name;
-    for (const Agent& a : sc.agents) {
-      msg::AgentSpec s;
-      s.id = a.id;
-      s.model = a.model;
-      if (!sc.robot_models.at(a.model)->is_mobile()) s.base = a.base;
-      s.start = a.start;
-      s.goal = a.goal;
-      req.agents.push_back(std::move(s));
-    }
-    req.options.algorithm = to_string(sc.planner.algorithm);
-    req.options.objective = to_string(sc.planner.objective);
-    req.options.time_step = sc.planner.time_step;
-    req.options.time_limit = sc.planner.time_limit;
-    req.options.conflict_tree_limit = sc.planner.conflict_tree_limit;
-    req.options.seed = sc.planner.seed;
-    req.options.allow_wait = sc.planner.allow_wait;
-    const std::string id = team.submit(req, server_timeout);
+    const std::string id = team.submit(msg::team_request_for(sc), server_timeout);
     spdlog::info("request {} sent", id);
     const bool bar = args.progress && isatty(STDERR_FILENO);
     auto on_status = [&](const msg::RequestStatus& st) {

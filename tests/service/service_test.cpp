@@ -218,17 +218,7 @@ TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
 // A request long enough to cancel or time out: CompositePRM on the
 // 16-robot crossing (it does not solve it within minutes).
 msg::TeamRequest long_request(double time_limit) {
-  const Scenario sc = io::load_scenario(example("crossing-16.yaml"));
-  msg::TeamRequest r;
-  r.workspace = sc.workspace.name;
-  for (const Agent& a : sc.agents) {
-    msg::AgentSpec s;
-    s.id = a.id;
-    s.model = a.model;
-    s.start = a.start;
-    s.goal = a.goal;
-    r.agents.push_back(s);
-  }
+  msg::TeamRequest r = msg::team_request_for(io::load_scenario(example("crossing-16.yaml")));
   r.options.algorithm = "composite-prm";
   r.options.time_limit = time_limit;
   return r;

@@ -159,19 +159,8 @@ class Service : public ::testing::Test {
   }
 
   static msg::TeamRequest request_from(const Scenario& sc, double time_limit = 60.0) {
-    msg::TeamRequest r;
-    r.workspace = sc.workspace.name;
-    for (const Agent& a : sc.agents) {
-      msg::AgentSpec s;
-      s.id = a.id;
-      s.model = a.model;
-      s.start = a.start;
-      s.goal = a.goal;
-      r.agents.push_back(s);
-    }
-    r.options.algorithm = to_string(sc.planner.algorithm);
+    msg::TeamRequest r = msg::team_request_for(sc);
     r.options.time_limit = time_limit;
-    r.options.seed = sc.planner.seed;
     return r;
   }
 

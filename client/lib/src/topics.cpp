@@ -439,6 +439,29 @@ Message<mrmp_msg_WorkspaceSpec> to_msg(const WorkspaceSpec& v) {
 
 #undef MRMP_SEQ
 
+TeamRequest team_request_for(const Scenario& sc) {
+  TeamRequest req;
+  req.workspace = sc.workspace.name;
+  for (const Agent& a : sc.agents) {
+    AgentSpec s;
+    s.id = a.id;
+    s.model = a.model;
+    auto model = sc.robot_models.find(a.model);
+    if (model != sc.robot_models.end() && !model->second->is_mobile()) s.base = a.base;
+    s.start = a.start;
+    s.goal = a.goal;
+    req.agents.push_back(std::move(s));
+  }
+  req.options.algorithm = to_string(sc.planner.algorithm);
+  req.options.objective = to_string(sc.planner.objective);
+  req.options.time_step = sc.planner.time_step;
+  req.options.time_limit = sc.planner.time_limit;
+  req.options.conflict_tree_limit = sc.planner.conflict_tree_limit;
+  req.options.seed = sc.planner.seed;
+  req.options.allow_wait = sc.planner.allow_wait;
+  return req;
+}
+
 Plan assemble_plan(const std::vector<RobotPlan>& robots) {
   Plan plan;
   if (robots.empty()) return plan;

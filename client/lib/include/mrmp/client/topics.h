@@ -213,6 +213,10 @@ Message<mrmp_msg_RequestStatus> to_msg(const RequestStatus& v);
 Message<mrmp_msg_ServerStatus> to_msg(const ServerStatus& v);
 Message<mrmp_msg_WorkspaceSpec> to_msg(const WorkspaceSpec& v);
 
+// A team request for the scenario's agents, with inline starts and goals
+// (and bases for arms), and the scenario's planner options.
+TeamRequest team_request_for(const Scenario& sc);
+
 // The team plan of one request, assembled from its robots' plans (in `order`).
 Plan assemble_plan(const std::vector<RobotPlan>& robots);
 
