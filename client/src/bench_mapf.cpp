@@ -51,6 +51,8 @@ const char* outcome_name(CbsOutcome o) {
       return "node_limit";
     case CbsOutcome::kStopped:
       return "timeout";
+    case CbsOutcome::kMemoryLimit:
+      return "memory_limit";
   }
   return "?";
 }

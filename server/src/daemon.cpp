@@ -137,6 +137,9 @@ DaemonConfig load_config(const std::string& path) {
         c.limits.max_agents = v.as<int>();
       } else if (key == "max_time_limit") {
         c.limits.max_time_limit = v.as<double>();
+      } else if (key == "max_tree_memory") {
+        c.limits.max_tree_memory_mb = v.as<double>();
+        if (!(c.limits.max_tree_memory_mb > 0)) throw std::runtime_error("must be positive");
       } else {
         throw std::runtime_error("unknown field");
       }

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> workspaces;
   mrmp::server::DaemonConfig flags;
   int workers = -1, queue = -1, max_agents = -1;
-  double batch_window = -1;
+  double batch_window = -1, max_tree_memory = -1;
   app.add_option("--config", config_file, "daemon config (YAML)")->check(CLI::ExistingFile);
   app.add_option("--workspace", workspaces,
                  "workspace file (YAML, the scenario schema); repeatable")
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--workers", workers, "planner worker threads (default 2)");
   app.add_option("--queue", queue, "request queue capacity; past it requests get busy (default 8)");
   app.add_option("--max-agents", max_agents, "largest team a request may have (default 128)");
+  app.add_option("--max-tree-memory", max_tree_memory,
+                 "MiB one request's conflict trees may hold; past it: memory_limit (default 2048)");
   app.add_option("--batch-window", batch_window, "auto mode batching window in seconds (0.5)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->capture_default_str();
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
     if (queue >= 0) config.queue_capacity = queue;
     if (max_agents > 0) config.limits.max_agents = max_agents;
     if (batch_window >= 0) config.batch_window_s = batch_window;
+    if (max_tree_memory > 0) config.limits.max_tree_memory_mb = max_tree_memory;
     if (!std::getenv("CYCLONEDDS_URI")) {
       spdlog::warn(
           "CYCLONEDDS_URI is not set: Cyclone's default config multicasts on the "

@@ -149,6 +149,27 @@ TEST(CbsMp, DeadlineGivesTimeout) {
   EXPECT_EQ(plan.status, Status::kTimeout);
 }
 
+// A conflict tree past its memory budget ends the request with memory_limit
+// (a timeout), not with the machine's memory exhausted; with room it solves.
+TEST(CbsMp, MemoryLimitEndsTheSearch) {
+  Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  sc.planner.suboptimality = 1.0;
+  PlanContext tight;
+  tight.limits.max_tree_memory_mb = 0.05;  // a few nodes' paths
+  CbsMpStats stats;
+  const Plan plan = plan_cbs_mp(sc, tight, &stats);
+  EXPECT_EQ(plan.status, Status::kTimeout);
+  ASSERT_TRUE(plan.error.has_value());
+  EXPECT_EQ(plan.error->code, "memory_limit");
+  // It stopped early, after replanning some agent (a bypass does not count as
+  // an expansion, so the expanded count may be 0).
+  EXPECT_GT(stats.low_level_calls, static_cast<long>(sc.agents.size()));
+  EXPECT_LT(stats.ct_expanded, 20);
+  const Plan roomy = plan_cbs_mp(sc, PlanContext{});
+  EXPECT_EQ(roomy.status, Status::kSolved);
+  expect_valid(sc, roomy);
+}
+
 TEST(CompositePrm, SmallTeamSolvesAndValidates) {
   Scenario sc = io::load_scenario(example("two-arms.yaml"));
   sc.planner.algorithm = Algorithm::kCompositePrm;

@@ -27,10 +27,18 @@ const Config& at(const std::vector<Config>& samples, long k) {
 // The CBS environment on per-agent roadmaps (see cbs.h for the contract).
 class RoadmapEnvironment {
  public:
-  struct Path {
+  struct PathData {
     std::vector<TimedState> states;
     std::vector<Config> samples;   // at every sub-step up to the arrival
     std::vector<Aabb> step_boxes;  // the robot's bounds at every whole step, for tie-breaking
+  };
+  // Immutable once planned and shared: a conflict-tree node copies its
+  // parent's paths, and a path's samples (ten configurations a step) would
+  // otherwise be copied into every node of the tree.
+  struct Path {
+    std::shared_ptr<const PathData> data;
+    const PathData* operator->() const { return data.get(); }
+    bool planned() const { return data != nullptr; }
   };
   // A constraint on one agent at one sub-step k. kAvoid is the paper's: do
   // not touch the other robot at configuration q. kTouch and kNotAt make the
@@ -64,7 +72,14 @@ class RoadmapEnvironment {
 
   size_t num_agents() const { return team_.agents().size(); }
   bool stop() const { return stop_.stop(); }
-  long path_cost(const Path& p) const { return p.states.back().step; }
+  long path_cost(const Path& p) const { return p->states.back().step; }
+  size_t path_bytes(const Path& p) const {
+    const size_t dim = p->samples.empty() ? 0 : static_cast<size_t>(p->samples.front().size());
+    // Each sample is a heap block of its own (Eigen's VectorXd), with the allocator's overhead.
+    return sizeof(PathData) + p->states.size() * sizeof(TimedState) +
+           p->samples.size() * (sizeof(Config) + dim * sizeof(double) + 16) +
+           p->step_boxes.size() * sizeof(Aabb);
+  }
 
   bool low_level(size_t agent, const std::vector<Constraint>& constraints_in,
                  const std::vector<Path>& current, Path* path) {
@@ -157,7 +172,7 @@ class RoadmapEnvironment {
     // overlap fewer other agents' bounds at whole steps.
     std::vector<const Path*> others;
     for (size_t a = 0; a < current.size(); ++a) {
-      if (a != agent && !current[a].step_boxes.empty()) others.push_back(&current[a]);
+      if (a != agent && current[a].planned()) others.push_back(&current[a]);
     }
     // An edge's box is the union of its end vertices' boxes: coarse, but this
     // only breaks ties.
@@ -171,7 +186,7 @@ class RoadmapEnvironment {
       for (int t = 1; t <= steps; ++t) {
         const size_t step = static_cast<size_t>(t0_step + t);
         for (const Path* o : others) {
-          const Aabb& ob = o->step_boxes[std::min(step, o->step_boxes.size() - 1)];
+          const Aabb& ob = (*o)->step_boxes[std::min(step, (*o)->step_boxes.size() - 1)];
           if ((box.min.array() <= ob.max.array()).all() &&
               (ob.min.array() <= box.max.array()).all())
             ++n;
@@ -188,12 +203,13 @@ class RoadmapEnvironment {
     stats_.low_level_expansions += r.expansions;
     ++stats_.low_level_calls;
     if (r.found) {
-      path->states = r.path;
-      path->samples = sample_path(*ta.prm, r.path, kSubsteps);
-      path->step_boxes.clear();
-      for (size_t k = 0; k < path->samples.size(); k += kSubsteps) {
-        path->step_boxes.push_back(robot_aabb(robot, path->samples[k], &tf));
+      auto d = std::make_shared<PathData>();
+      d->states = r.path;
+      d->samples = sample_path(*ta.prm, r.path, kSubsteps);
+      for (size_t k = 0; k < d->samples.size(); k += kSubsteps) {
+        d->step_boxes.push_back(robot_aabb(robot, d->samples[k], &tf));
       }
+      path->data = std::move(d);
     }
     stats_.low_level_s += seconds_since(t0);
     return r.found;
@@ -202,17 +218,17 @@ class RoadmapEnvironment {
   std::optional<Conflict> first_conflict(const std::vector<Path>& paths, long* num_conflicts) {
     const auto t0 = Clock::now();
     std::vector<const std::vector<Config>*> samples;
-    for (const Path& p : paths) samples.push_back(&p.samples);
+    for (const Path& p : paths) samples.push_back(&p->samples);
     const auto c = detector_.first_conflict(samples, num_conflicts);
     stats_.conflict_detection_s += seconds_since(t0);
     if (!c) return std::nullopt;
     Conflict out{
-        *c, at(paths[c->i].samples, c->substep), at(paths[c->j].samples, c->substep), 0, {}, {}};
+        *c, at(paths[c->i]->samples, c->substep), at(paths[c->j]->samples, c->substep), 0, {}, {}};
     if (!complete_) {
       out.window = (c->substep / kSubsteps) * kSubsteps;
       for (long k = out.window; k <= out.window + kSubsteps; ++k) {
-        out.wi.push_back(at(paths[c->i].samples, k));
-        out.wj.push_back(at(paths[c->j].samples, k));
+        out.wi.push_back(at(paths[c->i]->samples, k));
+        out.wj.push_back(at(paths[c->j]->samples, k));
       }
     }
     return out;
@@ -352,11 +368,12 @@ namespace {
 
 CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& stop,
                                               CbsMpStats& stats, bool complete, long limit,
-                                              long cutoff, double suboptimality = 1.0) {
+                                              long cutoff, size_t max_bytes,
+                                              double suboptimality = 1.0) {
   const CbsCost cost = team.options().objective == Objective::kSumOfCosts ? CbsCost::kSumOfCosts
                                                                           : CbsCost::kMakespan;
   RoadmapEnvironment env(team, stop, stats, complete);
-  Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality);
+  Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality, max_bytes);
   auto r = cbs.search();
   ++stats.queries;
   stats.ct_expanded += r.expanded;
@@ -372,7 +389,8 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
 // plan, within certify_limit nodes. If it finds one, that plan is returned; if
 // it exhausts the tree, the plan is optimal and lower_bound equals cost;
 // otherwise lower_bound is the smallest cost it left open, a true bound.
-Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats_out) {
+Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats_out,
+                  size_t max_tree_bytes) {
   CbsMpStats local;
   CbsMpStats& stats = stats_out ? *stats_out : local;
   const PlannerOptions& o = team.options();
@@ -395,6 +413,17 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     fill_stats();
     return plan;
   };
+  auto out_of_memory = [&](long lower_bound) {
+    plan.status = Status::kTimeout;
+    plan.error =
+        PlanError{"memory_limit",
+                  "the conflict tree reached its memory limit of " +
+                      std::to_string((max_tree_bytes + 1023) >> 10) + " KiB without a plan",
+                  ""};
+    plan.lower_bound = static_cast<double>(lower_bound) * o.time_step;
+    fill_stats();
+    return plan;
+  };
   // The first query gets conflict_tree_limit nodes; each query after a growth
   // gets twice as many as the one before. Growth alone can make the tree
   // harder (a denser roadmap offers more near-identical alternatives to each
@@ -403,19 +432,21 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   CbsResult<RoadmapEnvironment::Path> found;
   for (;; limit = std::min<long>(limit * 2, 1L << 24)) {
     found = run_query(team, stop, stats, false, limit, std::numeric_limits<long>::max(),
-                      o.suboptimality);
+                      max_tree_bytes, o.suboptimality);
     if (Progress* p = stop.progress()) {
       p->conflict_tree_nodes.store(stats.ct_expanded, std::memory_order_relaxed);
     }
     if (found.outcome == CbsOutcome::kSolved) break;
     if (found.outcome == CbsOutcome::kStopped || stop.stop()) return stopped();
+    if (found.outcome == CbsOutcome::kMemoryLimit) return out_of_memory(found.lower_bound);
     if (!grow) {
       // Without growth the two-way split's failure proves nothing: let the
       // complete split search the same roadmaps.
       found = run_query(team, stop, stats, true, o.conflict_tree_limit,
-                        std::numeric_limits<long>::max());
+                        std::numeric_limits<long>::max(), max_tree_bytes);
       if (found.outcome == CbsOutcome::kSolved) break;
       if (found.outcome == CbsOutcome::kStopped || stop.stop()) return stopped();
+      if (found.outcome == CbsOutcome::kMemoryLimit) return out_of_memory(found.lower_bound);
       plan.status =
           found.outcome == CbsOutcome::kNoSolution ? Status::kInfeasible : Status::kTimeout;
       plan.error = PlanError{found.outcome == CbsOutcome::kNoSolution ? "no_solution_on_roadmaps"
@@ -441,7 +472,7 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     p->best_cost.store(static_cast<double>(found.cost) * o.time_step, std::memory_order_relaxed);
   }
   if (o.certify_limit > 0 && !stop.stop()) {
-    auto better = run_query(team, stop, stats, true, o.certify_limit, found.cost);
+    auto better = run_query(team, stop, stats, true, o.certify_limit, found.cost, max_tree_bytes);
     if (better.outcome == CbsOutcome::kSolved) {
       found = std::move(better);
       lower_bound = found.cost;
@@ -456,7 +487,8 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   plan.lower_bound = static_cast<double>(lower_bound) * o.time_step;
   for (size_t a = 0; a < found.paths.size(); ++a) {
     const TeamAgent& ta = team.agents()[a];
-    plan.agents.push_back(to_agent_path(ta.agent->id, *ta.prm, found.paths[a].states, o.time_step));
+    plan.agents.push_back(
+        to_agent_path(ta.agent->id, *ta.prm, found.paths[a]->states, o.time_step));
   }
   fill_stats();
   return plan;
@@ -498,7 +530,8 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     p.stats.roadmap_vertices = team.roadmap_sizes();
     return finish(p);
   }
-  return finish(query_cbs_mp(team, stop, true, &stats));
+  return finish(query_cbs_mp(team, stop, true, &stats,
+                             static_cast<size_t>(context.limits.max_tree_memory_mb * 1048576.0)));
 }
 
 }  // namespace mrmp

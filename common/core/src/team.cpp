@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "mrmp/core/hash.h"
 #include "mrmp/core/space_time_search.h"
 
 namespace mrmp {
@@ -176,8 +177,7 @@ Prm& RoadmapSet::get(const std::string& key, const std::shared_ptr<const Mounted
   po.neighbors = options.neighbors;
   // Each roadmap draws its own sample sequence, derived from the seed of the
   // request that created it and its key (FNV-1a: the same on every platform).
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : key) h = (h ^ c) * 1099511628211ULL;
+  const uint64_t h = fnv1a(kFnvBasis, key.data(), key.size());
   po.seed = options.seed * 1000003ULL + h;
   auto prm = std::make_unique<Prm>(motion, po);
   Prm& ref = *prm;

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "mrmp/core/hash.h"
 #include "mrmp/io/scenario_loader.h"
 
 namespace mrmp::io {
@@ -61,10 +62,10 @@ bool safe_relative_path(const std::string& path) {
 uint64_t bundle_revision(const std::string& document, std::vector<BundleFile> files) {
   std::sort(files.begin(), files.end(),
             [](const BundleFile& a, const BundleFile& b) { return a.path < b.path; });
-  uint64_t h = 1469598103934665603ULL;
+  uint64_t h = kFnvBasis;
   auto mix = [&h](const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-    h = (h ^ 0xffU) * 1099511628211ULL;  // separator
+    const unsigned char separator = 0xff;
+    h = fnv1a(fnv1a(h, s.data(), s.size()), &separator, 1);
   };
   mix(document);
   for (const BundleFile& f : files) {

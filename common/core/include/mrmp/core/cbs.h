@@ -32,7 +32,7 @@
 //   // Deadline or cancellation.
 //   bool stop() const;
 //
-// Optional member (used when present, else first_conflict):
+// Optional members (used when present; else first_conflict, and no memory budget):
 //
 //   // The conflict to split on (e.g. a cardinal one first), in
 //   // `num_conflicts` the conflicting pairs, and in `heuristic` an admissible
@@ -44,7 +44,10 @@
 //       const std::vector<std::vector<Constraint>>& constraints,
 //       long* num_conflicts, long* heuristic);
 //
-// With it, nodes are ordered by cost + h (a child's key is at least its
+//   // The bytes a path holds, for the tree's memory budget (see Cbs).
+//   size_t path_bytes(const Path& path) const;
+//
+// With choose_conflict, nodes are ordered by cost + h (a child's key is at least its
 // parent's, as its subtree is part of the parent's), `cutoff` and
 // `lower_bound` apply to that key, and a bypassed node is evaluated again
 // under its own constraints. Without it h = 0 and the search is as below.
@@ -76,6 +79,11 @@ namespace mrmp {
 
 namespace cbs_detail {
 template <class E, class = void>
+struct HasPathBytes : std::false_type {};
+template <class E>
+struct HasPathBytes<E, std::void_t<decltype(std::declval<const E&>().path_bytes(
+                           std::declval<const typename E::Path&>()))>> : std::true_type {};
+template <class E, class = void>
 struct HasChooseConflict : std::false_type {};
 template <class E>
 struct HasChooseConflict<
@@ -88,10 +96,11 @@ struct HasChooseConflict<
 enum class CbsCost { kSumOfCosts, kMakespan };
 
 enum class CbsOutcome {
-  kSolved,      // a conflict-free set of paths, optimal for the environment
-  kNoSolution,  // the tree was exhausted: no conflict-free set of paths exists
-  kNodeLimit,   // `node_limit` nodes expanded without a solution
-  kStopped,     // stop() fired
+  kSolved,       // a conflict-free set of paths, optimal for the environment
+  kNoSolution,   // the tree was exhausted: no conflict-free set of paths exists
+  kNodeLimit,    // `node_limit` nodes expanded without a solution
+  kStopped,      // stop() fired
+  kMemoryLimit,  // the tree's nodes reached `memory_budget` bytes without a solution
 };
 
 template <class Constraint>
@@ -124,13 +133,20 @@ class Cbs {
   // `suboptimality` w >= 1 turns the search into a focal search: it expands,
   // among the open nodes whose cost is at most w times the smallest open cost,
   // the one with the fewest conflicts. w = 1 is plain CBS.
+  //
+  // `memory_budget` (bytes, 0: none) bounds what the generated nodes hold,
+  // counted as each node's own share (its new paths, by the environment's
+  // path_bytes, and its constraints), so that a long search cannot exhaust
+  // the machine: past it the search ends with kMemoryLimit.
   Cbs(Environment& env, CbsCost cost, long node_limit,
-      long cutoff = std::numeric_limits<long>::max(), double suboptimality = 1.0)
+      long cutoff = std::numeric_limits<long>::max(), double suboptimality = 1.0,
+      size_t memory_budget = 0)
       : env_(env),
         cost_kind_(cost),
         node_limit_(node_limit),
         cutoff_(cutoff),
-        suboptimality_(suboptimality) {}
+        suboptimality_(suboptimality),
+        memory_budget_(memory_budget) {}
 
   CbsResult<Path> search() {
     CbsResult<Path> result;
@@ -160,6 +176,10 @@ class Cbs {
       }
       if (result.expanded >= node_limit_) {
         result.outcome = CbsOutcome::kNodeLimit;
+        return result;
+      }
+      if (memory_budget_ > 0 && bytes_ > memory_budget_) {
+        result.outcome = CbsOutcome::kMemoryLimit;
         return result;
       }
       std::shared_ptr<Node> node = open.pop();
@@ -311,10 +331,15 @@ class Cbs {
 
   // Replans the agents a child constrained; false if one has no path.
   bool plan_child(Node& child) {
+    bytes_ += sizeof(Node) + child.paths.size() * sizeof(Path);
+    for (const auto& cs : child.constraints) bytes_ += cs.size() * sizeof(Constraint);
     for (size_t agent : child.replan) {
       if (!env_.low_level(agent, child.constraints[agent], child.paths, &child.paths[agent]))
         return false;
       child.costs[agent] = env_.path_cost(child.paths[agent]);
+      if constexpr (cbs_detail::HasPathBytes<Environment>::value) {
+        bytes_ += env_.path_bytes(child.paths[agent]);
+      }
     }
     child.cost = team_cost(child.costs);
     evaluate(child);
@@ -332,6 +357,8 @@ class Cbs {
   long node_limit_;
   long cutoff_;
   double suboptimality_;
+  size_t memory_budget_;
+  size_t bytes_ = 0;  // what the generated nodes hold (an upper estimate)
 };
 
 }  // namespace mrmp

@@ -55,7 +55,11 @@ Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nul
 Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStats* stats = nullptr);
 
 // The query on prepared roadmaps; grows them on conflict-tree overflow when
-// `grow` is set, else returns the single query's outcome.
-Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats);
+// `grow` is set, else returns the single query's outcome. Each conflict tree
+// holds at most `max_tree_bytes` (see Cbs); past it the plan fails with
+// `memory_limit`.
+constexpr size_t kDefaultTreeBytes = size_t{2048} << 20;
+Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats,
+                  size_t max_tree_bytes = kDefaultTreeBytes);
 
 }  // namespace mrmp

@@ -30,6 +30,9 @@ struct RequestLimits {
   int max_agents = 128;
   double max_time_limit = 3600.0;
   double min_time_step = 1e-3;
+  // What one request's conflict trees may hold (MiB), so that a hard
+  // request ends with `memory_limit` instead of exhausting the machine.
+  double max_tree_memory_mb = 2048.0;
 };
 
 // Live counters of a running request, written by the planner and read by
