@@ -149,6 +149,28 @@ TEST(CbsMp, DeadlineGivesTimeout) {
   EXPECT_EQ(plan.status, Status::kTimeout);
 }
 
+// Roadmaps grown by one request: the same request again starts at their
+// level, needs no growth and returns the same plan (it used to overflow the
+// first limit and grow them on every repeat).
+TEST(CbsMp, RepeatOnGrownRoadmapsNeedsNoGrowth) {
+  Scenario sc = io::load_scenario(example("crossing-16.yaml"));
+  sc.planner.seed = 2;  // this seed's cold run grows its roadmaps once
+  RoadmapSet set(sc.workspace);
+  PlanContext ctx;
+  ctx.roadmaps = &set;
+  const Plan cold = plan_cbs_mp(sc, ctx);
+  ASSERT_EQ(cold.status, Status::kSolved);
+  ASSERT_GE(cold.stats.roadmap_growths, 1);
+  const long vertices = set.total_vertices();
+  const Plan warm = plan_cbs_mp(sc, ctx);
+  ASSERT_EQ(warm.status, Status::kSolved);
+  EXPECT_EQ(warm.stats.roadmap_growths, 0);
+  EXPECT_EQ(set.total_vertices(), vertices);
+  EXPECT_LE(warm.cost, cold.cost + 1e-9);
+  test::expect_same_paths(cold, warm);
+  expect_valid(sc, warm);
+}
+
 // A conflict tree past its memory budget ends the request with memory_limit
 // (a timeout), not with the machine's memory exhausted; with room it solves.
 TEST(CbsMp, MemoryLimitEndsTheSearch) {

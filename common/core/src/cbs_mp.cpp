@@ -428,7 +428,22 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   // gets twice as many as the one before. Growth alone can make the tree
   // harder (a denser roadmap offers more near-identical alternatives to each
   // conflict), and a growing limit keeps the query complete on any roadmap.
-  long limit = o.conflict_tree_limit;
+  //
+  // The doubling counts the growths the roadmaps already hold: a request on
+  // roadmaps that earlier requests grew (in this process or before a restart)
+  // starts at their level, rather than failing at the first limit and growing
+  // them again, which would grow them on every repeat of the same request.
+  int generation = 0;
+  for (const TeamAgent& ta : team.agents()) {
+    const uint64_t drawn = ta.prm->samples_drawn();
+    const auto initial = static_cast<uint64_t>(o.roadmap_samples);
+    const auto step = static_cast<uint64_t>(o.growth_samples);
+    if (drawn > initial) {
+      generation = std::max(generation, static_cast<int>((drawn - initial + step - 1) / step));
+    }
+  }
+  long limit = std::min<long>(static_cast<long>(o.conflict_tree_limit) << std::min(generation, 20),
+                              1L << 24);
   CbsResult<RoadmapEnvironment::Path> found;
   for (;; limit = std::min<long>(limit * 2, 1L << 24)) {
     found = run_query(team, stop, stats, false, limit, std::numeric_limits<long>::max(),
