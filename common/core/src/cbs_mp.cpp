@@ -20,6 +20,15 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// Boxes are filters in front of the narrow phase: pairs less than this apart
+// are always narrow-phase checked (well above FCL's tolerance).
+constexpr double kBoxMargin = 1e-4;
+
+bool overlap(const Aabb& a, const Aabb& b) {
+  return (a.min.array() <= b.max.array() + kBoxMargin).all() &&
+         (b.min.array() <= a.max.array() + kBoxMargin).all();
+}
+
 const Config& at(const std::vector<Config>& samples, long k) {
   return samples[std::min(static_cast<size_t>(k), samples.size() - 1)];
 }
@@ -31,6 +40,7 @@ class RoadmapEnvironment {
     std::vector<TimedState> states;
     std::vector<Config> samples;   // at every sub-step up to the arrival
     std::vector<Aabb> step_boxes;  // the robot's bounds at every whole step, for tie-breaking
+    Aabb bounds{Vec3::Zero(), Vec3::Zero()};  // the union of step_boxes
   };
   // Immutable once planned and shared: a conflict-tree node copies its
   // parent's paths, and a path's samples (ten configurations a step) would
@@ -48,7 +58,8 @@ class RoadmapEnvironment {
     Kind kind = Kind::kAvoid;
     long substep = 0;
     Config q;  // the other robot's (kAvoid, kTouch) or this agent's own (kNotAt)
-    const MountedRobot* robot = nullptr;  // the other robot (kAvoid, kTouch)
+    const MountedRobot* robot = nullptr;   // the other robot (kAvoid, kTouch)
+    Aabb box{Vec3::Zero(), Vec3::Zero()};  // the other robot's bounds at q (kAvoid, kTouch)
     // kTouch: per vertex, the last step to leave it and still touch in time
     // (computed on first use, shared by the copies in descendant nodes).
     mutable std::shared_ptr<const std::vector<int>> latest;
@@ -160,11 +171,27 @@ class RoadmapEnvironment {
       const long k1 = k0 + static_cast<long>(steps) * kSubsteps;
       auto it = std::lower_bound(cs.begin(), cs.end(), k0,
                                  [](const Constraint* c, long k) { return c->substep < k; });
+      // The robot's bounds along the motion: its box at u grown by the most
+      // any of its points moves (a filter: never tighter than the robot).
+      std::optional<Aabb> swept;
       for (; it != cs.end() && (*it)->substep <= k1; ++it) {
-        const double s = static_cast<double>((*it)->substep - k0) / static_cast<double>(k1 - k0);
+        const Constraint& c = **it;
+        if (c.kind != Constraint::Kind::kNotAt) {
+          if (!swept) {
+            swept = vertex_boxes(agent)[static_cast<size_t>(u)];
+            const double grow = u == v ? 0.0 : model.max_displacement(rm.vertex(u), rm.vertex(v));
+            swept->min.array() -= grow + kBoxMargin;
+            swept->max.array() += grow + kBoxMargin;
+          }
+          if (!overlap(*swept, c.box)) {
+            if (c.kind == Constraint::Kind::kAvoid) continue;  // cannot touch it
+            return false;                                      // kTouch: cannot touch it
+          }
+        }
+        const double s = static_cast<double>(c.substep - k0) / static_cast<double>(k1 - k0);
         const Config mine =
             u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s);
-        if (violates(**it, mine)) return false;
+        if (violates(c, mine)) return false;
       }
       return true;
     };
@@ -177,15 +204,20 @@ class RoadmapEnvironment {
     // An edge's box is the union of its end vertices' boxes: coarse, but this
     // only breaks ties.
     const std::vector<Aabb>& boxes = vertex_boxes(agent);
+    std::vector<const Path*> near;
     q.conflicts = [&](int u, int v, int t0_step, int steps) {
       if (others.empty()) return 0;
       Aabb box = boxes[static_cast<size_t>(u)];
       box.min = box.min.cwiseMin(boxes[static_cast<size_t>(v)].min);
       box.max = box.max.cwiseMax(boxes[static_cast<size_t>(v)].max);
+      near.clear();
+      for (const Path* o : others) {
+        if (overlap(box, (*o)->bounds)) near.push_back(o);  // else no step box can overlap
+      }
       int n = 0;
       for (int t = 1; t <= steps; ++t) {
         const size_t step = static_cast<size_t>(t0_step + t);
-        for (const Path* o : others) {
+        for (const Path* o : near) {
           const Aabb& ob = (*o)->step_boxes[std::min(step, (*o)->step_boxes.size() - 1)];
           if ((box.min.array() <= ob.max.array()).all() &&
               (ob.min.array() <= box.max.array()).all())
@@ -208,6 +240,11 @@ class RoadmapEnvironment {
       d->samples = sample_path(*ta.prm, r.path, kSubsteps);
       for (size_t k = 0; k < d->samples.size(); k += kSubsteps) {
         d->step_boxes.push_back(robot_aabb(robot, d->samples[k], &tf));
+      }
+      d->bounds = d->step_boxes.front();
+      for (const Aabb& b : d->step_boxes) {
+        d->bounds.min = d->bounds.min.cwiseMin(b.min);
+        d->bounds.max = d->bounds.max.cwiseMax(b.max);
       }
       path->data = std::move(d);
     }
@@ -248,12 +285,18 @@ class RoadmapEnvironment {
     const MountedRobot* ri = agents[c.at.i].robot.get();
     const MountedRobot* rj = agents[c.at.j].robot.get();
     const long k = c.at.substep;
-    CbsChild<Constraint> avoid_i{{{c.at.i, Constraint{Kind::kAvoid, k, c.qj, rj, {}}}}, false};
-    CbsChild<Constraint> avoid_j{{{c.at.j, Constraint{Kind::kAvoid, k, c.qi, ri, {}}}}, false};
-    CbsChild<Constraint> both{{{c.at.i, Constraint{Kind::kTouch, k, c.qj, rj, {}}},
-                               {c.at.i, Constraint{Kind::kNotAt, k, c.qi, nullptr, {}}},
-                               {c.at.j, Constraint{Kind::kTouch, k, c.qi, ri, {}}},
-                               {c.at.j, Constraint{Kind::kNotAt, k, c.qj, nullptr, {}}}},
+    std::vector<Transform> tf;
+    auto about = [&tf](Kind kind, long at, const Config& q, const MountedRobot* r) {
+      Constraint out{kind, at, q, r, Aabb{Vec3::Zero(), Vec3::Zero()}, {}};
+      if (r) out.box = robot_aabb(*r, q, &tf);
+      return out;
+    };
+    CbsChild<Constraint> avoid_i{{{c.at.i, about(Kind::kAvoid, k, c.qj, rj)}}, false};
+    CbsChild<Constraint> avoid_j{{{c.at.j, about(Kind::kAvoid, k, c.qi, ri)}}, false};
+    CbsChild<Constraint> both{{{c.at.i, about(Kind::kTouch, k, c.qj, rj)},
+                               {c.at.i, about(Kind::kNotAt, k, c.qi, nullptr)},
+                               {c.at.j, about(Kind::kTouch, k, c.qi, ri)},
+                               {c.at.j, about(Kind::kNotAt, k, c.qj, nullptr)}},
                               true};
     if (complete_) return {avoid_i, avoid_j, both};
     // The search phase: each child avoids the other robot over the whole time
@@ -262,8 +305,8 @@ class RoadmapEnvironment {
     CbsChild<Constraint> step_i, step_j;
     for (size_t m = 0; m < c.wi.size(); ++m) {
       const long km = c.window + static_cast<long>(m);
-      step_i.constraints.push_back({c.at.i, Constraint{Kind::kAvoid, km, c.wj[m], rj, {}}});
-      step_j.constraints.push_back({c.at.j, Constraint{Kind::kAvoid, km, c.wi[m], ri, {}}});
+      step_i.constraints.push_back({c.at.i, about(Kind::kAvoid, km, c.wj[m], rj)});
+      step_j.constraints.push_back({c.at.j, about(Kind::kAvoid, km, c.wi[m], ri)});
     }
     return {step_i, step_j};
   }
