@@ -58,8 +58,9 @@ class RoadmapEnvironment {
     Kind kind = Kind::kAvoid;
     long substep = 0;
     Config q;  // the other robot's (kAvoid, kTouch) or this agent's own (kNotAt)
-    const MountedRobot* robot = nullptr;   // the other robot (kAvoid, kTouch)
-    Aabb box{Vec3::Zero(), Vec3::Zero()};  // the other robot's bounds at q (kAvoid, kTouch)
+    const MountedRobot* robot = nullptr;        // the other robot (kAvoid, kTouch)
+    Aabb box{Vec3::Zero(), Vec3::Zero()};       // the other robot's bounds at q (kAvoid, kTouch)
+    std::shared_ptr<const PlacedRobot> placed;  // the other robot at q (kAvoid, kTouch)
     // kTouch: per vertex, the last step to leave it and still touch in time
     // (computed on first use, shared by the copies in descendant nodes).
     mutable std::shared_ptr<const std::vector<int>> latest;
@@ -107,9 +108,9 @@ class RoadmapEnvironment {
     auto violates = [&](const Constraint& c, const Config& mine) {
       switch (c.kind) {
         case Constraint::Kind::kAvoid:
-          return robots_collide(robot, mine, *c.robot, c.q);
+          return robots_collide(robot, mine, *c.placed);
         case Constraint::Kind::kTouch:
-          return !robots_collide(robot, mine, *c.robot, c.q);
+          return !robots_collide(robot, mine, *c.placed);
         case Constraint::Kind::kNotAt:
           return model.difference(mine, c.q).cwiseAbs().maxCoeff() < 1e-9;
       }
@@ -287,8 +288,11 @@ class RoadmapEnvironment {
     const long k = c.at.substep;
     std::vector<Transform> tf;
     auto about = [&tf](Kind kind, long at, const Config& q, const MountedRobot* r) {
-      Constraint out{kind, at, q, r, Aabb{Vec3::Zero(), Vec3::Zero()}, {}};
-      if (r) out.box = robot_aabb(*r, q, &tf);
+      Constraint out{kind, at, q, r, Aabb{Vec3::Zero(), Vec3::Zero()}, nullptr, {}};
+      if (r) {
+        out.box = robot_aabb(*r, q, &tf);
+        out.placed = std::make_shared<const PlacedRobot>(place(*r, q));
+      }
       return out;
     };
     CbsChild<Constraint> avoid_i{{{c.at.i, about(Kind::kAvoid, k, c.qj, rj)}}, false};
@@ -336,7 +340,7 @@ class RoadmapEnvironment {
     const Aabb other = robot_aabb(*c.robot, c.q, tf);
     std::vector<int> best(static_cast<size_t>(rm.num_vertices()), -1);
     const long k = c.substep;
-    auto touches = [&](const Config& mine) { return robots_collide(robot, mine, *c.robot, c.q); };
+    auto touches = [&](const Config& mine) { return robots_collide(robot, mine, *c.placed); };
     auto overlaps = [&](Aabb box, double grow) {
       box.min.array() -= grow;
       box.max.array() += grow;

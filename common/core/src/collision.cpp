@@ -123,11 +123,10 @@ Aabb robot_aabb(const MountedRobot& robot, const Config& q, std::vector<Transfor
   return box;
 }
 
-bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b,
-                    const Config& qb) {
-  thread_local std::vector<Transform> ta, tb;
-  a.transforms(qa, &ta);
-  b.transforms(qb, &tb);
+namespace {
+
+bool placed_collide(const MountedRobot& a, const std::vector<Transform>& ta, const MountedRobot& b,
+                    const std::vector<Transform>& tb) {
   const auto& sa = a.model().shapes();
   const auto& sb = b.model().shapes();
   fcl::CollisionRequestd request;
@@ -145,6 +144,29 @@ bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot&
     }
   }
   return false;
+}
+
+}  // namespace
+
+bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b,
+                    const Config& qb) {
+  thread_local std::vector<Transform> ta, tb;
+  a.transforms(qa, &ta);
+  b.transforms(qb, &tb);
+  return placed_collide(a, ta, b, tb);
+}
+
+PlacedRobot place(const MountedRobot& robot, const Config& q) {
+  PlacedRobot p;
+  p.robot = &robot;
+  robot.transforms(q, &p.transforms);
+  return p;
+}
+
+bool robots_collide(const MountedRobot& a, const Config& qa, const PlacedRobot& b) {
+  thread_local std::vector<Transform> ta;
+  a.transforms(qa, &ta);
+  return placed_collide(a, ta, *b.robot, b.transforms);
 }
 
 ValidityChecker::ValidityChecker(std::shared_ptr<const CollisionWorld> world,

@@ -81,6 +81,15 @@ Aabb robot_aabb(const MountedRobot& robot, const Config& q, std::vector<Transfor
 bool robots_collide(const MountedRobot& a, const Config& qa, const MountedRobot& b,
                     const Config& qb);
 
+// One robot at one configuration, its shapes placed once: for checking many
+// configurations of another robot against it (constraints in the planners).
+struct PlacedRobot {
+  const MountedRobot* robot = nullptr;
+  std::vector<Transform> transforms;
+};
+PlacedRobot place(const MountedRobot& robot, const Config& q);
+bool robots_collide(const MountedRobot& a, const Config& qa, const PlacedRobot& b);
+
 // Validity of single configurations of one mounted robot: finiteness, C-space
 // bounds (joint limits), workspace bounds and obstacles. Thread-safe.
 class ValidityChecker {
