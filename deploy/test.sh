@@ -12,13 +12,14 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 
 # Under the sanitizers: the unit and store tests, but not the CLI and service
 # tests (those binaries are not built there) nor the largest searches (3-agent
-# exhaustive, crossing-16, properties, same-seed and three-algorithm crossing
-# runs: minutes each under ASan), which the plain build runs. The planner
-# end-to-end suites (CbsMp, CompositePrm, DecoupledPrm, Paper, SmallTeams,
-# Examples, GridMapf) are skipped too: under ASan they ran 50x slower than
-# plain on 2026-12-13 and hit their wall-clock time limits. TODO: find what
-# makes them that slow under ASan and bring them back.
-asan_exclude='^cli\.|^service\.|^mrmp_service_tests_NOT_BUILT$|3agents|crossing_16|Property|SameSeedSamePlan|ThreeAlgorithmsWriteTheSamePlanFormat|CbsMp|CompositePrm|DecoupledPrm|Paper|SmallTeams|Examples|GridMapf'
+# exhaustive, properties: minutes each under ASan), which the plain build runs.
+# PaperScenarios.TinyInstancesSolveAndValidate is skipped too: its fixed 20 s
+# planner deadline is too close to what scenario II needs under ASan (13-14 s
+# on an idle core), so it would fail whenever the machine is busy. The planner
+# end-to-end suites run here again since the sanitizer build no longer
+# instruments use-after-scope (see MRMP_SANITIZE in CMakeLists.txt), which had
+# made them 50x slower than plain.
+asan_exclude='^cli\.|^service\.|^mrmp_service_tests_NOT_BUILT$|3agents|Property|TinyInstancesSolveAndValidate'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
