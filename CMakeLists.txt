@@ -20,11 +20,11 @@ if(MRMP_WERROR)
   list(APPEND MRMP_WARNINGS -Werror)
 endif()
 if(MRMP_SANITIZE)
-  # Without use-after-scope instrumentation: it poisons every Eigen temporary's
-  # stack slot and stops GCC inlining Eigen's small functions, which made the
-  # kinematics behind every collision check (RobotModel::shape_transforms)
-  # 2-3x slower again on top of the rest of ASan + UBSan (CompositePrm.SmallTeam
-  # 25 s with it, 12 s without; 2 s plain). Everything else ASan checks stays.
+  # Without use-after-scope instrumentation: with GCC it poisons the stack slot
+  # of every Eigen temporary and stops Eigen's small functions from inlining,
+  # which made the kinematics behind every collision check
+  # (RobotModel::shape_transforms) and so the planner tests 2.5-6x slower than
+  # under the rest of ASan + UBSan. Every other ASan and UBSan check stays on.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-address-use-after-scope
                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -14,11 +14,11 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 # tests (those binaries are not built there) nor the largest searches (3-agent
 # exhaustive, properties: minutes each under ASan), which the plain build runs.
 # PaperScenarios.TinyInstancesSolveAndValidate is skipped too: its fixed 20 s
-# planner deadline is too close to what scenario II needs under ASan (13-14 s
-# on an idle core), so it would fail whenever the machine is busy. The planner
-# end-to-end suites run here again since the sanitizer build no longer
-# instruments use-after-scope (see MRMP_SANITIZE in CMakeLists.txt), which had
-# made them 50x slower than plain.
+# planner deadline is about what scenario II needs under ASan (16-20 s on an
+# idle core), so it fails whenever the machine is busy. The planner end-to-end
+# suites run here again since the sanitizer build stopped instrumenting
+# use-after-scope (see MRMP_SANITIZE in CMakeLists.txt), which had made them
+# too slow for their own time limits.
 asan_exclude='^cli\.|^service\.|^mrmp_service_tests_NOT_BUILT$|3agents|Property|TinyInstancesSolveAndValidate'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
