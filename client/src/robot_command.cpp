@@ -57,6 +57,7 @@ int run_robot(const RobotArgs& a) {
       }
       robot.publish_goal(a.model, to_config(a.start), to_config(a.goal), a.team_id, base);
       spdlog::info("robot {}: goal published (team '{}')", a.id, a.team_id);
+      spdlog::default_logger()->flush();  // supervisors (and the tests) watch for this line
     }
     auto plan = robot.wait_for_plan(std::chrono::milliseconds(static_cast<long>(a.timeout * 1000)),
                                     newer_than);

@@ -54,26 +54,33 @@ TEST_F(Service, RobotsPublishGoalsAndReceiveTheirOwnPlans) {
   sc.agents.resize(3);  // two shuttles and the AGV
   std::vector<std::unique_ptr<Process>> robots;
   for (const Agent& a : sc.agents) {
-    std::vector<std::string> args = {"robot",
-                                     "--workspace",
-                                     sc.workspace.name,
-                                     "--id",
-                                     a.id,
-                                     "--model",
-                                     a.model,
-                                     "--team",
-                                     "t-1",
-                                     "--timeout",
-                                     "90",
-                                     "--out",
-                                     (dir_ / (a.id + ".json")).string(),
+    std::vector<std::string> args = {"--log-level",  // for its "goal published" line
+                                     "info",        "robot",
+                                     "--workspace", sc.workspace.name,
+                                     "--id",        a.id,
+                                     "--model",     a.model,
+                                     "--team",      "t-1",
+                                     "--timeout",   "90",
+                                     "--out",       (dir_ / (a.id + ".json")).string(),
                                      "--start"};
     for (Eigen::Index i = 0; i < a.start.size(); ++i) args.push_back(std::to_string(a.start[i]));
     args.push_back("--goal");
     for (Eigen::Index i = 0; i < a.goal.size(); ++i) args.push_back(std::to_string(a.goal[i]));
     robots.push_back(cli_async(args, a.id + ".log"));
   }
-  // Give the robots' goals time to arrive, then name the team.
+  // Name the team only once every robot has published its goal (and the
+  // daemon has had a moment to take it): a request that found only some of
+  // them would be planned and answered, and those robots, which exit on their
+  // first plan, would keep a plan that the later full request replaced.
+  const auto published_by = Clock::now() + 20s;
+  auto all_published = [&] {
+    return std::all_of(robots.begin(), robots.end(), [](const auto& r) {
+      return r->log().find("goal published") != std::string::npos;
+    });
+  };
+  while (!all_published() && Clock::now() < published_by) std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(all_published()) << "a robot did not publish its goal";
+  std::this_thread::sleep_for(500ms);
   const auto end = Clock::now() + 20s;
   std::optional<msg::RequestStatus> status;
   while (Clock::now() < end) {
