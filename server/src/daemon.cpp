@@ -140,6 +140,8 @@ DaemonConfig load_config(const std::string& path) {
       } else if (key == "max_tree_memory") {
         c.limits.max_tree_memory_mb = v.as<double>();
         if (!(c.limits.max_tree_memory_mb > 0)) throw std::runtime_error("must be positive");
+      } else if (key == "reuse_plans") {
+        c.reuse_plans = v.as<bool>();
       } else {
         throw std::runtime_error("unknown field");
       }
@@ -643,6 +645,7 @@ void Daemon::Impl::run_job(Job& job) {
     ctx.roadmaps = &job.workspace->roadmaps;
     ctx.progress = &job.progress;
     ctx.limits = config.limits;
+    ctx.reuse_plans = config.reuse_plans;
     if (job.cancel.load()) {
       plan = failed_plan(Status::kCancelled, PlanError{"cancelled", "cancelled", ""});
     } else {
@@ -662,9 +665,10 @@ void Daemon::Impl::run_job(Job& job) {
   if (plan.status == Status::kSolved) {
     spdlog::info(
         "request {}: solved by {} in {:.3f} s, cost {:.3f} (bound {:.3f}), {} CT nodes, "
-        "{} growths",
+        "{} growths{}",
         job.request_id, to_string(plan.algorithm), plan.stats.planning_time_s, plan.cost,
-        plan.lower_bound, plan.stats.conflict_tree_nodes, plan.stats.roadmap_growths);
+        plan.lower_bound, plan.stats.conflict_tree_nodes, plan.stats.roadmap_growths,
+        plan.stats.reused ? " (the plan memo's: a repeat on unchanged roadmaps)" : "");
   } else {
     spdlog::warn(
         "request {}: {}: {}{}", job.request_id, to_string(plan.status),

@@ -28,6 +28,9 @@ struct DaemonConfig {
   double progress_period_s = 0.25;  // request_status while planning
   double status_retention_s = 300;  // final request statuses stay readable this long
   RequestLimits limits;
+  // Answer a repeated request on unchanged roadmaps from the workspace's plan
+  // memo (common/core/include/mrmp/core/plan_memo.h), kept in state_dir too.
+  bool reuse_plans = true;
 };
 
 // Reads a daemon config file (YAML). Throws std::runtime_error naming the

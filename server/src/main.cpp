@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-agents", max_agents, "largest team a request may have (default 128)");
   app.add_option("--max-tree-memory", max_tree_memory,
                  "MiB one request's conflict trees may hold; past it: memory_limit (default 2048)");
+  bool no_plan_reuse = false;
+  app.add_flag("--no-plan-reuse", no_plan_reuse,
+               "search every request again, even a repeat on unchanged roadmaps");
   app.add_option("--batch-window", batch_window, "auto mode batching window in seconds (0.5)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->capture_default_str();
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
     if (max_agents > 0) config.limits.max_agents = max_agents;
     if (batch_window >= 0) config.batch_window_s = batch_window;
     if (max_tree_memory > 0) config.limits.max_tree_memory_mb = max_tree_memory;
+    if (no_plan_reuse) config.reuse_plans = false;
     if (!std::getenv("CYCLONEDDS_URI")) {
       spdlog::warn(
           "CYCLONEDDS_URI is not set: Cyclone's default config multicasts on the "

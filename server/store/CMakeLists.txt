@@ -6,7 +6,7 @@ get_filename_component(MRMP_IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../idl ABSOLU
 
 # The generated code is compiled without our warning flags (it is not ours to
 # fix) and its headers are SYSTEM includes, so that -Werror applies to our code only.
-add_library(mrmp_store_proto STATIC ${MRMP_IDL_DIR}/roadmap.proto)
+add_library(mrmp_store_proto STATIC ${MRMP_IDL_DIR}/roadmap.proto ${MRMP_IDL_DIR}/plan_memo.proto)
 protobuf_generate(TARGET mrmp_store_proto LANGUAGE cpp APPEND_PATH
   IMPORT_DIRS ${MRMP_IDL_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,5 +1,6 @@
 // The daemon's persistent roadmaps, end to end: real mrmpd processes with a
 // state directory, restarted, killed, fed damaged files and a full disk.
+#include <algorithm>
 #include <random>
 #include <regex>
 
@@ -58,17 +59,20 @@ class Persistence : public Service {
 };
 
 // Restart: the roadmaps load with the same sizes, and the same request then
-// needs no growth.
+// needs no growth: searched again (--no-plan-reuse) it returns the same plan,
+// and with the plan memo the daemon answers it without a search.
 TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
   const Scenario sc = io::load_scenario(example("demo.yaml"));
   std::map<std::string, std::pair<long, long>> before;
+  Plan cold;
   {
     auto daemon = start_daemon();
     client::TeamClient team;
     ASSERT_TRUE(team.wait_for_server(10s));
     auto status = plan_demo(team, sc);
     ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
-    expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
+    cold = msg::assemble_plan(team.plans(*status, 10s));
+    expect_valid(sc, cold);
     for (int i = 0; i < 50 && before.empty(); ++i) {
       before = sizes(team, sc.workspace.name);
       std::this_thread::sleep_for(100ms);
@@ -78,15 +82,35 @@ TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
   }
   ASSERT_FALSE(before.empty());
   ASSERT_EQ(files(".roadmap").size(), before.size());
-  auto daemon = start_daemon();
-  client::TeamClient team;
-  ASSERT_TRUE(team.wait_for_server(10s));
-  EXPECT_EQ(sizes(team, sc.workspace.name), before) << daemon->log();
-  auto status = plan_demo(team, sc);
-  ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
-  EXPECT_EQ(status->roadmap_growths, 0);
-  expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
-  EXPECT_NE(daemon->log().find("stored roadmaps loaded"), std::string::npos);
+  ASSERT_EQ(files(".memo").size(), 1u);  // the plan memo of the one workspace planned in
+  for (const bool reuse : {false, true}) {
+    SCOPED_TRACE(reuse ? "with the plan memo" : "--no-plan-reuse");
+    auto daemon = start_daemon(reuse ? std::vector<std::string>{}
+                                     : std::vector<std::string>{"--no-plan-reuse"});
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    EXPECT_EQ(sizes(team, sc.workspace.name), before) << daemon->log();
+    auto status = plan_demo(team, sc);
+    ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
+    EXPECT_EQ(status->roadmap_growths, 0);
+    const Plan warm = msg::assemble_plan(team.plans(*status, 10s));
+    expect_valid(sc, warm);
+    ASSERT_EQ(warm.agents.size(), cold.agents.size());
+    for (const AgentPath& c : cold.agents) {
+      auto w = std::find_if(warm.agents.begin(), warm.agents.end(),
+                            [&](const AgentPath& a) { return a.id == c.id; });
+      ASSERT_NE(w, warm.agents.end()) << c.id;
+      ASSERT_EQ(w->waypoints.size(), c.waypoints.size()) << c.id;
+      for (size_t k = 0; k < c.waypoints.size(); ++k) {
+        EXPECT_EQ(w->waypoints[k].t, c.waypoints[k].t) << c.id << " waypoint " << k;
+        EXPECT_EQ(w->waypoints[k].q, c.waypoints[k].q) << c.id << " waypoint " << k;
+      }
+    }
+    EXPECT_NE(daemon->log().find("stored roadmaps loaded"), std::string::npos);
+    EXPECT_EQ(daemon->log().find("the plan memo's") != std::string::npos, reuse) << daemon->log();
+    daemon->signal(SIGTERM);
+    ASSERT_EQ(daemon->wait_for(10s), 0) << daemon->log();
+  }
 }
 
 // Truncated, bit-flipped, empty, wrong-magic and wrong-version files are each

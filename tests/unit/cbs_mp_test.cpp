@@ -162,6 +162,7 @@ TEST(CbsMp, RepeatOnGrownRoadmapsNeedsNoGrowth) {
   ASSERT_EQ(cold.status, Status::kSolved);
   ASSERT_GE(cold.stats.roadmap_growths, 1);
   const long vertices = set.total_vertices();
+  ctx.reuse_plans = false;  // search again, not the plan memo
   const Plan warm = plan_cbs_mp(sc, ctx);
   ASSERT_EQ(warm.status, Status::kSolved);
   EXPECT_EQ(warm.stats.roadmap_growths, 0);

@@ -592,8 +592,17 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     p.stats.roadmap_vertices = team.roadmap_sizes();
     return finish(p);
   }
-  return finish(query_cbs_mp(team, stop, true, &stats,
-                             static_cast<size_t>(context.limits.max_tree_memory_mb * 1048576.0)));
+  if (std::optional<Plan> reused = reuse_plan(team, context)) {
+    reused->stats = PlanStats{};
+    reused->stats.reused = true;
+    reused->stats.roadmap_vertices = team.roadmap_sizes();
+    return finish(*std::move(reused));
+  }
+  Plan plan =
+      finish(query_cbs_mp(team, stop, true, &stats,
+                          static_cast<size_t>(context.limits.max_tree_memory_mb * 1048576.0)));
+  remember_plan(team, context, plan);
+  return plan;
 }
 
 }  // namespace mrmp

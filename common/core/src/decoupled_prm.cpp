@@ -108,9 +108,17 @@ Plan plan_decoupled_prm(const Scenario& scenario, const PlanContext& context) {
     p.stats.roadmap_vertices = team.roadmap_sizes();
     return finish(p);
   }
+  if (std::optional<Plan> reused = reuse_plan(team, context)) {
+    reused->stats = PlanStats{};
+    reused->stats.reused = true;
+    reused->stats.roadmap_vertices = team.roadmap_sizes();
+    return finish(*std::move(reused));
+  }
   Plan p = query_decoupled_prm(team, stop);
   if (p.stats.roadmap_vertices.empty()) p.stats.roadmap_vertices = team.roadmap_sizes();
-  return finish(p);
+  p = finish(p);
+  remember_plan(team, context, p);
+  return p;
 }
 
 }  // namespace mrmp

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "mrmp/store/plan_memo_file.h"
 #include "mrmp/store/signature.h"
 
 namespace mrmp::store {
@@ -75,7 +76,37 @@ std::unique_ptr<Prm> RoadmapPersistence::load(const std::string& key,
   return prm;
 }
 
+void RoadmapPersistence::load_memo(RoadmapSet* set) {
+  const std::string& workspace = set->world()->workspace().name;
+  const std::string name = memo_file_name(workspace);
+  std::string error;
+  std::optional<std::string> bytes = store_.read_file(name, &error);
+  if (!bytes) {
+    if (!error.empty())
+      spdlog::error("plan memo {}: cannot be read, starts empty: {}", name, error);
+    std::lock_guard<std::mutex> lock(mutex_);
+    memo_revisions_[name] = set->plans().revision();
+    return;
+  }
+  MemoDecodeResult r = decode_plan_memo(*bytes, workspace, store_.options().max_file_bytes);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!r.entries) {
+    const std::string aside = store_.quarantine_file(name);
+    ++counters_.memo_quarantined;
+    spdlog::warn("plan memo {}: {} ({}); moved aside as '{}', the memo starts empty", name,
+                 r.message, to_string(*r.corruption), aside);
+    memo_revisions_[name] = set->plans().revision();
+    return;
+  }
+  for (auto& [key, plan] : *r.entries) set->plans().put(key, std::move(plan));
+  counters_.plans_loaded += static_cast<long>(r.entries->size());
+  memo_revisions_[name] = set->plans().revision();
+  spdlog::info("plan memo {}: loaded {} plans of workspace '{}'", name, r.entries->size(),
+               workspace);
+}
+
 void RoadmapPersistence::attach(RoadmapSet* set) {
+  load_memo(set);
   set->set_loader([this](const std::string&, const std::shared_ptr<const MountedRobot>& robot,
                          const PlannerOptions& options,
                          std::shared_ptr<const MotionValidator> motion) -> std::unique_ptr<Prm> {
@@ -120,13 +151,36 @@ std::vector<RoadmapPersistence::Pending> RoadmapPersistence::collect(const Roadm
     auto it = sizes_.find(key);
     if (it != sizes_.end() && it->second == size) continue;
     if (size.first == 0) continue;
-    out.push_back(Pending{key, snapshot_of(*prm), size});
+    out.push_back(Pending{key, snapshot_of(*prm), size, std::nullopt, 0});
+  }
+  const std::string memo = memo_file_name(set.world()->workspace().name);
+  const uint64_t revision = set.plans().revision();
+  auto it = memo_revisions_.find(memo);
+  if (it == memo_revisions_.end() || it->second != revision) {
+    Pending p;
+    p.key = memo;
+    p.memo = encode_plan_memo(set.world()->workspace().name, set.plans().entries());
+    p.memo_revision = revision;
+    out.push_back(std::move(p));
   }
   return out;
 }
 
 void RoadmapPersistence::write(std::vector<Pending> pending) {
   for (Pending& p : pending) {
+    if (p.memo) {
+      SaveResult r = store_.save_file(p.key, *p.memo);
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (r.ok) {
+        ++counters_.memo_saves;
+        counters_.bytes_written += r.bytes;
+        memo_revisions_[p.key] = p.memo_revision;
+      } else {
+        ++counters_.save_errors;
+        spdlog::error("plan memo {}: not saved ({}); the previous one is kept", p.key, r.message);
+      }
+      continue;
+    }
     const std::pair<int, long> size = p.size;
     SaveResult r = store_.save(p.key, p.snapshot);
     std::lock_guard<std::mutex> lock(mutex_);

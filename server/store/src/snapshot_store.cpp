@@ -301,6 +301,81 @@ SaveResult SnapshotStore::save(const std::string& key, const RoadmapSnapshot& sn
   return fail(key, EIO, std::string("unexpected error: ") + ex.what(), {});
 }
 
+SaveResult SnapshotStore::save_file(const std::string& name, const std::string& bytes) try {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!valid_key(name)) return fail(name, EINVAL, "invalid file name", {});
+  const std::string unique = std::to_string(::getpid()) + "." + std::to_string(++temp_counter_);
+  const fs::path temp = dir_ / ("." + name + kTempMarker + unique);
+  const fs::path target = dir_ / name;
+  Fd fd(::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
+  if (!fd.ok()) {
+    const int e = errno;
+    return fail(name, e, "cannot create '" + temp.string() + "': " + errno_text(e), {});
+  }
+  int e = 0;
+  if (!write_all(fd.get(), bytes, &e))
+    return fail(name, e, "writing '" + temp.string() + "': " + errno_text(e), temp);
+  if (::fsync(fd.get()) != 0) {
+    e = errno;
+    return fail(name, e, "fsync of '" + temp.string() + "': " + errno_text(e), temp);
+  }
+  if ((e = fd.close()) != 0)
+    return fail(name, e, "closing '" + temp.string() + "': " + errno_text(e), temp);
+  if (::rename(temp.c_str(), target.c_str()) != 0) {
+    e = errno;
+    return fail(name, e, "renaming '" + temp.string() + "': " + errno_text(e), temp);
+  }
+  SaveResult r;
+  if (!sync_dir(&e)) {
+    r.error_code = e;
+    r.message = "'" + name + "' was written but fsync of the directory failed: " + errno_text(e);
+    log().error("[mrmp::store] {}", r.message);
+    return r;
+  }
+  r.ok = true;
+  r.bytes = bytes.size();
+  return r;
+} catch (const std::exception& ex) {
+  return fail(name, EIO, std::string("unexpected error: ") + ex.what(), {});
+}
+
+std::optional<std::string> SnapshotStore::read_file(const std::string& name,
+                                                    std::string* error) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  error->clear();
+  if (!valid_key(name)) {
+    *error = "invalid file name";
+    return std::nullopt;
+  }
+  const fs::path path = dir_ / name;
+  Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (!fd.ok()) {
+    if (errno != ENOENT) *error = "cannot open '" + path.string() + "': " + errno_text(errno);
+    return std::nullopt;
+  }
+  struct stat st {};
+  if (::fstat(fd.get(), &st) != 0) {
+    *error = "cannot stat '" + path.string() + "': " + errno_text(errno);
+    return std::nullopt;
+  }
+  // One byte over the cap is enough for the decoder to refuse the file.
+  const uint64_t size =
+      std::min<uint64_t>(static_cast<uint64_t>(st.st_size), options_.max_file_bytes + 1);
+  std::string bytes;
+  int e = 0;
+  if (!read_all(fd.get(), size, &bytes, &e)) {
+    *error = "reading '" + path.string() + "': " + errno_text(e);
+    return std::nullopt;
+  }
+  return bytes;
+}
+
+std::string SnapshotStore::quarantine_file(const std::string& name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!valid_key(name)) return {};
+  return quarantine(dir_ / name);
+}
+
 std::string SnapshotStore::quarantine(const fs::path& path) {
   fs::path target = path.string() + ".corrupt";
   if (exists_no_throw(target)) {

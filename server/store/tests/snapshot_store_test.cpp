@@ -33,6 +33,8 @@
 #include "mrmp/core/roadmap.h"
 #include "mrmp/store/export.h"
 #include "mrmp/store/file_format.h"
+#include "mrmp/store/plan_memo_file.h"
+#include "mrmp/store/roadmap_persistence.h"
 #include "mrmp/store/signature.h"
 #include "mrmp/store/snapshot.h"
 
@@ -1076,6 +1078,132 @@ TEST(Figures, SaveAndLoadOfA2000VertexRoadmap) {
   RecordProperty("snapshot_bytes", std::to_string(saved.bytes));
   RecordProperty("save_ms", std::to_string(ms(t1 - t0)));
   RecordProperty("load_ms", std::to_string(ms(t2 - t1)));
+}
+
+// ---------------------------------------------------------------- plan memo
+
+MemoEntries sample_memo() {
+  MemoEntries entries;
+  for (uint64_t k = 1; k <= 3; ++k) {
+    Plan p;
+    p.status = Status::kSolved;
+    p.algorithm = k == 2 ? Algorithm::kDecoupledPrm : Algorithm::kCbsMp;
+    p.objective = k == 3 ? Objective::kMakespan : Objective::kSumOfCosts;
+    p.time_step = 0.1;
+    p.cost = 4.2 * static_cast<double>(k);
+    p.lower_bound = 4.1 * static_cast<double>(k);
+    for (int a = 0; a < 2; ++a) {
+      AgentPath path;
+      path.id = "agv-" + std::to_string(a);
+      for (int w = 0; w < 4; ++w)
+        path.waypoints.push_back({0.1 * w, cfg({1.0 + w, 2.0 + a, 0.3 * w + 1e-13})});
+      p.agents.push_back(path);
+    }
+    entries.emplace_back(0x9e3779b97f4a7c15ULL * k, p);
+  }
+  return entries;
+}
+
+TEST(PlanMemoFile, RoundTripKeepsEveryPlanExactly) {
+  const MemoEntries in = sample_memo();
+  const std::string bytes = encode_plan_memo("store-test", in);
+  const MemoDecodeResult r = decode_plan_memo(bytes, "store-test", uint64_t{1} << 20);
+  ASSERT_TRUE(r.entries) << r.message;
+  ASSERT_EQ(r.entries->size(), in.size());
+  for (size_t i = 0; i < in.size(); ++i) {
+    const Plan& a = in[i].second;
+    const Plan& b = (*r.entries)[i].second;
+    EXPECT_EQ((*r.entries)[i].first, in[i].first);
+    EXPECT_EQ(b.status, Status::kSolved);
+    EXPECT_EQ(b.algorithm, a.algorithm);
+    EXPECT_EQ(b.objective, a.objective);
+    EXPECT_EQ(b.cost, a.cost);
+    EXPECT_EQ(b.lower_bound, a.lower_bound);
+    ASSERT_EQ(b.agents.size(), a.agents.size());
+    for (size_t k = 0; k < a.agents.size(); ++k) {
+      EXPECT_EQ(b.agents[k].id, a.agents[k].id);
+      ASSERT_EQ(b.agents[k].waypoints.size(), a.agents[k].waypoints.size());
+      for (size_t w = 0; w < a.agents[k].waypoints.size(); ++w) {
+        EXPECT_EQ(b.agents[k].waypoints[w].t, a.agents[k].waypoints[w].t);
+        EXPECT_EQ(b.agents[k].waypoints[w].q, a.agents[k].waypoints[w].q);
+      }
+    }
+  }
+  // Another workspace's memo is refused.
+  EXPECT_EQ(decode_plan_memo(bytes, "elsewhere", uint64_t{1} << 20).corruption,
+            Corruption::kInconsistent);
+}
+
+TEST(PlanMemoFile, EveryDamageIsCaught) {
+  const std::string bytes = encode_plan_memo("store-test", sample_memo());
+  const uint64_t cap = uint64_t{1} << 20;
+  EXPECT_EQ(decode_plan_memo("", "store-test", cap).corruption, Corruption::kEmpty);
+  EXPECT_EQ(decode_plan_memo(bytes.substr(0, 20), "store-test", cap).corruption,
+            Corruption::kTruncated);
+  EXPECT_EQ(decode_plan_memo(bytes.substr(0, bytes.size() - 1), "store-test", cap).corruption,
+            Corruption::kTruncated);
+  EXPECT_EQ(decode_plan_memo(bytes + "x", "store-test", cap).corruption,
+            Corruption::kLengthMismatch);
+  EXPECT_EQ(decode_plan_memo(bytes, "store-test", 40).corruption, Corruption::kOversize);
+  std::string magic = bytes;
+  magic[0] = 'X';
+  EXPECT_EQ(decode_plan_memo(magic, "store-test", cap).corruption, Corruption::kBadMagic);
+  std::string version = bytes;
+  version[8] = 9;
+  EXPECT_EQ(decode_plan_memo(version, "store-test", cap).corruption,
+            Corruption::kUnsupportedVersion);
+  // Every single bit flip anywhere in the file is refused.
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    for (int bit = 0; bit < 8; ++bit) {
+      std::string flipped = bytes;
+      flipped[i] = static_cast<char>(flipped[i] ^ (1 << bit));
+      ASSERT_FALSE(decode_plan_memo(flipped, "store-test", cap).entries)
+          << "byte " << i << " bit " << bit;
+    }
+  }
+}
+
+TEST(PlanMemoFile, PersistsWithTheRoadmapsAndADamagedFileIsMovedAside) {
+  TempDir dir;
+  const Workspace ws = room(clutter());
+  const MemoEntries in = sample_memo();
+  {
+    RoadmapPersistence persistence(dir.path());
+    RoadmapSet set(ws);
+    persistence.attach(&set);
+    EXPECT_EQ(set.plans().size(), 0u);
+    for (const auto& [key, plan] : in) set.plans().put(key, plan);
+    persistence.write(persistence.collect(set));
+    EXPECT_EQ(persistence.counters().memo_saves, 1);
+    // Nothing changed since: nothing to write.
+    EXPECT_TRUE(persistence.collect(set).empty());
+  }
+  const fs::path file = dir.path() / memo_file_name(ws.name);
+  ASSERT_TRUE(fs::exists(file));
+  {
+    RoadmapPersistence persistence(dir.path());
+    RoadmapSet set(ws);
+    persistence.attach(&set);
+    EXPECT_EQ(persistence.counters().plans_loaded, 3);
+    ASSERT_EQ(set.plans().size(), 3u);
+    for (const auto& [key, plan] : in) {
+      ASSERT_TRUE(set.plans().find(key));
+      EXPECT_EQ(set.plans().find(key)->cost, plan.cost);
+    }
+  }
+  // A flipped byte in the payload: quarantined, the memo starts empty.
+  std::string bytes = read_bytes(file);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
+  write_bytes(file, bytes);
+  {
+    RoadmapPersistence persistence(dir.path());
+    RoadmapSet set(ws);
+    persistence.attach(&set);
+    EXPECT_EQ(set.plans().size(), 0u);
+    EXPECT_EQ(persistence.counters().memo_quarantined, 1);
+    EXPECT_FALSE(fs::exists(file));
+    EXPECT_TRUE(fs::exists(file.string() + ".corrupt"));
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "mrmp/core/collision.h"
 #include "mrmp/core/plan.h"
+#include "mrmp/core/plan_memo.h"
 #include "mrmp/core/roadmap.h"
 #include "mrmp/core/scenario.h"
 
@@ -97,11 +98,15 @@ class RoadmapSet {
   void set_loader(Loader loader) { loader_ = std::move(loader); }
   const std::map<std::string, std::unique_ptr<Prm>>& roadmaps() const { return roadmaps_; }
   long total_vertices() const;
+  // Solved plans of requests on these roadmaps (see plan_memo.h).
+  PlanMemo& plans() { return plans_; }
+  const PlanMemo& plans() const { return plans_; }
 
  private:
   std::shared_ptr<const CollisionWorld> world_;
   std::map<std::string, std::unique_ptr<Prm>> roadmaps_;
   Loader loader_;
+  PlanMemo plans_;
 };
 
 struct TeamAgent {
@@ -119,6 +124,9 @@ struct PlanContext {
   RoadmapSet* roadmaps = nullptr;  // null: private roadmaps for this request
   Progress* progress = nullptr;
   RequestLimits limits;
+  // With roadmaps: answer a repeated request on unchanged roadmaps from the
+  // set's plan memo instead of searching again.
+  bool reuse_plans = true;
 };
 
 class Team {

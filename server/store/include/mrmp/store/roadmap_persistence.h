@@ -3,11 +3,14 @@
 // eagerly at start-up), revalidated when only the obstacles changed, and
 // saved after every request that changed them: copied while the workspace's
 // planning lock is held (collect), written after it is released (write).
+// The workspace's plan memo (mrmp/core/plan_memo.h) is kept the same way, in
+// one file per workspace (mrmp/store/plan_memo_file.h).
 #pragma once
 
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +26,7 @@ std::string persistence_key(const RoadmapOwner& owner, double time_step);
 struct PersistenceCounters {
   long loaded = 0, revalidated = 0, discarded = 0, quarantined = 0;
   long saves = 0, save_errors = 0;
+  long plans_loaded = 0, memo_quarantined = 0, memo_saves = 0;
   uint64_t bytes_written = 0;
 };
 
@@ -30,7 +34,8 @@ class RoadmapPersistence {
  public:
   explicit RoadmapPersistence(std::filesystem::path dir, StoreOptions options = {});
 
-  // Makes `set` (of workspace `base`) look in the store for roadmaps it lacks.
+  // Makes `set` look in the store for roadmaps it lacks, and loads the plan
+  // memo of its workspace into set->plans().
   void attach(RoadmapSet* set);
   // Loads, now, every stored roadmap of `base`'s workspace for the models it
   // has, at `base.planner.time_step`. Returns how many were loaded.
@@ -40,9 +45,13 @@ class RoadmapPersistence {
     std::string key;
     RoadmapSnapshot snapshot;
     std::pair<int, long> size;  // the roadmap's (vertices, edges) when copied
+    // Set instead of a roadmap: the encoded plan memo, `key` its file name.
+    std::optional<std::string> memo;
+    uint64_t memo_revision = 0;
   };
   // Snapshots of the roadmaps of `set` that changed since they were last
-  // saved or loaded. Call with the set's planning lock held.
+  // saved or loaded, and its plan memo if that changed. Call with the set's
+  // planning lock held.
   std::vector<Pending> collect(const RoadmapSet& set);
   // Writes them (no lock needed). Errors are logged and counted; the previous
   // snapshots stay.
@@ -57,7 +66,9 @@ class RoadmapPersistence {
                             std::shared_ptr<const MotionValidator> motion);
   SnapshotStore store_;
   mutable std::mutex mutex_;
+  void load_memo(RoadmapSet* set);
   std::map<std::string, std::pair<int, long>> sizes_;  // key -> (vertices, edges) on disk
+  std::map<std::string, uint64_t> memo_revisions_;     // memo file -> PlanMemo revision on disk
   PersistenceCounters counters_;
 };
 

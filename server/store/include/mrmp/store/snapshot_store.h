@@ -111,6 +111,16 @@ class SnapshotStore {
   // damaged or of another model. Never throws.
   LoadResult load(const std::string& key, const Signatures& expected);
 
+  // Other files of the directory (the plan memos): `name` must be a valid
+  // key. Written as a snapshot is (temporary file, fsync, rename, fsync of the
+  // directory) but without a previous copy; the file is replaced or untouched.
+  SaveResult save_file(const std::string& name, const std::string& bytes);
+  // The bytes of `name`; nullopt if it is missing (error empty) or cannot be
+  // read (error says why).
+  std::optional<std::string> read_file(const std::string& name, std::string* error) const;
+  // Renames `name` aside as `*.corrupt`; returns the new path, empty on failure.
+  std::string quarantine_file(const std::string& name);
+
   // Every key with a snapshot, sorted by key. Reads but never renames.
   std::vector<StoredRoadmapInfo> list() const;
 
@@ -119,6 +129,7 @@ class SnapshotStore {
   std::filesystem::path current_path(const std::string& key) const;
   std::filesystem::path previous_path(const std::string& key) const;
   const std::filesystem::path& dir() const { return dir_; }
+  const StoreOptions& options() const { return options_; }
 
  private:
   struct FileOutcome;
