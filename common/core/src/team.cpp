@@ -228,7 +228,10 @@ void Team::report_progress(const Termination& stop) const {
 std::optional<PlanError> Team::prepare(const Termination& stop, int connect_rounds) {
   const StopFn fn = stop.fn();
   for (TeamAgent& ta : agents_) {
-    if (ta.prm->roadmap().num_vertices() == 0) ta.prm->grow(scenario_.planner.roadmap_samples, fn);
+    if (ta.prm->roadmap().num_vertices() == 0) {
+      ta.prm->grow(scenario_.planner.roadmap_samples, fn);
+      roadmaps_->grew(*ta.prm);
+    }
   }
   for (TeamAgent& ta : agents_) {
     ta.start = ta.prm->connect(ta.agent->start).value_or(-1);
@@ -258,6 +261,7 @@ std::optional<PlanError> Team::prepare(const Termination& stop, int connect_roun
 
 void Team::grow(size_t i, const Termination& stop) {
   agents_[i].prm->grow(scenario_.planner.growth_samples, stop.fn());
+  roadmaps_->grew(*agents_[i].prm);
   if (Progress* p = stop.progress()) p->roadmap_growths.fetch_add(1, std::memory_order_relaxed);
   report_progress(stop);
 }

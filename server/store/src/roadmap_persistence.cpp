@@ -20,7 +20,64 @@ std::string persistence_key(const RoadmapOwner& owner, double time_step) {
 }
 
 RoadmapPersistence::RoadmapPersistence(std::filesystem::path dir, StoreOptions options)
-    : store_(std::move(dir), std::move(options)) {}
+    : store_(std::move(dir), std::move(options)), writer_([this] { writer_loop(); }) {}
+
+RoadmapPersistence::~RoadmapPersistence() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  queue_cv_.notify_all();
+  writer_.join();
+}
+
+void RoadmapPersistence::writer_loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    queue_cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // stopping, and everything written
+    std::vector<Pending> batch;
+    batch.swap(queue_);
+    writing_ = true;
+    const size_t n = batch.size();
+    lock.unlock();
+    write(std::move(batch));
+    lock.lock();
+    counters_.checkpoints += static_cast<long>(n);
+    writing_ = false;
+    queue_cv_.notify_all();
+  }
+}
+
+void RoadmapPersistence::flush() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  queue_cv_.wait(lock, [this] { return queue_.empty() && !writing_; });
+}
+
+RoadmapPersistence::Pending RoadmapPersistence::copy_of(const Prm& prm) {
+  const RoadmapOwner owner = owner_of(prm);
+  Pending p;
+  p.key = persistence_key(owner, prm.options().time_step);
+  p.snapshot = snapshot_of(prm);
+  p.size = std::make_pair(prm.roadmap().num_vertices(), prm.roadmap().num_edges());
+  p.seq = ++copies_;
+  return p;
+}
+
+void RoadmapPersistence::checkpoint(const Prm& prm) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const RoadmapOwner owner = owner_of(prm);
+    const std::string key = persistence_key(owner, prm.options().time_step);
+    const auto size = std::make_pair(prm.roadmap().num_vertices(), prm.roadmap().num_edges());
+    auto it = sizes_.find(key);
+    if (size.first == 0 || (it != sizes_.end() && it->second == size)) return;
+    for (const Pending& q : queue_)
+      if (q.key == key && q.size == size) return;
+    queue_.push_back(copy_of(prm));
+  }
+  queue_cv_.notify_all();
+}
 
 std::unique_ptr<Prm> RoadmapPersistence::load(const std::string& key,
                                               const std::shared_ptr<const MountedRobot>& robot,
@@ -107,6 +164,7 @@ void RoadmapPersistence::load_memo(RoadmapSet* set) {
 
 void RoadmapPersistence::attach(RoadmapSet* set) {
   load_memo(set);
+  set->set_growth_observer([this](const Prm& prm) { checkpoint(prm); });
   set->set_loader([this](const std::string&, const std::shared_ptr<const MountedRobot>& robot,
                          const PlannerOptions& options,
                          std::shared_ptr<const MotionValidator> motion) -> std::unique_ptr<Prm> {
@@ -151,7 +209,7 @@ std::vector<RoadmapPersistence::Pending> RoadmapPersistence::collect(const Roadm
     auto it = sizes_.find(key);
     if (it != sizes_.end() && it->second == size) continue;
     if (size.first == 0) continue;
-    out.push_back(Pending{key, snapshot_of(*prm), size, std::nullopt, 0});
+    out.push_back(copy_of(*prm));
   }
   const std::string memo = memo_file_name(set.world()->workspace().name);
   const uint64_t revision = set.plans().revision();
@@ -161,13 +219,21 @@ std::vector<RoadmapPersistence::Pending> RoadmapPersistence::collect(const Roadm
     p.key = memo;
     p.memo = encode_plan_memo(set.world()->workspace().name, set.plans().entries());
     p.memo_revision = revision;
+    p.seq = ++copies_;
     out.push_back(std::move(p));
   }
   return out;
 }
 
 void RoadmapPersistence::write(std::vector<Pending> pending) {
+  std::lock_guard<std::mutex> one_writer(write_mutex_);
   for (Pending& p : pending) {
+    {
+      // A newer copy of this roadmap (or memo) is on disk already: keep it.
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = written_seq_.find(p.key);
+      if (it != written_seq_.end() && it->second > p.seq) continue;
+    }
     if (p.memo) {
       SaveResult r = store_.save_file(p.key, *p.memo);
       std::lock_guard<std::mutex> lock(mutex_);
@@ -175,6 +241,7 @@ void RoadmapPersistence::write(std::vector<Pending> pending) {
         ++counters_.memo_saves;
         counters_.bytes_written += r.bytes;
         memo_revisions_[p.key] = p.memo_revision;
+        written_seq_[p.key] = p.seq;
       } else {
         ++counters_.save_errors;
         spdlog::error("plan memo {}: not saved ({}); the previous one is kept", p.key, r.message);
@@ -188,6 +255,7 @@ void RoadmapPersistence::write(std::vector<Pending> pending) {
       ++counters_.saves;
       counters_.bytes_written += r.bytes;
       sizes_[p.key] = size;
+      written_seq_[p.key] = p.seq;
       spdlog::debug("roadmap {}: saved, {} vertices, {} bytes", p.key, size.first, r.bytes);
     } else {
       ++counters_.save_errors;

@@ -1206,5 +1206,56 @@ TEST(PlanMemoFile, PersistsWithTheRoadmapsAndADamagedFileIsMovedAside) {
   }
 }
 
+// ---------------------------------------------------------------- checkpoints
+
+// A growth in the middle of a request is written in the background before the
+// request ends; and a write never replaces a snapshot with an older copy.
+TEST(Checkpoints, GrowthIsWrittenMidRequestAndNeverReplacedByAnOlderCopy) {
+  TempDir dir;
+  const Workspace ws = room(clutter());
+  RoadmapPersistence persistence(dir.path());
+  RoadmapSet set(ws);
+  persistence.attach(&set);
+  Agent a;
+  a.id = "agv-1";
+  a.model = "agv";
+  auto robot = std::make_shared<const MountedRobot>(agv(), Pose());
+  PlannerOptions options;
+  const std::string name = roadmap_key(a, robot->model(), options.time_step);
+  Prm& prm = set.get(name, robot, options);
+  prm.grow(150);
+  set.grew(prm);  // what a planning team does after each growth
+  persistence.flush();
+  EXPECT_EQ(persistence.counters().checkpoints, 1);
+  const std::string key = persistence_key(owner_of(prm), options.time_step);
+  const Signatures sig = signatures_of(prm);
+  SnapshotStore reader(dir.path());
+  LoadResult first = reader.load(key, sig);
+  ASSERT_EQ(first.status, LoadStatus::kLoaded) << first.message;
+  EXPECT_EQ(first.snapshot->vertices.size(), static_cast<size_t>(prm.roadmap().num_vertices()));
+  const size_t small = first.snapshot->vertices.size();
+
+  // Unchanged since written: nothing more is queued.
+  set.grew(prm);
+  persistence.flush();
+  EXPECT_EQ(persistence.counters().checkpoints, 1);
+
+  std::vector<RoadmapPersistence::Pending> older = persistence.collect(set);  // nothing new
+  EXPECT_TRUE(older.empty());
+  prm.grow(100);
+  std::vector<RoadmapPersistence::Pending> mid = persistence.collect(set);
+  prm.grow(100);
+  std::vector<RoadmapPersistence::Pending> late = persistence.collect(set);
+  ASSERT_EQ(mid.size(), 1u);
+  ASSERT_EQ(late.size(), 1u);
+  const size_t biggest = static_cast<size_t>(prm.roadmap().num_vertices());
+  ASSERT_GT(biggest, small);
+  persistence.write(std::move(late));
+  persistence.write(std::move(mid));  // older: must not replace the newer snapshot
+  LoadResult last = reader.load(key, sig);
+  ASSERT_EQ(last.status, LoadStatus::kLoaded) << last.message;
+  EXPECT_EQ(last.snapshot->vertices.size(), biggest);
+}
+
 }  // namespace
 }  // namespace mrmp::store

@@ -96,6 +96,14 @@ class RoadmapSet {
       const std::string& key, const std::shared_ptr<const MountedRobot>& robot,
       const PlannerOptions& options, std::shared_ptr<const MotionValidator> motion)>;
   void set_loader(Loader loader) { loader_ = std::move(loader); }
+  // Called by a planning team each time it built or grew one of these
+  // roadmaps, in the planning thread, before planning goes on (the daemon
+  // copies a snapshot there and writes it in the background).
+  using GrowthObserver = std::function<void(const Prm&)>;
+  void set_growth_observer(GrowthObserver observer) { observer_ = std::move(observer); }
+  void grew(const Prm& prm) const {
+    if (observer_) observer_(prm);
+  }
   const std::map<std::string, std::unique_ptr<Prm>>& roadmaps() const { return roadmaps_; }
   long total_vertices() const;
   // Solved plans of requests on these roadmaps (see plan_memo.h).
@@ -106,6 +114,7 @@ class RoadmapSet {
   std::shared_ptr<const CollisionWorld> world_;
   std::map<std::string, std::unique_ptr<Prm>> roadmaps_;
   Loader loader_;
+  GrowthObserver observer_;
   PlanMemo plans_;
 };
 
