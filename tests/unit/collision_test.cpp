@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -498,6 +499,43 @@ TEST(MotionValidator, RotationSweepsBoomThroughThinPost) {
   EXPECT_TRUE(mv.check_motion(cfg({5, 5, 2.9}), cfg({5, 5, -2.9})));
   // From 1.2 to -1.2 the short turn passes through 0: hit.
   EXPECT_FALSE(mv.check_motion(cfg({5, 5, 1.2}), cfg({5, 5, -1.2})));
+}
+
+// ------------------------------------------------------------ clearance
+
+TEST(ValidityChecker, ClearanceIsDistanceToNearestObstacle) {
+  // Obstacle faces at x = 4.5 and y = 4.5; the 0.5 m robot's faces are 0.25 from its centre.
+  const Rig s = make(room({box(1, 1, 1, Vec3(5, 5, 0.5))}), holonomic_box(0.5));
+  EXPECT_NEAR(s.checker->clearance(cfg({3.75, 5})), 0.5, 1e-6);  // to the face at x = 4.5
+  EXPECT_NEAR(s.checker->clearance(cfg({3.75, 3.75})), 0.5 * std::sqrt(2.0), 1e-6);  // corner
+  // The bounds are no clearance (the robot stands on the floor): only obstacles count.
+  EXPECT_NEAR(s.checker->clearance(cfg({0.25, 5})), 4.0, 1e-6);
+  // Capped: nothing beyond `enough` is measured.
+  EXPECT_DOUBLE_EQ(s.checker->clearance(cfg({3.75, 5}), 0.1), 0.1);
+  // Touching or inside an obstacle, outside the bounds or the C-space: no clearance.
+  EXPECT_EQ(s.checker->clearance(cfg({4.25 + kGap, 5})), 0.0);
+  EXPECT_EQ(s.checker->clearance(cfg({5, 5})), 0.0);
+  EXPECT_EQ(s.checker->clearance(cfg({0.2, 5})), 0.0);
+  EXPECT_EQ(s.checker->clearance(cfg({-1, 5})), 0.0);
+  EXPECT_EQ(s.checker->clearance(cfg({1, 2, 3})), 0.0);
+  EXPECT_STREQ(to_string(s.checker->check_bounds(cfg({5, 5}))), "valid");
+  EXPECT_STREQ(to_string(s.checker->check_bounds(cfg({0.2, 5}))), "outside_bounds");
+  EXPECT_STREQ(to_string(s.checker->check_bounds(cfg({-1, 5}))), "outside_cspace");
+  // Without obstacles there is nothing to measure.
+  const Rig empty = make(room({}), holonomic_box(0.5));
+  EXPECT_EQ(empty.checker->clearance(cfg({5, 3})), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(empty.checker->clearance(cfg({5, 3}), 2.0), 2.0);
+}
+
+TEST(ValidityChecker, ClearanceOfRotatedRobotAndChain) {
+  // A unit square at (3, 5) before a face at x = 4; turned by pi/4 its corner reaches 3.7071.
+  const Rig p = make(room({box(1, 4, 1, Vec3(4.5, 5, 0.5))}), planar_square());
+  EXPECT_NEAR(p.checker->clearance(cfg({3, 5, 0})), 0.5, 1e-6);
+  EXPECT_NEAR(p.checker->clearance(cfg({3, 5, M_PI / 4})), 1 - kHalfDiag, 1e-6);
+  // The crane mounted at (5, 5, 1): the hanging link's face at x = 7.1, a wall's at 7.3.
+  const Rig c = make(room({box(0.2, 10, 2, Vec3(7.4, 5, 1))}), crane(), at(Vec3(5, 5, 1)));
+  EXPECT_NEAR(c.checker->clearance(cfg({0, 0})), 0.2, 1e-6);
+  EXPECT_EQ(c.checker->clearance(cfg({0, 2.0})), 0.0);  // outside the joint limits
 }
 
 // ------------------------------------------------------------ threads

@@ -63,6 +63,32 @@ bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void
   return d->hit;
 }
 
+using TreeNode = fcl::DynamicAABBTreeCollisionManagerd::DynamicAABBNode;
+
+// Smallest distance from `object` to the obstacles under `node`, into `best`:
+// the nearer subtree first, and only subtrees whose boxes are nearer than the
+// best so far (FCL's own traversal starts from infinity, so it always runs one
+// exact distance query; this one starts from the caller's cap).
+void nearest_obstacle(const TreeNode* node, fcl::CollisionObjectd* object,
+                      const fcl::DistanceRequestd& request, double* best) {
+  if (node->isLeaf()) {
+    fcl::DistanceResultd result;
+    fcl::distance(object, static_cast<fcl::CollisionObjectd*>(node->data), request, result);
+    *best = std::min(*best, result.min_distance);  // negative (-1) when they intersect
+    return;
+  }
+  const fcl::AABBd& box = object->getAABB();
+  const TreeNode* near = node->children[0];
+  const TreeNode* far = node->children[1];
+  double d_near = box.distance(near->bv), d_far = box.distance(far->bv);
+  if (d_far < d_near) {
+    std::swap(near, far);
+    std::swap(d_near, d_far);
+  }
+  if (d_near < *best) nearest_obstacle(near, object, request, best);
+  if (d_far<*best&& * best> 0) nearest_obstacle(far, object, request, best);
+}
+
 }  // namespace
 
 CollisionWorld::CollisionWorld(const Workspace& workspace)
@@ -80,6 +106,16 @@ bool CollisionWorld::collides(fcl::CollisionObjectd* object) const {
   CollideData data;
   manager_->collide(object, &data, collide_callback);
   return data.hit;
+}
+
+double CollisionWorld::distance(fcl::CollisionObjectd* object, double enough) const {
+  const TreeNode* root = manager_->getTree().getRoot();
+  double best = enough;
+  if (root && object->getAABB().distance(root->bv) < best) {
+    const fcl::DistanceRequestd request;
+    nearest_obstacle(root, object, request, &best);
+  }
+  return std::max(0.0, best);
 }
 
 double CollisionWorld::min_obstacle_extent() const {
@@ -195,7 +231,7 @@ void ValidityChecker::release(std::unique_ptr<Scratch> s) const {
   pool_.push_back(std::move(s));
 }
 
-Validity ValidityChecker::check(const Config& q) const {
+Validity ValidityChecker::check_bounds(const Config& q, std::vector<Transform>* transforms) const {
   const RobotModel& model = robot_->model();
   if (q.size() != model.dof()) return Validity::kWrongDimension;
   if (!q.allFinite()) return Validity::kNonFinite;
@@ -203,19 +239,26 @@ Validity ValidityChecker::check(const Config& q) const {
     if (model.is_wrapped(i)) continue;  // any angle is a valid yaw
     if (q[i] < lower_[i] || q[i] > upper_[i]) return Validity::kOutsideCspace;
   }
-  auto scratch = acquire();
-  robot_->transforms(q, &scratch->transforms);
+  robot_->transforms(q, transforms);
   const auto& shapes = model.shapes();
   const Aabb& bounds = world_->workspace().bounds;
-  Validity result = Validity::kValid;
   for (size_t i = 0; i < shapes.size(); ++i) {
-    if (!bounds.contains(world_aabb(shapes[i].shape, scratch->transforms[i]))) {
-      result = Validity::kOutsideBounds;
-      break;
-    }
+    if (!bounds.contains(world_aabb(shapes[i].shape, (*transforms)[i])))
+      return Validity::kOutsideBounds;
   }
+  return Validity::kValid;
+}
+
+Validity ValidityChecker::check_bounds(const Config& q) const {
+  thread_local std::vector<Transform> transforms;
+  return check_bounds(q, &transforms);
+}
+
+Validity ValidityChecker::check(const Config& q) const {
+  auto scratch = acquire();
+  Validity result = check_bounds(q, &scratch->transforms);
   if (result == Validity::kValid) {
-    for (size_t i = 0; i < shapes.size(); ++i) {
+    for (size_t i = 0; i < scratch->objects.size(); ++i) {
       fcl::CollisionObjectd* obj = scratch->objects[i].get();
       obj->setTransform(to_fcl(scratch->transforms[i]));
       obj->computeAABB();
@@ -227,6 +270,19 @@ Validity ValidityChecker::check(const Config& q) const {
   }
   release(std::move(scratch));
   return result;
+}
+
+double ValidityChecker::clearance(const Config& q, double enough) const {
+  auto scratch = acquire();
+  double c = check_bounds(q, &scratch->transforms) == Validity::kValid ? enough : 0.0;
+  for (size_t i = 0; i < scratch->objects.size() && c > 0; ++i) {
+    fcl::CollisionObjectd* obj = scratch->objects[i].get();
+    obj->setTransform(to_fcl(scratch->transforms[i]));
+    obj->computeAABB();
+    c = world_->distance(obj, c);
+  }
+  release(std::move(scratch));
+  return c;
 }
 
 MotionValidator::MotionValidator(std::shared_ptr<const ValidityChecker> checker, double resolution)

@@ -159,10 +159,19 @@ void RobotModel::shape_transforms(const Config& q, const Transform& base,
       case RobotKind::kHolonomic2d:
         frame.translate(Vec3(q[0], q[1], 0.0));
         break;
-      case RobotKind::kPlanar:
+      case RobotKind::kPlanar: {
         frame.translate(Vec3(q[0], q[1], 0.0));
-        frame.rotate(Eigen::AngleAxisd(q[2], Vec3::UnitZ()));
+        // The yaw matrix written out rather than as an AngleAxis, whose (2, 2)
+        // entry (1 - cos) + cos is 1 - 2^-53 for some yaws: so, on a base with
+        // a vertical z axis, every shape's height is the same, to the bit, at
+        // every configuration, and edge checks need not re-check the floor and
+        // ceiling (check_edge in roadmap.cpp).
+        const double c = std::cos(q[2]), s = std::sin(q[2]);
+        Eigen::Matrix3d yaw;
+        yaw << c, -s, 0, s, c, 0, 0, 0, 1;
+        frame.linear() *= yaw;
         break;
+      }
       case RobotKind::kFreeFlyer:
         frame.translate(Vec3(q[0], q[1], q[2]));
         frame.rotate(Eigen::AngleAxisd(q[3], Vec3::UnitZ()));

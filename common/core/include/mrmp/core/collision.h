@@ -4,6 +4,7 @@
 
 #include <fcl/fcl.h>
 
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -32,6 +33,11 @@ class CollisionWorld {
   // True if `object` (already placed) touches any obstacle. `object` is not
   // modified, but FCL's API wants it non-const.
   bool collides(fcl::CollisionObjectd* object) const;
+  // Distance from `object` (already placed, its AABB computed) to the nearest
+  // obstacle, up to FCL's distance tolerance: 0 if they touch. Obstacles
+  // `enough` or farther away are not measured: min(distance, enough).
+  double distance(fcl::CollisionObjectd* object,
+                  double enough = std::numeric_limits<double>::infinity()) const;
   // Smallest extent of any obstacle (infinity without obstacles).
   double min_obstacle_extent() const;
 
@@ -99,6 +105,15 @@ class ValidityChecker {
 
   Validity check(const Config& q) const;
   bool is_valid(const Config& q) const { return check(q) == Validity::kValid; }
+  // check(q) without the obstacles: dimension, finiteness, C-space and
+  // workspace bounds. A fraction of the cost of check(q).
+  Validity check_bounds(const Config& q) const;
+  // How far (m) every point of the robot at q may move, anyhow, before one of
+  // its shapes could touch an obstacle: the smallest distance from any shape to
+  // any obstacle, capped at `enough` (nothing farther is measured). 0 unless
+  // check_bounds(q) is kValid, and 0 if a shape touches an obstacle. The
+  // workspace bounds are not a distance here: check them with check_bounds.
+  double clearance(const Config& q, double enough = std::numeric_limits<double>::infinity()) const;
 
   const MountedRobot& robot() const { return *robot_; }
   const CollisionWorld& world() const { return *world_; }
@@ -113,6 +128,8 @@ class ValidityChecker {
   };
   std::unique_ptr<Scratch> acquire() const;
   void release(std::unique_ptr<Scratch> s) const;
+  // check_bounds, leaving the shape transforms in `transforms` (when it got that far).
+  Validity check_bounds(const Config& q, std::vector<Transform>* transforms) const;
 
   std::shared_ptr<const CollisionWorld> world_;
   std::shared_ptr<const MountedRobot> robot_;
