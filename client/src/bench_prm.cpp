@@ -7,7 +7,9 @@
 // the yaw on a circle), the same k, and the same collision checks (OMPL's
 // StateValidityChecker and MotionValidator wrap mrmp's ValidityChecker and
 // MotionValidator, timed segments included). So both should build the same
-// roadmap, which the edge and component columns show.
+// roadmap, which the edge and component columns show. mrmp also runs with its
+// clearance certificates off (every sampled configuration checked, as OMPL's
+// side does), for the before/after in one run.
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -199,13 +201,24 @@ class SeededSampler : public ob::ValidStateSampler {
   Config lower_, upper_;
 };
 
+// One planner's roadmap at one budget.
+struct Result {
+  double wall = 0, cpu = 0;  // seconds; cpu is thread CPU time
+  long edges = 0;
+  int components = 0;
+};
+
+// The planners: mrmp's PRM as it is (edge checks skip configurations that a
+// clearance certificate proves free), mrmp's PRM checking every sampled
+// configuration (PrmOptions::clearance_certificates off: the previous edge
+// check), and OMPL's PRM.
+enum Planner { kMrmp, kMrmpSampled, kOmpl, kPlanners };
+
 struct Row {
   int budget = 0;
   uint64_t seed = 0;
-  double mrmp_s = 0, ompl_s = 0;      // wall
-  double mrmp_cpu = 0, ompl_cpu = 0;  // thread CPU
-  long mrmp_edges = 0, ompl_edges = 0;
-  int mrmp_components = 0, ompl_components = 0;
+  Result r[kPlanners];
+  bool ran[kPlanners] = {};
 };
 
 int components_of(const og::PRM::Graph& g) {
@@ -230,8 +243,8 @@ int components_of(const og::PRM::Graph& g) {
 }
 
 // Grows one mrmp roadmap through the budgets; times are cumulative.
-void run_mrmp(const World& w, const PrmOptions& options, const std::vector<int>& budgets,
-              std::vector<Row>* rows) {
+void run_mrmp(const World& w, const PrmOptions& options, Planner planner,
+              const std::vector<int>& budgets, std::vector<Row>* rows) {
   const auto t0 = Clock::now();
   const double c0 = thread_cpu_seconds();
   Prm prm(w.motion, options);
@@ -239,11 +252,12 @@ void run_mrmp(const World& w, const PrmOptions& options, const std::vector<int>&
     const int budget = budgets[b];
     prm.grow(std::numeric_limits<int>::max(),
              [&] { return prm.roadmap().num_vertices() >= budget; });
-    Row& r = (*rows)[b];
-    r.mrmp_s = seconds_since(t0);
-    r.mrmp_cpu = thread_cpu_seconds() - c0;
-    r.mrmp_edges = prm.roadmap().num_edges();
-    r.mrmp_components = prm.roadmap().num_components();
+    Result& r = (*rows)[b].r[planner];
+    r.wall = seconds_since(t0);
+    r.cpu = thread_cpu_seconds() - c0;
+    r.edges = prm.roadmap().num_edges();
+    r.components = prm.roadmap().num_components();
+    (*rows)[b].ran[planner] = true;
   }
 }
 
@@ -286,11 +300,12 @@ void run_ompl(const World& w, const PrmOptions& options, const std::vector<int>&
     const auto budget = static_cast<unsigned long>(budgets[b]);
     prm.growRoadmap(
         ob::PlannerTerminationCondition([&] { return prm.milestoneCount() >= budget; }));
-    Row& r = (*rows)[b];
-    r.ompl_s = seconds_since(t0);
-    r.ompl_cpu = thread_cpu_seconds() - c0;
-    r.ompl_edges = static_cast<long>(prm.edgeCount());
-    r.ompl_components = components_of(prm.getRoadmap());
+    Result& r = (*rows)[b].r[kOmpl];
+    r.wall = seconds_since(t0);
+    r.cpu = thread_cpu_seconds() - c0;
+    r.edges = static_cast<long>(prm.edgeCount());
+    r.components = components_of(prm.getRoadmap());
+    (*rows)[b].ran[kOmpl] = true;
   }
 }
 
@@ -305,6 +320,7 @@ struct Options {
   int seeds = 3;
   uint64_t first_seed = 1;
   int neighbors = 10;
+  bool sampled = true;  // also run mrmp without clearance certificates
   std::string csv;
 };
 
@@ -323,19 +339,28 @@ int run(const Options& o) {
       rows[b].budget = budgets[b];
       rows[b].seed = options.seed;
     }
-    // Alternate which planner runs first, so that drift in machine load does
-    // not always favour one of them.
-    if (s % 2 == 0) {
-      run_mrmp(w, options, budgets, &rows);
-      run_ompl(w, options, budgets, &rows);
-    } else {
-      run_ompl(w, options, budgets, &rows);
-      run_mrmp(w, options, budgets, &rows);
+    // Rotate the order of the planners between seeds, so that drift in
+    // machine load does not always favour one of them.
+    std::vector<Planner> order{kMrmp, kOmpl};
+    if (o.sampled) order.insert(order.begin() + 1, kMrmpSampled);
+    std::rotate(order.begin(), order.begin() + s % static_cast<int>(order.size()), order.end());
+    for (Planner p : order) {
+      if (p == kOmpl) {
+        run_ompl(w, options, budgets, &rows);
+      } else {
+        PrmOptions po = options;
+        po.clearance_certificates = p == kMrmp;
+        run_mrmp(w, po, p, budgets, &rows);
+      }
     }
     for (const Row& r : rows) {
-      std::cerr << "seed " << r.seed << " budget " << r.budget << ": mrmp " << r.mrmp_cpu
-                << " s CPU (" << r.mrmp_s << " s wall), OMPL " << r.ompl_cpu << " s CPU ("
-                << r.ompl_s << " s wall)\n";
+      std::cerr << "seed " << r.seed << " budget " << r.budget << ": mrmp " << r.r[kMrmp].cpu
+                << " s CPU (" << r.r[kMrmp].wall << " s wall), ";
+      if (o.sampled) {
+        std::cerr << "mrmp sampled " << r.r[kMrmpSampled].cpu << " s CPU ("
+                  << r.r[kMrmpSampled].wall << " s wall), ";
+      }
+      std::cerr << "OMPL " << r.r[kOmpl].cpu << " s CPU (" << r.r[kOmpl].wall << " s wall)\n";
     }
     runs.push_back(std::move(rows));
   }
@@ -344,52 +369,75 @@ int run(const Options& o) {
             << " boxes, k = " << o.neighbors << ", motion resolution " << w.motion->resolution()
             << " m, time step 0.1 s, " << o.seeds
             << " seeds (medians; times to reach the budget; CPU = thread CPU time)\n\n";
-  std::cout << "| vertices | mrmp CPU s | OMPL CPU s | mrmp/OMPL CPU | mrmp wall s | OMPL wall s "
-               "| mrmp/OMPL wall | mrmp edges/s | OMPL edges/s | mrmp edges | OMPL edges | mrmp "
-               "components | OMPL components |\n";
-  std::cout << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::cout << "mrmp: clearance-certified edge checks (the default); sampled: mrmp with "
+               "PrmOptions::clearance_certificates off (every sampled configuration checked)"
+            << (o.sampled ? "" : ", not run (--no-sampled)") << "\n\n";
+  std::cout << "| vertices | mrmp CPU s | sampled CPU s | OMPL CPU s | mrmp/OMPL CPU | "
+               "sampled/OMPL CPU | mrmp/sampled CPU | mrmp wall s | OMPL wall s | mrmp/OMPL wall "
+               "| mrmp edges/s | OMPL edges/s | edges (mrmp, sampled, OMPL) | components (mrmp, "
+               "sampled, OMPL) |\n";
+  std::cout << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  const auto ratio = [](const Result& x, const Result& y, double Result::*time) {
+    return x.*time / y.*time;
+  };
   std::ofstream csv;
   if (!o.csv.empty()) {
     csv.open(o.csv);
-    csv << "budget,seed,mrmp_cpu_s,ompl_cpu_s,cpu_ratio,mrmp_wall_s,ompl_wall_s,wall_ratio,mrmp_"
-           "edges,ompl_edges,mrmp_components,ompl_components\n";
+    csv << "budget,seed,mrmp_cpu_s,sampled_cpu_s,ompl_cpu_s,cpu_ratio,sampled_cpu_ratio,mrmp_"
+           "wall_s,sampled_wall_s,ompl_wall_s,wall_ratio,mrmp_edges,sampled_edges,ompl_edges,"
+           "mrmp_components,sampled_components,ompl_components\n";
     for (const auto& rows : runs) {
       for (const Row& r : rows) {
-        csv << r.budget << ',' << r.seed << ',' << r.mrmp_cpu << ',' << r.ompl_cpu << ','
-            << r.mrmp_cpu / r.ompl_cpu << ',' << r.mrmp_s << ',' << r.ompl_s << ','
-            << r.mrmp_s / r.ompl_s << ',' << r.mrmp_edges << ',' << r.ompl_edges << ','
-            << r.mrmp_components << ',' << r.ompl_components << '\n';
+        const Result &m = r.r[kMrmp], &ms = r.r[kMrmpSampled], &om = r.r[kOmpl];
+        csv << r.budget << ',' << r.seed << ',' << m.cpu << ',' << ms.cpu << ',' << om.cpu << ','
+            << ratio(m, om, &Result::cpu) << ',' << ratio(ms, om, &Result::cpu) << ',' << m.wall
+            << ',' << ms.wall << ',' << om.wall << ',' << ratio(m, om, &Result::wall) << ','
+            << m.edges << ',' << ms.edges << ',' << om.edges << ',' << m.components << ','
+            << ms.components << ',' << om.components << '\n';
       }
     }
   }
   bool same_roadmaps = true;
   for (size_t b = 0; b < budgets.size(); ++b) {
-    std::vector<double> cm, co, cratio, wm, wo, wratio, rm, ro, em, eo, km, ko;
+    std::vector<double> cm, cs, co, cratio, sratio, msratio, wm, wo, wratio, rm, ro;
+    std::vector<double> edges[kPlanners], components[kPlanners];
     for (const auto& rows : runs) {
       const Row& r = rows[b];
-      cm.push_back(r.mrmp_cpu);
-      co.push_back(r.ompl_cpu);
-      cratio.push_back(r.mrmp_cpu / r.ompl_cpu);
-      wm.push_back(r.mrmp_s);
-      wo.push_back(r.ompl_s);
-      wratio.push_back(r.mrmp_s / r.ompl_s);
-      rm.push_back(static_cast<double>(r.mrmp_edges) / r.mrmp_cpu);
-      ro.push_back(static_cast<double>(r.ompl_edges) / r.ompl_cpu);
-      em.push_back(static_cast<double>(r.mrmp_edges));
-      eo.push_back(static_cast<double>(r.ompl_edges));
-      km.push_back(r.mrmp_components);
-      ko.push_back(r.ompl_components);
-      same_roadmaps =
-          same_roadmaps && r.mrmp_edges == r.ompl_edges && r.mrmp_components == r.ompl_components;
+      const Result &m = r.r[kMrmp], &ms = r.r[kMrmpSampled], &om = r.r[kOmpl];
+      cm.push_back(m.cpu);
+      cs.push_back(ms.cpu);
+      co.push_back(om.cpu);
+      cratio.push_back(ratio(m, om, &Result::cpu));
+      sratio.push_back(ratio(ms, om, &Result::cpu));
+      msratio.push_back(ratio(m, ms, &Result::cpu));
+      wm.push_back(m.wall);
+      wo.push_back(om.wall);
+      wratio.push_back(ratio(m, om, &Result::wall));
+      rm.push_back(static_cast<double>(m.edges) / m.cpu);
+      ro.push_back(static_cast<double>(om.edges) / om.cpu);
+      for (int p = 0; p < kPlanners; ++p) {
+        if (!r.ran[p]) continue;
+        edges[p].push_back(static_cast<double>(r.r[p].edges));
+        components[p].push_back(r.r[p].components);
+        same_roadmaps =
+            same_roadmaps && r.r[p].edges == om.edges && r.r[p].components == om.components;
+      }
     }
-    std::ostringstream line;
-    line << std::fixed << "| " << budgets[b] << " | " << std::setprecision(3) << median(cm) << " | "
-         << median(co) << " | " << std::setprecision(2) << median(cratio) << " | "
-         << std::setprecision(3) << median(wm) << " | " << median(wo) << " | "
-         << std::setprecision(2) << median(wratio) << " | " << std::setprecision(0) << median(rm)
-         << " | " << median(ro) << " | " << median(em) << " | " << median(eo) << " | " << median(km)
-         << " | " << median(ko) << " |";
-    std::cout << line.str() << '\n';
+    // Median of v, "-" for the sampled planner when it did not run.
+    const auto cell = [&](const std::vector<double>& v, int precision, bool sampled = false) {
+      if (sampled && !o.sampled) return std::string("-");
+      std::ostringstream c;
+      c << std::fixed << std::setprecision(precision) << median(v);
+      return c.str();
+    };
+    const auto triple = [&](const std::vector<double>* v) {
+      return cell(v[kMrmp], 0) + ", " + cell(v[kMrmpSampled], 0, true) + ", " + cell(v[kOmpl], 0);
+    };
+    std::cout << "| " << budgets[b] << " | " << cell(cm, 3) << " | " << cell(cs, 3, true) << " | "
+              << cell(co, 3) << " | " << cell(cratio, 2) << " | " << cell(sratio, 2, true) << " | "
+              << cell(msratio, 2, true) << " | " << cell(wm, 3) << " | " << cell(wo, 3) << " | "
+              << cell(wratio, 2) << " | " << cell(rm, 0) << " | " << cell(ro, 0) << " | "
+              << triple(edges) << " | " << triple(components) << " |\n";
   }
   std::cout << '\n'
             << (same_roadmaps ? "Same roadmaps: equal edge and component counts for every seed.\n"
@@ -413,6 +461,8 @@ void add_bench_prm(CLI::App& bench, int* exit_code) {
   cmd->add_option("--neighbors", o->neighbors, "k of the k-nearest connection, for both")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("!--no-sampled", o->sampled,
+                "skip mrmp without clearance certificates (the previous edge check)");
   cmd->add_option("--csv", o->csv, "write every seed's row to this CSV file");
   cmd->callback([o, exit_code] { *exit_code = run(*o); });
 }

@@ -11,6 +11,7 @@
 #include <numeric>
 #include <queue>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -596,6 +597,167 @@ TEST(Prm, EveryEdgeAmongObstaclesIsCollisionFree) {
             << "edge " << v << "-" << e.to << " at " << i << "/" << sub;
       }
     }
+  }
+}
+
+// ------------------------------------------------------------ clearance-certified edge checks
+
+Shape cylinder(double r, double length, const Vec3& xyz) {
+  Shape s;
+  s.kind = ShapeKind::kCylinder;
+  s.radius = r;
+  s.length = length;
+  s.pose.xyz = xyz;
+  return s;
+}
+
+// Thirty boxes (half of them turned), eight spheres and eight cylinders of
+// 5-60 cm in the 10 x 10 x 1 m room, none within `keep_clear` of its centre:
+// many edges graze something.
+std::vector<Shape> dense_clutter(uint64_t seed, double keep_clear = 0.0) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> xy(0.5, 9.5), size(0.05, 0.6), turn(-M_PI, M_PI);
+  std::vector<Shape> obstacles;
+  for (int i = 0; i < 46; ++i) {
+    const Vec3 at(xy(rng), xy(rng), 0.5);
+    const double sx = size(rng), sy = size(rng), yaw = i % 2 ? turn(rng) : 0.0;
+    if ((at - Vec3(5, 5, 0.5)).norm() < keep_clear) continue;
+    if (i < 30) {
+      obstacles.push_back(box(sx, sy, 1, at, Vec3(0, 0, yaw)));
+    } else if (i < 38) {
+      obstacles.push_back(test::sphere(sx, Vec3(at.x(), at.y(), 0.3)));
+    } else {
+      obstacles.push_back(cylinder(0.5 * sx, 1, at));
+    }
+  }
+  return obstacles;
+}
+
+std::shared_ptr<const RobotModel> drone() {
+  return std::make_shared<const RobotModel>(
+      "drone", RobotKind::kFreeFlyer,
+      std::vector<Shape>{box(0.4, 0.2, 0.1), test::sphere(0.1, Vec3(0.3, 0, 0))},
+      std::vector<Joint>{}, cfg({1, 1, 0.5, 2}));
+}
+
+// A post with a slewing 2 m boom and a 0.5 m link hanging from its end.
+std::shared_ptr<const RobotModel> crane() {
+  Joint j0;
+  j0.origin.xyz = Vec3(0, 0, 0.6);
+  j0.axis = Vec3::UnitZ();
+  j0.lower = -3.0;
+  j0.upper = 3.0;
+  j0.link = {box(2.0, 0.1, 0.1, Vec3(1.0, 0, 0))};
+  Joint j1;
+  j1.origin.xyz = Vec3(2.0, 0, 0);
+  j1.axis = Vec3::UnitY();
+  j1.lower = -1.5;
+  j1.upper = 1.5;
+  j1.link = {box(0.1, 0.1, 0.5, Vec3(0, 0, -0.25))};
+  return std::make_shared<const RobotModel>(
+      "crane", RobotKind::kSerialChain, std::vector<Shape>{box(0.3, 0.3, 0.5, Vec3(0, 0, 0.25))},
+      std::vector<Joint>{j0, j1}, cfg({1, 1}));
+}
+
+// Random edges between valid configurations, short (as a PRM's) and long,
+// timed and not: check_edge's verdict, with certificates and without, is
+// check_motion's.
+void expect_same_verdicts(std::shared_ptr<const RobotModel> model, const Pose& base,
+                          const Workspace& ws, uint64_t seed) {
+  SCOPED_TRACE(model->name() + " seed " + std::to_string(seed));
+  const auto world = std::make_shared<const CollisionWorld>(ws);
+  const auto robot = std::make_shared<const MountedRobot>(model, base);
+  const auto checker = std::make_shared<const ValidityChecker>(world, robot);
+  const MotionValidator motion(checker, default_motion_resolution(*model, *world));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto random_config = [&] {
+    Config q(model->dof());
+    for (int i = 0; i < q.size(); ++i)
+      q[i] = checker->lower()[i] + u(rng) * (checker->upper()[i] - checker->lower()[i]);
+    return q;
+  };
+  int free = 0, blocked = 0;
+  for (int e = 0; e < 5000 && free + blocked < 600; ++e) {
+    const Config a = random_config();
+    Config b = random_config();
+    if (e % 4 != 0) b = model->interpolate(a, b, 0.3 * u(rng) * u(rng));
+    if (!checker->is_valid(a) || !checker->is_valid(b)) continue;
+    const int steps = e % 3 == 0 ? 0 : 1 + static_cast<int>(20 * u(rng));
+    const bool expected = motion.check_motion(a, b, steps);
+    EXPECT_EQ(check_edge(motion, a, b, steps), expected)
+        << "a = " << a.transpose() << ", b = " << b.transpose() << ", steps " << steps;
+    EXPECT_EQ(check_edge(motion, b, a, steps), motion.check_motion(b, a, steps))
+        << "b = " << b.transpose() << ", a = " << a.transpose() << ", steps " << steps;
+    EXPECT_EQ(check_edge(motion, a, b, steps, false), expected);
+    if (expected) {
+      ++free;
+    } else {
+      ++blocked;
+    }
+  }
+  // Both verdicts, often, or the comparison means little.
+  EXPECT_GT(free, 50);
+  EXPECT_GT(blocked, 50);
+}
+
+TEST(CheckEdge, SameVerdictAsCheckMotionOnRandomEdges) {
+  for (uint64_t seed : {3, 4}) {
+    expect_same_verdicts(shuttle(), Pose(), room(dense_clutter(seed)), seed);
+    expect_same_verdicts(agv(), Pose(), room(dense_clutter(seed)), seed);
+    Pose up;
+    up.xyz = Vec3(0, 0, 0.2);
+    expect_same_verdicts(drone(), up, room(dense_clutter(seed)), seed);
+  }
+}
+
+TEST(CheckEdge, SameVerdictForSerialChainAmongObstacles) {
+  // The crane stands at the room's centre, nothing within 0.5 m of its post.
+  Pose base;
+  base.xyz = Vec3(5, 5, 0);
+  for (uint64_t seed : {11, 12, 13})
+    expect_same_verdicts(crane(), base, room(dense_clutter(seed, 0.5)), seed);
+}
+
+TEST(CheckEdge, SameVerdictWhenGrazingAFace) {
+  // The shuttle (0.5 m) passes a wall face at x = 5 with a gap of a micrometre
+  // to five centimetres, or overlapping it by as little: at and around the
+  // certificates' 1 mm margin.
+  const auto world =
+      std::make_shared<const CollisionWorld>(room({box(1, 4, 1, Vec3(5.5, 5, 0.5))}));
+  const auto robot = std::make_shared<const MountedRobot>(shuttle(), Pose());
+  const auto checker = std::make_shared<const ValidityChecker>(world, robot);
+  const MotionValidator motion(checker, 0.05);
+  int checked = 0;
+  for (double gap : {-1e-3, -1e-5, 0.0, 1e-6, 1e-5, 5e-4, 1e-3, 1.5e-3, 2e-3, 1e-2, 5e-2}) {
+    const double x = 5 - 0.25 - gap;
+    // Along the face, and from afar to a point beside it.
+    const std::pair<Config, Config> edges[] = {
+        {cfg({x, 1}), cfg({x, 9})}, {cfg({1, 1}), cfg({x, 5})}, {cfg({x, 2.5}), cfg({x, 7.5})}};
+    for (const auto& [a, b] : edges) {
+      if (!checker->is_valid(a) || !checker->is_valid(b)) continue;
+      for (int steps : {0, 3, 80}) {
+        EXPECT_EQ(check_edge(motion, a, b, steps), motion.check_motion(a, b, steps))
+            << "gap " << gap << ", a = " << a.transpose() << ", b = " << b.transpose();
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 40);
+}
+
+TEST(Prm, ClearanceCertificatesKeepTheRoadmap) {
+  for (uint64_t seed : {21, 22}) {
+    Planner with = make(room(dense_clutter(seed)), agv(), seed);
+    Planner without = make(room(dense_clutter(seed)), agv(), seed);
+    PrmOptions o = without.prm->options();
+    o.clearance_certificates = false;
+    without.prm = std::make_unique<Prm>(without.motion, o);
+    ASSERT_TRUE(with.prm->options().clearance_certificates);
+    with.prm->grow(400);
+    without.prm->grow(400);
+    EXPECT_GT(with.prm->roadmap().num_edges(), 300);
+    expect_identical(with.prm->roadmap(), without.prm->roadmap());
   }
 }
 

@@ -1,5 +1,6 @@
 #include "mrmp/core/roadmap.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -151,62 +152,165 @@ double unit(uint64_t& state) {
   return static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
 }
 
+}  // namespace
+
 // MotionValidator::check_motion(a, b, steps), answered without its per-call
 // and per-configuration allocations: the same configurations (bit for bit:
 // a + f * (b - a) with the shortest turn, for the union of the resolution
-// fractions i / n and the tenths of the steps, merged instead of sorted),
-// checked by the same ValidityChecker in the same bisection order, in buffers
-// kept per thread. This is where a PRM spends its time (profiled: a quarter of
-// check_motion was its own overhead). If check_motion changes, this must too;
-// `mrmp bench prm` compares the roadmaps with OMPL's, which calls check_motion.
-bool check_edge(const MotionValidator& motion, const RobotModel& model, const Config& a,
-                const Config& b, int steps) {
+// fractions i / n and the tenths of the steps, merged instead of sorted), in
+// buffers kept per thread. If check_motion changes, this must too; `mrmp bench
+// prm` compares the roadmaps with OMPL's, which calls check_motion.
+//
+// Without `certify`, every configuration is checked by the same
+// ValidityChecker in check_motion's bisection order (midpoints first:
+// collisions are found sooner than by a sweep). That was 98 % of a PRM's time,
+// with sampled configurations ~1 cm apart (tenths of a time step).
+//
+// With `certify`, the same bisection asks for the clearance c at a range's
+// midpoint f instead (ValidityChecker::clearance: distance to the obstacles):
+// no point of the robot moves farther than |g - f| * max_displacement(a, b)
+// between the configurations at f and g, so every sampled g with
+// |g - f| * max_displacement <= c - kMargin is clear of the obstacles. They are
+// clear of the workspace bounds too if every shape's gap to the faces it can
+// move towards is larger than that, else they get the exact (cheap) bounds
+// check, ValidityChecker::check_bounds. The C-space bounds are no distance, but
+// a + f * d is monotone in f in floating point, so the two ends of a certified
+// range are checked against them. The ranges on either side are certified in
+// turn. Where the clearance certifies fewer than kMinCertified configurations
+// (the edge grazes an obstacle there), the midpoint is checked as check_motion
+// checks it, and so are the halves unless they are long. The verdict is the
+// same either way: a certificate only skips checks that would pass.
+bool check_edge(const MotionValidator& motion, const Config& a, const Config& b, int steps,
+                bool certify) {
+  // FCL's distances are exact up to its GJK tolerance (1e-6); a millimetre
+  // keeps every certificate clear of it and of rounding.
+  constexpr double kMargin = 1e-3;
+  // A distance query costs about as much as three or four validity checks
+  // (callgrind, `mrmp bench prm`); 16 after a tight spot is a guess, untuned.
+  constexpr size_t kMinCertified = 3;
+  constexpr size_t kMinAfterTight = 16;
+  struct Range {
+    size_t lo, hi;
+    bool certify;
+  };
   struct Scratch {
     std::vector<double> fractions;
-    std::vector<std::pair<size_t, size_t>> queue;
-    Config d, q;
+    std::vector<Range> queue;
+    Config d, q, end;
+    std::vector<Transform> transforms;
   };
   thread_local Scratch s;
+  const ValidityChecker& checker = motion.checker();
+  const RobotModel& model = checker.robot().model();
   const double reach = model.max_displacement(a, b);
   const long n = std::max<long>(1, static_cast<long>(std::ceil(reach / motion.resolution())));
   const long sub = 10L * steps;
-  s.fractions.clear();
+  std::vector<double>& fr = s.fractions;
+  fr.clear();
   for (long i = 1, j = 1; i < n || j < sub;) {
     const double fi = i < n ? static_cast<double>(i) / static_cast<double>(n)
                             : std::numeric_limits<double>::infinity();
     const double fj = j < sub ? static_cast<double>(j) / static_cast<double>(sub)
                               : std::numeric_limits<double>::infinity();
     if (fi <= fj) {
-      s.fractions.push_back(fi);
+      fr.push_back(fi);
       ++i;
       if (fi == fj) ++j;  // one check for a fraction in both sequences
     } else {
-      s.fractions.push_back(fj);
+      fr.push_back(fj);
       ++j;
     }
   }
-  if (s.fractions.empty()) return true;
+  if (fr.empty()) return true;
   s.d = model.difference(a, b);
-  const ValidityChecker& checker = motion.checker();
-  // Midpoints first: collisions are found sooner than by a sweep.
+  const auto at = [&](size_t k, Config* q) {
+    *q = a + fr[k] * s.d;
+    for (Eigen::Index i = 0; i < q->size(); ++i) {
+      if (model.is_wrapped(static_cast<int>(i))) (*q)[i] = wrap_angle((*q)[i]);
+    }
+  };
+  // Planar and holonomic robots on a base with a vertical z axis keep every
+  // shape's height, to the bit (see RobotModel::shape_transforms): a shape
+  // resting on the floor touches it everywhere along the edge, and validly.
+  const Transform& base = checker.robot().base();
+  const bool level =
+      (model.kind() == RobotKind::kHolonomic2d || model.kind() == RobotKind::kPlanar) &&
+      base.linear()(2, 0) == 0.0 && base.linear()(2, 1) == 0.0;
+  const Aabb& bounds = checker.world().workspace().bounds;
+  // Every shape at q is farther than `gap` from the bound faces it can move towards.
+  const auto clear_of_bounds = [&](const Config& q, double gap) {
+    checker.robot().transforms(q, &s.transforms);
+    for (size_t i = 0; i < s.transforms.size(); ++i) {
+      const Aabb box = world_aabb(model.shapes()[i].shape, s.transforms[i]);
+      for (int axis = 0; axis < (level ? 2 : 3); ++axis) {
+        if (box.min[axis] - bounds.min[axis] <= gap || bounds.max[axis] - box.max[axis] <= gap)
+          return false;
+      }
+    }
+    return true;
+  };
+  const auto in_cspace = [&](const Config& q) {
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      if (model.is_wrapped(static_cast<int>(i))) continue;
+      if (q[i] < checker.lower()[i] || q[i] > checker.upper()[i]) return false;
+    }
+    return true;
+  };
+  certify = certify && std::isfinite(reach);
   s.queue.clear();
-  s.queue.emplace_back(0, s.fractions.size());
+  s.queue.push_back({0, fr.size(), certify && fr.size() >= kMinCertified});
   for (size_t head = 0; head < s.queue.size(); ++head) {
-    const auto [lo, hi] = s.queue[head];
-    if (lo >= hi) continue;
-    const size_t mid = lo + (hi - lo) / 2;
-    s.q = a + s.fractions[mid] * s.d;
-    for (Eigen::Index i = 0; i < s.q.size(); ++i) {
-      if (model.is_wrapped(static_cast<int>(i))) s.q[i] = wrap_angle(s.q[i]);
+    const Range r = s.queue[head];
+    if (r.lo >= r.hi) continue;
+    const size_t mid = r.lo + (r.hi - r.lo) / 2;
+    at(mid, &s.q);
+    bool tight = false;
+    if (r.certify) {
+      const double f = fr[mid];
+      // The clearance that would certify the whole range: no need to measure more.
+      const double enough = reach * std::max(f - fr[r.lo], fr[r.hi - 1] - f) + 2 * kMargin;
+      const double c = checker.clearance(s.q, enough) - kMargin;
+      if (c > 0) {
+        const double df = reach > 0 ? c / reach : std::numeric_limits<double>::infinity();
+        const size_t lo =
+            static_cast<size_t>(std::lower_bound(fr.begin() + static_cast<long>(r.lo),
+                                                 fr.begin() + static_cast<long>(mid), f - df) -
+                                fr.begin());
+        const size_t hi =
+            static_cast<size_t>(std::upper_bound(fr.begin() + static_cast<long>(mid),
+                                                 fr.begin() + static_cast<long>(r.hi), f + df) -
+                                fr.begin());
+        if (hi - lo >= kMinCertified) {
+          // Clear of the obstacles. Clear of the bounds too if no shape moves
+          // farther than its gap to them; else they are checked exactly.
+          at(lo, &s.end);
+          if (!in_cspace(s.end)) return false;
+          at(hi - 1, &s.end);
+          if (!in_cspace(s.end)) return false;
+          const double moved = reach * std::max(f - fr[lo], fr[hi - 1] - f);
+          if (!clear_of_bounds(s.q, moved + kMargin)) {
+            for (size_t k = lo; k < hi; ++k) {
+              if (k == mid) continue;
+              at(k, &s.end);
+              if (checker.check_bounds(s.end) != Validity::kValid) return false;
+            }
+          }
+          s.queue.push_back({r.lo, lo, lo - r.lo >= kMinCertified});
+          s.queue.push_back({hi, r.hi, r.hi - hi >= kMinCertified});
+          continue;
+        }
+      }
+      tight = true;
     }
     if (!checker.is_valid(s.q)) return false;
-    s.queue.emplace_back(lo, mid);
-    s.queue.emplace_back(mid + 1, hi);
+    // Next to a tight spot, only ranges long enough to reach farther from it
+    // are worth another distance query.
+    const size_t min_range = tight ? kMinAfterTight : kMinCertified;
+    s.queue.push_back({r.lo, mid, r.certify && mid - r.lo >= min_range});
+    s.queue.push_back({mid + 1, r.hi, r.certify && r.hi - mid - 1 >= min_range});
   }
   return true;
 }
-
-}  // namespace
 
 Prm::Prm(std::shared_ptr<const MotionValidator> motion, PrmOptions options)
     : motion_(std::move(motion)), options_(options), roadmap_(motion_->checker().robot().model()) {}
@@ -241,7 +345,7 @@ void Prm::link(int v) {
     if (u == v || roadmap_.has_edge(u, v)) continue;
     const Config& p = roadmap_.vertex(u);
     const int steps = steps_for(p, q);
-    if (check_edge(*motion_, model(), p, q, steps))
+    if (check_edge(*motion_, p, q, steps, options_.clearance_certificates))
       roadmap_.add_edge(u, v, steps, model().motion_time(p, q));
   }
 }

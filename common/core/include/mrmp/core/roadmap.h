@@ -87,7 +87,21 @@ struct PrmOptions {
   double time_step = 0.1;
   int neighbors = 10;
   uint64_t seed = 1;
+  // Edge checks skip sampled configurations that a clearance certificate
+  // proves free (see check_edge). Off: every sampled configuration is checked.
+  // Either way the roadmap is the same.
+  bool clearance_certificates = true;
 };
+
+// The edge check of Prm: exactly the verdict of motion.check_motion(a, b,
+// steps), i.e. whether every configuration check_motion samples is valid. With
+// `certify`, a distance query at a sampled configuration gives the robot's
+// clearance from the obstacles, and the sampled configurations closer along
+// the segment than clearance / max_displacement(a, b) skip their obstacle
+// checks; where the clearance is too small they are checked as check_motion
+// checks them. Much faster among sparse obstacles (`mrmp bench prm`).
+bool check_edge(const MotionValidator& motion, const Config& a, const Config& b, int steps,
+                bool certify = true);
 
 // Fewest steps from every vertex to one goal vertex (-1 where unreachable):
 // the low level's admissible heuristic.
