@@ -62,7 +62,8 @@ class Persistence : public Service {
 // needs no growth: searched again (--no-plan-reuse) it returns the same plan,
 // and with the plan memo the daemon answers it without a search.
 TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
-  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  // The bundled Scenario I crossing of 16 robots (one growth cold, seed 1).
+  const Scenario sc = io::load_scenario(example("crossing-16.yaml"));
   std::map<std::string, std::pair<long, long>> before;
   Plan cold;
   {
