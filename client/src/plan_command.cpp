@@ -52,9 +52,10 @@ void print_summary(const Scenario& sc, const Plan& plan) {
   }
   std::printf(
       "cost: %.3f   lower bound: %.3f   planning time: %.3f s   roadmap growths: %d   "
-      "conflict-tree nodes: %ld\n",
+      "conflict-tree nodes: %ld%s\n",
       plan.cost, plan.lower_bound, plan.stats.planning_time_s, plan.stats.roadmap_growths,
-      plan.stats.conflict_tree_nodes);
+      plan.stats.conflict_tree_nodes,
+      plan.stats.reused ? "   (the daemon's plan memo: a repeat on unchanged roadmaps)" : "");
 }
 
 // Through the daemon: publish the workspace if needed, send the team with

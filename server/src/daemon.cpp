@@ -707,6 +707,7 @@ void Daemon::Impl::publish_plans(Job& job, const Plan& plan) {
     rp.planning_time_s = plan.stats.planning_time_s;
     rp.conflict_tree_nodes = plan.stats.conflict_tree_nodes;
     rp.roadmap_growths = plan.stats.roadmap_growths;
+    rp.reused_plan = plan.stats.reused;
     auto v = plan.stats.roadmap_vertices.find(a.id);
     rp.roadmap_vertices = v == plan.stats.roadmap_vertices.end() ? 0 : v->second;
     try {

@@ -96,6 +96,7 @@ TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
     EXPECT_EQ(status->roadmap_growths, 0);
     const Plan warm = msg::assemble_plan(team.plans(*status, 10s));
     expect_valid(sc, warm);
+    EXPECT_EQ(warm.stats.reused, reuse);  // RobotPlan.reused_plan
     ASSERT_EQ(warm.agents.size(), cold.agents.size());
     for (const AgentPath& c : cold.agents) {
       auto w = std::find_if(warm.agents.begin(), warm.agents.end(),

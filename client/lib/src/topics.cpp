@@ -188,6 +188,7 @@ RobotPlan from_msg(const mrmp_msg_RobotPlan& m) {
   p.conflict_tree_nodes = static_cast<long>(m.conflict_tree_nodes);
   p.roadmap_growths = m.roadmap_growths;
   p.roadmap_vertices = static_cast<long>(m.roadmap_vertices);
+  p.reused_plan = m.reused_plan;
   return p;
 }
 
@@ -363,6 +364,7 @@ Message<mrmp_msg_RobotPlan> to_msg(const RobotPlan& v) {
   m.conflict_tree_nodes = v.conflict_tree_nodes;
   m.roadmap_growths = v.roadmap_growths;
   m.roadmap_vertices = v.roadmap_vertices;
+  m.reused_plan = v.reused_plan;
   return out;
 }
 
@@ -478,6 +480,7 @@ Plan assemble_plan(const std::vector<RobotPlan>& robots) {
   plan.stats.planning_time_s = first.planning_time_s;
   plan.stats.conflict_tree_nodes = first.conflict_tree_nodes;
   plan.stats.roadmap_growths = first.roadmap_growths;
+  plan.stats.reused = first.reused_plan;
   for (const RobotPlan& r : robots) {
     plan.agents.push_back(AgentPath{r.robot, r.waypoints});
     plan.stats.roadmap_vertices[r.robot] = r.roadmap_vertices;

@@ -124,6 +124,7 @@ struct RobotPlan {
   long conflict_tree_nodes = 0;
   int roadmap_growths = 0;
   long roadmap_vertices = 0;
+  bool reused_plan = false;
 };
 
 struct RequestStatus {
