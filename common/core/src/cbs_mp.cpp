@@ -332,6 +332,16 @@ class RoadmapEnvironment {
   // For a kTouch constraint at sub-step k: per vertex u, the latest step at
   // which the agent may leave u (along an edge, or by waiting or resting there)
   // and be touching the other robot at k; -1 where none.
+  //
+  // Only departures the agent can make count: it cannot be at u before
+  // from_start[u], the fewest steps from its start to u, so departures at
+  // t0 < from_start[u] are not tried (nor any u with from_start[u] > k / 10).
+  // No answer of the low level changes: a state (v, t) it reaches has
+  // t >= from_start[v], so a departure at u that a walk from (v, t) makes is
+  // at t + steps(v, u) >= from_start[v] + steps(v, u) >= from_start[u], and
+  // latest_departure keeps, at every reachable state, the departures that
+  // count. Conflicts come early in a plan, so most of a large roadmap is skipped
+  // (Scenario II, 2 arms: this function was 90% of the certificate's time).
   std::vector<int> touch_departures(const TeamAgent& ta, const Constraint& c, bool allow_wait,
                                     std::vector<Transform>* tf) const {
     const Roadmap& rm = ta.prm->roadmap();
@@ -340,6 +350,9 @@ class RoadmapEnvironment {
     const Aabb other = robot_aabb(*c.robot, c.q, tf);
     std::vector<int> best(static_cast<size_t>(rm.num_vertices()), -1);
     const long k = c.substep;
+    // The roadmap is undirected: steps to the start are steps from it.
+    const std::shared_ptr<const StepsToGoal> to_start = ta.prm->steps_to(ta.start);
+    const std::vector<int>& from_start = to_start->steps;
     auto touches = [&](const Config& mine) { return robots_collide(robot, mine, *c.placed); };
     auto overlaps = [&](Aabb box, double grow) {
       box.min.array() -= grow;
@@ -348,6 +361,8 @@ class RoadmapEnvironment {
              (other.min.array() <= box.max.array()).all();
     };
     for (int u = 0; u < rm.num_vertices(); ++u) {
+      const int earliest = from_start[static_cast<size_t>(u)];
+      if (earliest < 0 || earliest > k / kSubsteps) continue;  // cannot be at u by k
       const Config& qu = rm.vertex(u);
       const Aabb box = robot_aabb(robot, qu, tf);
       // Resting at u through k (waiting, or the goal after arrival).
@@ -358,7 +373,7 @@ class RoadmapEnvironment {
         const Config& qv = rm.vertex(e.to);
         if (!overlaps(box, model.max_displacement(qu, qv))) continue;
         // Departures t0 with 10 t0 <= k <= 10 (t0 + steps), latest first.
-        for (long t0 = k / kSubsteps; t0 >= 0 && (t0 + e.steps) * kSubsteps >= k; --t0) {
+        for (long t0 = k / kSubsteps; t0 >= earliest && (t0 + e.steps) * kSubsteps >= k; --t0) {
           if (t0 <= best[static_cast<size_t>(u)]) break;
           const double s =
               static_cast<double>(k - t0 * kSubsteps) / static_cast<double>(e.steps * kSubsteps);
