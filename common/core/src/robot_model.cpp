@@ -76,6 +76,11 @@ RobotModel::RobotModel(std::string name, RobotKind kind, std::vector<Shape> geom
       }
     }
   }
+  for (const Joint& j : joints_) {
+    origin_tf_.push_back(j.origin.transform());
+    unit_axis_.push_back(j.axis.normalized());
+  }
+  for (const AttachedShape& a : shapes_) shape_tf_.push_back(a.shape.pose.transform());
 }
 
 void RobotModel::cspace_bounds(const Aabb& ws, Config* lower, Config* upper) const {
@@ -179,21 +184,21 @@ void RobotModel::shape_transforms(const Config& q, const Transform& base,
       case RobotKind::kSerialChain:
         break;
     }
-    for (size_t i = 0; i < shapes_.size(); ++i)
-      (*out)[i] = frame * shapes_[i].shape.pose.transform();
+    for (size_t i = 0; i < shapes_.size(); ++i) (*out)[i] = frame * shape_tf_[i];
     return;
   }
   // Serial chain: frames[j] is joint j's frame after its rotation.
-  std::vector<Transform> frames(joints_.size());
+  thread_local std::vector<Transform> frames;
+  frames.resize(joints_.size());
   Transform t = base;
   for (size_t j = 0; j < joints_.size(); ++j) {
-    t = t * joints_[j].origin.transform();
-    t.rotate(Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], joints_[j].axis.normalized()));
+    t = t * origin_tf_[j];
+    t.rotate(Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], unit_axis_[j]));
     frames[j] = t;
   }
   for (size_t i = 0; i < shapes_.size(); ++i) {
     const int f = shapes_[i].frame;
-    (*out)[i] = (f < 0 ? base : frames[static_cast<size_t>(f)]) * shapes_[i].shape.pose.transform();
+    (*out)[i] = (f < 0 ? base : frames[static_cast<size_t>(f)]) * shape_tf_[i];
   }
 }
 

@@ -83,6 +83,14 @@ class RobotModel {
   std::vector<bool> wrapped_;
   double mobile_reach_ = 0.0;        // furthest shape point from the robot frame's z axis
   std::vector<double> joint_reach_;  // furthest point moved by joint j from its axis origin
+  // The fixed parts of shape_transforms, computed once: joints_[j].origin and
+  // shapes_[i].shape.pose as transforms, and the joints' unit axes. Each
+  // Pose::transform costs three sine-cosine pairs, and forward kinematics
+  // ran it for every joint and shape at every call (profiled: Scenario II's
+  // low level spent over half its time in shape_transforms).
+  std::vector<Transform> origin_tf_;
+  std::vector<Vec3> unit_axis_;
+  std::vector<Transform> shape_tf_;
 };
 
 }  // namespace mrmp
