@@ -117,7 +117,11 @@ Plan plan_decoupled_prm(const Scenario& scenario, const PlanContext& context) {
   Plan p = query_decoupled_prm(team, stop);
   if (p.stats.roadmap_vertices.empty()) p.stats.roadmap_vertices = team.roadmap_sizes();
   p = finish(p);
-  remember_plan(team, context, p);
+  // After a growth the agents planned before it kept their paths from the
+  // smaller roadmap, so a new search on the grown roadmaps may answer
+  // differently: only a plan found without growth is the search's answer on
+  // the roadmaps it leaves behind.
+  if (p.stats.roadmap_growths == 0) remember_plan(team, context, p);
   return p;
 }
 
