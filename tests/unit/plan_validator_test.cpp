@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "test_util.h"
+
 namespace mrmp {
 namespace {
 
@@ -35,15 +37,6 @@ Shape sphere_shape(double radius) {
   Shape s;
   s.kind = ShapeKind::kSphere;
   s.radius = radius;
-  return s;
-}
-
-Shape cylinder_shape(double radius, double length, const Vec3& xyz) {
-  Shape s;
-  s.kind = ShapeKind::kCylinder;
-  s.radius = radius;
-  s.length = length;
-  s.pose.xyz = xyz;
   return s;
 }
 
@@ -500,7 +493,7 @@ class PlanValidatorFreeFlyer : public ::testing::Test {
  protected:
   void SetUp() override {
     scenario = empty_scenario({10, 10, 2});
-    scenario.workspace.obstacles.push_back(cylinder_shape(0.3, 2.0, {5, 5, 1}));
+    scenario.workspace.obstacles.push_back(test::cylinder(0.3, 2.0, {5, 5, 1}));
     scenario.robot_models["drone"] = drone_model();
     scenario.agents.push_back(make_agent("d", "drone", cfg({2, 5, 1, 0}), cfg({8, 5, 1, 0})));
     plan = solved_plan();

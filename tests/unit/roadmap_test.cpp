@@ -602,15 +602,6 @@ TEST(Prm, EveryEdgeAmongObstaclesIsCollisionFree) {
 
 // ------------------------------------------------------------ clearance-certified edge checks
 
-Shape cylinder(double r, double length, const Vec3& xyz) {
-  Shape s;
-  s.kind = ShapeKind::kCylinder;
-  s.radius = r;
-  s.length = length;
-  s.pose.xyz = xyz;
-  return s;
-}
-
 // Thirty boxes (half of them turned), eight spheres and eight cylinders of
 // 5-60 cm in the 10 x 10 x 1 m room, none within `keep_clear` of its centre:
 // many edges graze something.
@@ -627,7 +618,7 @@ std::vector<Shape> dense_clutter(uint64_t seed, double keep_clear = 0.0) {
     } else if (i < 38) {
       obstacles.push_back(test::sphere(sx, Vec3(at.x(), at.y(), 0.3)));
     } else {
-      obstacles.push_back(cylinder(0.5 * sx, 1, at));
+      obstacles.push_back(test::cylinder(0.5 * sx, 1, at));
     }
   }
   return obstacles;

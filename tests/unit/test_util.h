@@ -32,6 +32,15 @@ inline Shape sphere(double r, const Vec3& xyz = Vec3::Zero()) {
   return s;
 }
 
+inline Shape cylinder(double r, double length, const Vec3& xyz = Vec3::Zero()) {
+  Shape s;
+  s.kind = ShapeKind::kCylinder;
+  s.radius = r;
+  s.length = length;
+  s.pose.xyz = xyz;
+  return s;
+}
+
 inline Config cfg(std::initializer_list<double> v) {
   Config q(static_cast<Eigen::Index>(v.size()));
   Eigen::Index i = 0;

@@ -1,37 +1,14 @@
 #include "mrmp/store/plan_memo_file.h"
 
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 
-#include "mrmp/core/hash.h"
+#include "mrmp/store/snapshot_store.h"
 #include "plan_memo.pb.h"
 
 namespace mrmp::store {
 
 namespace {
-
-void put_u32(char* p, uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<char>((v >> (8 * i)) & 0xFFU);
-}
-
-void put_u64(char* p, uint64_t v) {
-  for (int i = 0; i < 8; ++i) p[i] = static_cast<char>((v >> (8 * i)) & 0xFFU);
-}
-
-uint32_t get_u32(const char* p) {
-  uint32_t v = 0;
-  for (int i = 0; i < 4; ++i)
-    v |= static_cast<uint32_t>(static_cast<unsigned char>(p[i])) << (8 * i);
-  return v;
-}
-
-uint64_t get_u64(const char* p) {
-  uint64_t v = 0;
-  for (int i = 0; i < 8; ++i)
-    v |= static_cast<uint64_t>(static_cast<unsigned char>(p[i])) << (8 * i);
-  return v;
-}
 
 MemoDecodeResult failure(Corruption c, std::string message) {
   MemoDecodeResult r;
@@ -148,18 +125,10 @@ MemoDecodeResult decode_plan_memo(std::string_view bytes, const std::string& wor
 }
 
 std::string memo_file_name(const std::string& workspace) {
-  std::string out = "plans.";
-  for (char c : workspace) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '-';
-    out += ok ? c : '_';
-    if (out.size() >= 54) break;
-  }
-  char hex[17];
-  std::snprintf(
-      hex, sizeof hex, "%016llx",
-      static_cast<unsigned long long>(fnv1a(kFnvBasis, workspace.data(), workspace.size())));
-  return out + "-" + hex + ".memo";
+  RoadmapOwner owner;
+  owner.workspace = workspace;
+  owner.model = "plans";
+  return key_for(owner) + ".memo";
 }
 
 }  // namespace mrmp::store

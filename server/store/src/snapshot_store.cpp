@@ -221,6 +221,25 @@ SaveResult SnapshotStore::fail(const std::string& key, int error_code, const std
   return r;
 }
 
+std::optional<SaveResult> SnapshotStore::write_temp(const std::string& key, const fs::path& temp,
+                                                    const std::string& bytes) {
+  Fd fd(::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
+  if (!fd.ok()) {
+    const int e = errno;
+    return fail(key, e, "cannot create '" + temp.string() + "': " + errno_text(e), {});
+  }
+  int e = 0;
+  if (!write_all(fd.get(), bytes, &e))
+    return fail(key, e, "writing '" + temp.string() + "': " + errno_text(e), temp);
+  if (::fsync(fd.get()) != 0) {
+    e = errno;
+    return fail(key, e, "fsync of '" + temp.string() + "': " + errno_text(e), temp);
+  }
+  if ((e = fd.close()) != 0)
+    return fail(key, e, "closing '" + temp.string() + "': " + errno_text(e), temp);
+  return std::nullopt;
+}
+
 SaveResult SnapshotStore::save(const std::string& key, const RoadmapSnapshot& snapshot) try {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!valid_key(key)) return fail(key, EINVAL, "invalid key", {});
@@ -242,20 +261,8 @@ SaveResult SnapshotStore::save(const std::string& key, const RoadmapSnapshot& sn
   const fs::path current = current_path(key);
   const fs::path previous = previous_path(key);
 
-  Fd fd(::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
-  if (!fd.ok()) {
-    const int e = errno;
-    return fail(key, e, "cannot create '" + temp.string() + "': " + errno_text(e), {});
-  }
+  if (auto failed = write_temp(key, temp, bytes)) return *failed;
   int e = 0;
-  if (!write_all(fd.get(), bytes, &e))
-    return fail(key, e, "writing '" + temp.string() + "': " + errno_text(e), temp);
-  if (::fsync(fd.get()) != 0) {
-    e = errno;
-    return fail(key, e, "fsync of '" + temp.string() + "': " + errno_text(e), temp);
-  }
-  if ((e = fd.close()) != 0)
-    return fail(key, e, "closing '" + temp.string() + "': " + errno_text(e), temp);
 
   if (options_.keep_previous) {
     // Hard-link the current snapshot to `.prev` so that the current name never
@@ -307,20 +314,8 @@ SaveResult SnapshotStore::save_file(const std::string& name, const std::string& 
   const std::string unique = std::to_string(::getpid()) + "." + std::to_string(++temp_counter_);
   const fs::path temp = dir_ / ("." + name + kTempMarker + unique);
   const fs::path target = dir_ / name;
-  Fd fd(::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
-  if (!fd.ok()) {
-    const int e = errno;
-    return fail(name, e, "cannot create '" + temp.string() + "': " + errno_text(e), {});
-  }
+  if (auto failed = write_temp(name, temp, bytes)) return *failed;
   int e = 0;
-  if (!write_all(fd.get(), bytes, &e))
-    return fail(name, e, "writing '" + temp.string() + "': " + errno_text(e), temp);
-  if (::fsync(fd.get()) != 0) {
-    e = errno;
-    return fail(name, e, "fsync of '" + temp.string() + "': " + errno_text(e), temp);
-  }
-  if ((e = fd.close()) != 0)
-    return fail(name, e, "closing '" + temp.string() + "': " + errno_text(e), temp);
   if (::rename(temp.c_str(), target.c_str()) != 0) {
     e = errno;
     return fail(name, e, "renaming '" + temp.string() + "': " + errno_text(e), temp);

@@ -30,6 +30,12 @@ inline constexpr uint32_t kFormatVersion = 1;
 inline constexpr uint32_t kSchemaVersion = 1;  // RoadmapFile.schema_version
 inline constexpr size_t kHeaderSize = 48;
 
+// Little-endian fields of the file headers (this one and the plan memo's).
+void put_u32(char* p, uint32_t v);
+void put_u64(char* p, uint64_t v);
+uint32_t get_u32(const char* p);
+uint64_t get_u64(const char* p);
+
 // CRC-32 (IEEE 802.3, reflected, the polynomial of zlib and PNG); `crc` chains calls.
 uint32_t crc32(const void* data, size_t size, uint32_t crc = 0);
 

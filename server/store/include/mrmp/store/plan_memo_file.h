@@ -47,7 +47,8 @@ struct MemoDecodeResult {
 MemoDecodeResult decode_plan_memo(std::string_view bytes, const std::string& workspace,
                                   uint64_t max_bytes);
 
-// The memo file's name for a workspace: a valid store key plus ".memo".
+// The memo file's name for a workspace: its store key (key_for the owner
+// {workspace, "plans"}) plus ".memo".
 std::string memo_file_name(const std::string& workspace);
 
 }  // namespace mrmp::store

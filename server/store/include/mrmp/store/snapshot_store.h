@@ -137,6 +137,10 @@ class SnapshotStore {
   std::string quarantine(const std::filesystem::path& path);
   SaveResult fail(const std::string& key, int error_code, const std::string& what,
                   const std::filesystem::path& temp);
+  // Creates `temp`, writes `bytes`, fsyncs and closes it; the failure, if any
+  // (the temporary file removed).
+  std::optional<SaveResult> write_temp(const std::string& key, const std::filesystem::path& temp,
+                                       const std::string& bytes);
   bool sync_dir(int* error_code) const;
   spdlog::logger& log() const;
 
