@@ -69,6 +69,7 @@ struct PaperArgs {
   int team = 8;                  // Scenario IV: the Scenario I team
   int fixed_ct_limit = 1 << 20;  // Scenario IV: conflict-tree limit of the fixed-roadmap query
   double suboptimality = 1.0;    // the paper's CBS: plain best-first
+  double low_level_suboptimality = 1.0;  // CBS-MP's low level: exact A* (ECBS above 1)
   bool no_skip = false;
 };
 
@@ -278,6 +279,7 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
         sc.planner.seed = r.seed;
         sc.planner.time_limit = a.time_limit;
         sc.planner.suboptimality = a.suboptimality;
+        sc.planner.low_level_suboptimality = a.low_level_suboptimality;
         const auto t0 = Clock::now();
         const double c0 = cpu_seconds();
         const Plan plan = plan_team(sc);
@@ -320,6 +322,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
     sc.planner.seed = seed;
     sc.planner.time_limit = a.time_limit;
     sc.planner.suboptimality = a.suboptimality;
+    sc.planner.low_level_suboptimality = a.low_level_suboptimality;
     sc.planner.roadmap_samples = sizes.front();
     sc.planner.conflict_tree_limit = a.fixed_ct_limit;
     if (auto err = Team::check_request(sc)) {
@@ -528,6 +531,8 @@ std::string command_line(const PaperArgs& a) {
   if (a.scenario == 1 || a.scenario == 4) s << " --layout " << a.layout;
   if (a.scenario == 4) s << " --team " << a.team << " --fixed-ct-limit " << a.fixed_ct_limit;
   if (a.suboptimality != 1.0) s << " --suboptimality " << a.suboptimality;
+  if (a.low_level_suboptimality != 1.0)
+    s << " --low-level-suboptimality " << a.low_level_suboptimality;
   if (a.no_skip) s << " --no-skip";
   s << " --out " << a.out;
   if (a.plots) s << " --plots";
@@ -578,7 +583,7 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
   f << "- finished: " << utc_now() << ", " << fmt(total_s, 0) << " s in all\n";
   f << "- seeds " << a.first_seed << ".." << a.first_seed + a.seeds - 1 << ", time limit "
     << fmt(a.time_limit, 0) << " s per " << (iv ? "query" : "request") << "; CBS-MP suboptimality "
-    << fmt(a.suboptimality, 2) << "\n";
+    << fmt(a.suboptimality, 2) << ", low level " << fmt(a.low_level_suboptimality, 2) << "\n";
   long solved = 0, validated = 0, rejected = 0;
   for (const Run& r : runs) {
     solved += r.solved;
@@ -708,10 +713,11 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
                                           "validation time REAL"};
   for (const std::string& alg : planners) {
     f << paper_name(alg) << "\n";
-    f << "5 common properties\n";
+    f << "6 common properties\n";
     f << "allow_wait = 0\n";
     f << "conflict_tree_limit = " << (iv ? a.fixed_ct_limit : (a.scenario == 2 ? 16 : 64)) << "\n";
     f << "suboptimality = " << a.suboptimality << "\n";
+    f << "low_level_suboptimality = " << a.low_level_suboptimality << "\n";
     f << "time_step = 0.1\n";
     f << "growth = " << (iv ? "none (fixed roadmaps)" : "200 samples per round") << "\n";
     f << props.size() << " properties for each run\n";
@@ -890,6 +896,9 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--suboptimality", args->suboptimality,
                   "CBS-MP focal bound (1: the paper's plain CBS)")
+      ->capture_default_str();
+  cmd->add_option("--low-level-suboptimality", args->low_level_suboptimality,
+                  "CBS-MP low level's focal bound, up to --suboptimality (ECBS; 1: exact A*)")
       ->capture_default_str();
   cmd->add_flag("--no-skip", args->no_skip,
                 "keep running an algorithm at larger sizes after it solved no seed at a size");

@@ -172,6 +172,36 @@ TEST(CbsMp, RepeatOnGrownRoadmapsNeedsNoGrowth) {
   expect_valid(sc, warm);
 }
 
+// ECBS mode (a focal bound on both levels): the plan validates, its bound is
+// a real one below its cost (the agents' shortest arrivals alone, as no
+// certificate runs: at most the exact search's certified bound on the same
+// roadmaps), and the same seed gives the same plan.
+TEST(CbsMp, FocalLowLevelPlansValidateWithTheirBound) {
+  Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  sc.planner.suboptimality = 1.1;
+  sc.planner.low_level_suboptimality = 1.1;
+  RoadmapSet set(sc.workspace);
+  PlanContext ctx;
+  ctx.roadmaps = &set;
+  ctx.reuse_plans = false;
+  const Plan plan = plan_cbs_mp(sc, ctx);
+  expect_valid(sc, plan);
+  EXPECT_GT(plan.lower_bound, 0.0);
+  const Plan again = plan_cbs_mp(sc, ctx);
+  test::expect_same_paths(plan, again);
+  EXPECT_NEAR(again.cost, plan.cost, 1e-9);
+  // The exact search on the same (kept) roadmaps.
+  Scenario exact = sc;
+  exact.planner.suboptimality = 1.0;
+  exact.planner.low_level_suboptimality = 1.0;
+  const Plan best = plan_cbs_mp(exact, ctx);
+  expect_valid(exact, best);
+  if (best.stats.roadmap_growths == 0) {
+    EXPECT_LE(plan.lower_bound, best.lower_bound + 1e-9);
+    EXPECT_LE(best.lower_bound, plan.cost + 1e-9);
+  }
+}
+
 // A conflict tree past its memory budget ends the request with memory_limit
 // (a timeout), not with the machine's memory exhausted; with room it solves.
 TEST(CbsMp, MemoryLimitEndsTheSearch) {

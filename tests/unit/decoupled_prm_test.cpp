@@ -246,5 +246,75 @@ TEST(DecoupledPrmProperty, SolvedPlansValidate) {
   EXPECT_TRUE(ok);
 }
 
+// The focal low level (ECBS) on random roadmaps, against exact A* on the same
+// query: it finds a walk whenever A* does, arriving no later than w times
+// A*'s arrival; its lower bound is at most that arrival; and its walk is a
+// real walk that obeys the same constraints, with the conflicts it reports.
+TEST(SpaceTimeSearchProperty, FocalIsBoundedAndObeysItsConstraints) {
+  const RobotModel model = point_model();
+  const bool ok = rc::check("random roadmaps, constraints and conflicts", [&] {
+    const int n = *rc::gen::inRange(4, 30);
+    Roadmap rm(model);
+    for (int i = 0; i < n; ++i) rm.add_vertex(Config::Constant(2, static_cast<double>(i)));
+    for (int i = 1; i < n; ++i)
+      rm.add_edge(*rc::gen::inRange(0, i), i, *rc::gen::inRange(1, 4), 1.0);
+    const int extra = *rc::gen::inRange(0, 2 * n);
+    for (int e = 0; e < extra; ++e) {
+      const int a = *rc::gen::inRange(0, n);
+      const int b = *rc::gen::inRange(0, n);
+      if (a != b) rm.add_edge(a, b, *rc::gen::inRange(1, 4), 1.0);
+    }
+    const int goal = *rc::gen::inRange(1, n);
+    const std::vector<int> h = steps_to_goal(rm, goal);
+    const uint64_t salt = *rc::gen::inRange<uint64_t>(1, 1u << 30);
+    auto mix = [salt](int u, int v, int t0) {
+      uint64_t x = salt ^ (static_cast<uint64_t>(u) * 73856093u) ^
+                   (static_cast<uint64_t>(v) * 19349663u) ^ (static_cast<uint64_t>(t0) * 83492791u);
+      x ^= x >> 13;
+      x *= 0x9E3779B97F4A7C15ull;
+      return x >> 40;
+    };
+    SpaceTimeQuery q;
+    q.roadmap = &rm;
+    q.start = 0;
+    q.goal = goal;
+    q.heuristic = &h;
+    q.max_step = 60;
+    q.allow_wait = *rc::gen::arbitrary<bool>();
+    q.goal_hold_from = *rc::gen::inRange(0, 8);
+    q.motion_ok = [&](int u, int v, int t0, int) { return mix(u, v, t0) % 5 != 0; };
+    q.conflicts = [&](int u, int v, int t0, int) { return static_cast<int>(mix(v, u, t0) % 3); };
+    const SpaceTimeResult exact = space_time_astar(q);
+    q.suboptimality = *rc::gen::element(1.1, 1.5, 2.0);
+    const SpaceTimeResult focal = space_time_astar(q);
+    RC_ASSERT(focal.found == exact.found);
+    if (!exact.found) return;
+    const int best = exact.path.back().step;
+    RC_ASSERT(exact.lower_bound == best);
+    RC_ASSERT(focal.path.back().step <= static_cast<int>(q.suboptimality * best + 1e-9));
+    RC_ASSERT(focal.lower_bound <= best);
+    // A real walk from the start to the goal, obeying the constraints, with
+    // the conflicts it reports.
+    RC_ASSERT(focal.path.front().vertex == 0);
+    RC_ASSERT(focal.path.front().step == 0);
+    RC_ASSERT(focal.path.back().vertex == goal);
+    RC_ASSERT(focal.path.back().step >= q.goal_hold_from);
+    int conflicts = 0;
+    for (size_t i = 1; i < focal.path.size(); ++i) {
+      const TimedState& a = focal.path[i - 1];
+      const TimedState& b = focal.path[i];
+      const int steps = b.step - a.step;
+      bool edge = a.vertex == b.vertex && steps == 1 && q.allow_wait;
+      for (const RoadmapEdge& e : rm.edges(a.vertex))
+        edge = edge || (e.to == b.vertex && e.steps == steps);
+      RC_ASSERT(edge);
+      RC_ASSERT(q.motion_ok(a.vertex, b.vertex, a.step, steps));
+      conflicts += q.conflicts(a.vertex, b.vertex, a.step, steps);
+    }
+    RC_ASSERT(conflicts == focal.conflicts);
+  });
+  EXPECT_TRUE(ok);
+}
+
 }  // namespace
 }  // namespace mrmp

@@ -13,6 +13,7 @@ namespace mrmp {
 namespace {
 
 constexpr int kSubsteps = 10;
+constexpr size_t kChunk = 8;  // steps per chunk box of a path (see PathData)
 
 using Clock = std::chrono::steady_clock;
 
@@ -41,6 +42,10 @@ class RoadmapEnvironment {
     std::vector<Config> samples;   // at every sub-step up to the arrival
     std::vector<Aabb> step_boxes;  // the robot's bounds at every whole step, for tie-breaking
     Aabb bounds{Vec3::Zero(), Vec3::Zero()};  // the union of step_boxes
+    // chunk_boxes[c]: the union of step_boxes[kChunk c .. kChunk (c + 1)], a
+    // filter in front of them (the last one also holds the rest at the goal)
+    std::vector<Aabb> chunk_boxes;
+    long lower_bound = 0;  // no path obeying the same constraints arrives earlier
   };
   // Immutable once planned and shared: a conflict-tree node copies its
   // parent's paths, and a path's samples (ten configurations a step) would
@@ -74,17 +79,22 @@ class RoadmapEnvironment {
 
   // `complete`: split conflicts three ways, so that no plan is lost (see
   // constraints_from_conflict); otherwise the paper's two children only.
-  RoadmapEnvironment(Team& team, const Termination& stop, CbsMpStats& stats, bool complete)
+  // `suboptimality` w > 1: the low level is a focal search (ECBS), returning
+  // a path at most w times the cheapest, with fewer conflicts.
+  RoadmapEnvironment(Team& team, const Termination& stop, CbsMpStats& stats, bool complete,
+                     double suboptimality)
       : team_(team),
         stop_(stop),
         stats_(stats),
         complete_(complete),
+        suboptimality_(suboptimality),
         detector_(robots(team)),
         boxes_(team.agents().size()) {}
 
   size_t num_agents() const { return team_.agents().size(); }
   bool stop() const { return stop_.stop(); }
   long path_cost(const Path& p) const { return p->states.back().step; }
+  long path_lower_bound(const Path& p) const { return p->lower_bound; }
   size_t path_bytes(const Path& p) const {
     const size_t dim = p->samples.empty() ? 0 : static_cast<size_t>(p->samples.front().size());
     // Each sample is a heap block of its own (Eigen's VectorXd), with the allocator's overhead.
@@ -137,6 +147,7 @@ class RoadmapEnvironment {
     // earliest arrival lies beyond this horizon.
     q.max_step = std::max(q.goal_hold_from, last_constraint_step) + h->max_steps + 1;
     q.stop = [this] { return stop_.stop(); };
+    q.suboptimality = suboptimality_;
     // A kTouch constraint pins the agent near another robot at one instant.
     // Find the roadmap traversals that are there then; none means no path,
     // and a state that cannot reach one of them in time is pruned.
@@ -206,6 +217,7 @@ class RoadmapEnvironment {
     // only breaks ties.
     const std::vector<Aabb>& boxes = vertex_boxes(agent);
     std::vector<const Path*> near;
+    const bool precise_conflicts = suboptimality_ > 1.0;
     q.conflicts = [&](int u, int v, int t0_step, int steps) {
       if (others.empty()) return 0;
       Aabb box = boxes[static_cast<size_t>(u)];
@@ -213,15 +225,35 @@ class RoadmapEnvironment {
       box.max = box.max.cwiseMax(boxes[static_cast<size_t>(v)].max);
       near.clear();
       for (const Path* o : others) {
-        if (overlap(box, (*o)->bounds)) near.push_back(o);  // else no step box can overlap
+        if (!overlap(box, (*o)->bounds)) continue;  // else no step box can overlap
+        const std::vector<Aabb>& chunks = (*o)->chunk_boxes;
+        const size_t c0 = std::min(static_cast<size_t>(t0_step + 1) / kChunk, chunks.size() - 1);
+        const size_t c1 =
+            std::min(static_cast<size_t>(t0_step + steps) / kChunk, chunks.size() - 1);
+        for (size_t c = c0; c <= c1; ++c) {
+          if (overlap(box, chunks[c])) {
+            near.push_back(o);
+            break;
+          }
+        }
       }
       int n = 0;
-      for (int t = 1; t <= steps; ++t) {
+      for (int t = 1; t <= steps && !near.empty(); ++t) {
         const size_t step = static_cast<size_t>(t0_step + t);
+        // With the focal low level, the robot's own box at that whole step,
+        // as the others' are; with exact A*, the motion's box (coarser, but
+        // it only breaks ties there, and the answers stay the tested ones).
+        const Aabb mine = !precise_conflicts ? box
+                          : t == steps || u == v
+                              ? boxes[static_cast<size_t>(v)]
+                              : robot_aabb(robot,
+                                           model.interpolate(rm.vertex(u), rm.vertex(v),
+                                                             static_cast<double>(t) / steps),
+                                           &tf);
         for (const Path* o : near) {
           const Aabb& ob = (*o)->step_boxes[std::min(step, (*o)->step_boxes.size() - 1)];
-          if ((box.min.array() <= ob.max.array()).all() &&
-              (ob.min.array() <= box.max.array()).all())
+          if ((mine.min.array() <= ob.max.array()).all() &&
+              (ob.min.array() <= mine.max.array()).all())
             ++n;
         }
       }
@@ -238,14 +270,26 @@ class RoadmapEnvironment {
     if (r.found) {
       auto d = std::make_shared<PathData>();
       d->states = r.path;
+      d->lower_bound = r.lower_bound;
       d->samples = sample_path(*ta.prm, r.path, kSubsteps);
       for (size_t k = 0; k < d->samples.size(); k += kSubsteps) {
         d->step_boxes.push_back(robot_aabb(robot, d->samples[k], &tf));
       }
       d->bounds = d->step_boxes.front();
-      for (const Aabb& b : d->step_boxes) {
+      for (size_t t = 0; t < d->step_boxes.size(); ++t) {
+        const Aabb& b = d->step_boxes[t];
         d->bounds.min = d->bounds.min.cwiseMin(b.min);
         d->bounds.max = d->bounds.max.cwiseMax(b.max);
+        // Step kChunk (c + 1) belongs to chunks c and c + 1.
+        for (size_t c = t == 0 ? 0 : (t - 1) / kChunk; c <= t / kChunk; ++c) {
+          if (c == d->chunk_boxes.size()) {
+            d->chunk_boxes.push_back(b);
+          } else {
+            Aabb& cb = d->chunk_boxes[c];
+            cb.min = cb.min.cwiseMin(b.min);
+            cb.max = cb.max.cwiseMax(b.max);
+          }
+        }
       }
       path->data = std::move(d);
     }
@@ -420,6 +464,7 @@ class RoadmapEnvironment {
   const Termination& stop_;
   CbsMpStats& stats_;
   bool complete_;
+  double suboptimality_;
   ConflictDetector detector_;
   std::vector<std::vector<Aabb>> boxes_;
 };
@@ -434,7 +479,11 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
                                               double suboptimality = 1.0) {
   const CbsCost cost = team.options().objective == Objective::kSumOfCosts ? CbsCost::kSumOfCosts
                                                                           : CbsCost::kMakespan;
-  RoadmapEnvironment env(team, stop, stats, complete);
+  // The low level's focal bound: up to the search's own (a complete split,
+  // the certificate, runs with none).
+  const double low_level =
+      complete ? 1.0 : std::min(suboptimality, team.options().low_level_suboptimality);
+  RoadmapEnvironment env(team, stop, stats, complete, low_level);
   Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality, max_bytes);
   auto r = cbs.search();
   ++stats.queries;
@@ -451,6 +500,8 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
 // plan, within certify_limit nodes. If it finds one, that plan is returned; if
 // it exhausts the tree, the plan is optimal and lower_bound equals cost;
 // otherwise lower_bound is the smallest cost it left open, a true bound.
+// In focal mode (suboptimality > 1) there is no certificate, and lower_bound
+// is the sum (or largest) of the agents' shortest arrivals alone.
 Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats_out,
                   size_t max_tree_bytes) {
   CbsMpStats local;
@@ -548,7 +599,20 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   if (Progress* p = stop.progress()) {
     p->best_cost.store(static_cast<double>(found.cost) * o.time_step, std::memory_order_relaxed);
   }
-  if (o.certify_limit > 0 && !stop.stop()) {
+  if (o.suboptimality > 1.0) {
+    // Focal mode asks for a plan, not a proof: no certificate. The bound is
+    // the one every plan on these roadmaps obeys, each agent's fewest steps
+    // from start to goal (summed, or the largest). A certificate of the
+    // complete split raises it little on crossings (Scenario I, N = 32: by
+    // 0.01 % in 256 nodes) and would take most of the request's time.
+    lower_bound = 0;
+    for (const TeamAgent& ta : team.agents()) {
+      const long alone = ta.prm->steps_to(ta.goal)->steps[static_cast<size_t>(ta.start)];
+      lower_bound = o.objective == Objective::kSumOfCosts ? lower_bound + alone
+                                                          : std::max(lower_bound, alone);
+    }
+    lower_bound = std::min(lower_bound, found.cost);
+  } else if (o.certify_limit > 0 && !stop.stop()) {
     auto better = run_query(team, stop, stats, true, o.certify_limit, found.cost, max_tree_bytes);
     if (better.outcome == CbsOutcome::kSolved) {
       found = std::move(better);

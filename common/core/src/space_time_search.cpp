@@ -1,7 +1,9 @@
 #include "mrmp/core/space_time_search.h"
 
 #include <algorithm>
+#include <climits>
 #include <queue>
+#include <set>
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
@@ -26,6 +28,16 @@ struct NodeOrder {
            std::make_tuple(b.first.f, b.first.conflicts, -b.first.g, b.first.vertex);
   }
 };
+
+// The walk ending at store[index], into `result`.
+void found_at(const std::vector<Node>& store, int index, SpaceTimeResult* result) {
+  for (int i = index; i >= 0; i = store[static_cast<size_t>(i)].parent) {
+    result->path.push_back({store[static_cast<size_t>(i)].vertex, store[static_cast<size_t>(i)].g});
+  }
+  std::reverse(result->path.begin(), result->path.end());
+  result->found = true;
+  result->conflicts = store[static_cast<size_t>(index)].conflicts;
+}
 
 uint64_t key(int vertex, int step) {
   return (static_cast<uint64_t>(static_cast<uint32_t>(vertex)) << 32) | static_cast<uint32_t>(step);
@@ -54,7 +66,113 @@ std::vector<int> steps_to_goal(const Roadmap& roadmap, int goal) {
   return dist;
 }
 
+namespace {
+
+// The focal search (w > 1). OPEN holds every generated state by (f, ...);
+// FOCAL those with f <= w * (smallest f in OPEN), by fewest conflicts. f is
+// made non-decreasing along a walk (a child's f is at least its parent's,
+// still a lower bound as every walk through the child passes its parent), so
+// the smallest open f never falls and FOCAL only ever gains states from OPEN.
+SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
+  SpaceTimeResult result;
+  const std::vector<int>& h = *q.heuristic;
+  if (h[static_cast<size_t>(q.start)] < 0) return result;
+  std::vector<Node> store;
+  using OpenKey = std::tuple<int, int, int, int, int>;   // f, conflicts, -g, vertex, index
+  using FocalKey = std::tuple<int, int, int, int, int>;  // conflicts, f, -g, vertex, index
+  std::set<OpenKey> open;
+  std::set<FocalKey> focal;
+  std::unordered_map<uint64_t, int> best_conflicts;
+  std::unordered_set<uint64_t> expanded;
+  long bound = -1;  // FOCAL holds the open states with f <= bound
+
+  auto open_key = [](const Node& n, int i) { return OpenKey{n.f, n.conflicts, -n.g, n.vertex, i}; };
+  auto focal_key = [](const Node& n, int i) {
+    return FocalKey{n.conflicts, n.f, -n.g, n.vertex, i};
+  };
+  auto known_at_least_as_good = [&](int vertex, int g, int conflicts) {
+    auto it = best_conflicts.find(key(vertex, g));
+    return it != best_conflicts.end() && it->second <= conflicts;
+  };
+  auto push = [&](int vertex, int g, int conflicts, int parent, int parent_f) {
+    const int hv = h[static_cast<size_t>(vertex)];
+    if (hv < 0 || g > q.max_step) return;
+    if (known_at_least_as_good(vertex, g, conflicts)) return;
+    if (q.state_ok && !q.state_ok(vertex, g)) return;
+    best_conflicts[key(vertex, g)] = conflicts;
+    const int f = std::max(
+        parent_f, g + std::max(hv, vertex == q.goal ? std::max(0, q.goal_hold_from - g) : 0));
+    Node n{f, conflicts, g, vertex, parent};
+    store.push_back(n);
+    const int index = static_cast<int>(store.size()) - 1;
+    open.insert(open_key(n, index));
+    if (f <= bound) focal.insert(focal_key(n, index));
+  };
+  auto conflicts_of = [&](int u, int v, int t0, int steps) {
+    return q.conflicts ? q.conflicts(u, v, t0, steps) : 0;
+  };
+
+  push(q.start, 0, 0, -1, 0);
+  for (;;) {
+    // States already expanded (pushed again with fewer conflicts, or reached
+    // through FOCAL) leave OPEN from its front, so that its smallest f is a
+    // live one's.
+    while (!open.empty() &&
+           expanded.count(key(std::get<3>(*open.begin()), -std::get<2>(*open.begin())))) {
+      const OpenKey k = *open.begin();
+      open.erase(open.begin());
+      focal.erase(
+          FocalKey{std::get<1>(k), std::get<0>(k), std::get<2>(k), std::get<3>(k), std::get<4>(k)});
+    }
+    if (open.empty()) break;
+    if ((result.expansions & 255) == 0 && q.stop && q.stop()) {
+      result.stopped = true;
+      return result;
+    }
+    if (result.expansions >= q.max_expansions) {
+      result.stopped = true;
+      return result;
+    }
+    const int f_min = std::get<0>(*open.begin());
+    const auto new_bound = static_cast<long>(q.suboptimality * f_min + 1e-9);
+    if (new_bound > bound) {
+      for (auto it = open.lower_bound(
+               OpenKey{static_cast<int>(bound + 1), INT_MIN, INT_MIN, INT_MIN, INT_MIN});
+           it != open.end() && std::get<0>(*it) <= new_bound; ++it) {
+        const Node& n = store[static_cast<size_t>(std::get<4>(*it))];
+        focal.insert(focal_key(n, std::get<4>(*it)));
+      }
+      bound = new_bound;
+    }
+    const int index = std::get<4>(*focal.begin());
+    const Node node = store[static_cast<size_t>(index)];
+    focal.erase(focal.begin());
+    open.erase(open_key(node, index));
+    if (!expanded.insert(key(node.vertex, node.g)).second) continue;
+    ++result.expansions;
+    if (node.vertex == q.goal && node.g >= q.goal_hold_from) {
+      found_at(store, index, &result);
+      result.lower_bound = std::min(f_min, node.g);
+      return result;
+    }
+    auto try_move = [&](int to, int steps) {
+      const int g = node.g + steps;
+      if (g > q.max_step || expanded.count(key(to, g)) ||
+          known_at_least_as_good(to, g, node.conflicts))
+        return;
+      if (!q.motion_ok(node.vertex, to, node.g, steps)) return;
+      push(to, g, node.conflicts + conflicts_of(node.vertex, to, node.g, steps), index, node.f);
+    };
+    if (q.allow_wait) try_move(node.vertex, 1);
+    for (const RoadmapEdge& e : q.roadmap->edges(node.vertex)) try_move(e.to, e.steps);
+  }
+  return result;
+}
+
+}  // namespace
+
 SpaceTimeResult space_time_astar(const SpaceTimeQuery& q) {
+  if (q.suboptimality > 1.0) return focal_search(q);
   SpaceTimeResult result;
   const std::vector<int>& h = *q.heuristic;
   if (h[static_cast<size_t>(q.start)] < 0) return result;
@@ -100,13 +218,8 @@ SpaceTimeResult space_time_astar(const SpaceTimeQuery& q) {
     if (!expanded.insert(key(node.vertex, node.g)).second) continue;
     ++result.expansions;
     if (node.vertex == q.goal && node.g >= q.goal_hold_from) {
-      for (int i = index; i >= 0; i = store[static_cast<size_t>(i)].parent) {
-        result.path.push_back(
-            {store[static_cast<size_t>(i)].vertex, store[static_cast<size_t>(i)].g});
-      }
-      std::reverse(result.path.begin(), result.path.end());
-      result.found = true;
-      result.conflicts = node.conflicts;
+      found_at(store, index, &result);
+      result.lower_bound = node.g;
       return result;
     }
     auto try_move = [&](int to, int steps) {

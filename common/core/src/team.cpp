@@ -88,9 +88,12 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
     return invalid("invalid_option",
                    "conflict_tree_limit, neighbors and sample counts must be positive");
   }
-  if (!std::isfinite(o.suboptimality) || o.suboptimality < 1.0 || o.certify_limit < 0) {
+  if (!std::isfinite(o.suboptimality) || o.suboptimality < 1.0 ||
+      !std::isfinite(o.low_level_suboptimality) || o.low_level_suboptimality < 1.0 ||
+      o.certify_limit < 0) {
     return invalid("invalid_option",
-                   "planner.suboptimality must be at least 1 and certify_limit not negative");
+                   "planner.suboptimality and low_level_suboptimality must be at least 1 and "
+                   "certify_limit not negative");
   }
   const Workspace& ws = sc.workspace;
   if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() ||

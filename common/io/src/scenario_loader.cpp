@@ -331,11 +331,11 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   PlannerOptions o;
   if (!n.IsDefined() || n.IsNull()) return o;
   const std::string p = "planner";
-  r.only_keys(
-      n,
-      {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit", "allow_wait",
-       "seed", "roadmap_samples", "growth_samples", "neighbors", "certify_limit", "suboptimality"},
-      p);
+  r.only_keys(n,
+              {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit",
+               "allow_wait", "seed", "roadmap_samples", "growth_samples", "neighbors",
+               "certify_limit", "suboptimality", "low_level_suboptimality"},
+              p);
   if (n["algorithm"]) {
     const std::string a = r.text(n["algorithm"], "planner.algorithm");
     bool found = false;
@@ -377,6 +377,12 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
     o.suboptimality = r.number(n["suboptimality"], "planner.suboptimality");
     if (o.suboptimality < 1.0)
       r.fail(n["suboptimality"], "planner.suboptimality", "must be at least 1");
+  }
+  if (n["low_level_suboptimality"]) {
+    o.low_level_suboptimality =
+        r.number(n["low_level_suboptimality"], "planner.low_level_suboptimality");
+    if (o.low_level_suboptimality < 1.0)
+      r.fail(n["low_level_suboptimality"], "planner.low_level_suboptimality", "must be at least 1");
   }
   if (n["certify_limit"])
     o.certify_limit = static_cast<int>(r.integer(n["certify_limit"], "planner.certify_limit", 0));

@@ -47,6 +47,12 @@
 //   // The bytes a path holds, for the tree's memory budget (see Cbs).
 //   size_t path_bytes(const Path& path) const;
 //
+//   // For a low level that may return a path costlier than the agent's
+//   // cheapest under its constraints (a focal low level, as in ECBS): a lower
+//   // bound of that cheapest cost. Nodes are then keyed by the team's sum (or
+//   // largest) of these bounds, and focal search compares costs with it.
+//   long path_lower_bound(const Path& path) const;
+//
 // With choose_conflict, nodes are ordered by cost + h (a child's key is at least its
 // parent's, as its subtree is part of the parent's), `cutoff` and
 // `lower_bound` apply to that key, and a bypassed node is evaluated again
@@ -83,6 +89,11 @@ struct HasPathBytes : std::false_type {};
 template <class E>
 struct HasPathBytes<E, std::void_t<decltype(std::declval<const E&>().path_bytes(
                            std::declval<const typename E::Path&>()))>> : std::true_type {};
+template <class E, class = void>
+struct HasPathLowerBound : std::false_type {};
+template <class E>
+struct HasPathLowerBound<E, std::void_t<decltype(std::declval<const E&>().path_lower_bound(
+                                std::declval<const typename E::Path&>()))>> : std::true_type {};
 template <class E, class = void>
 struct HasChooseConflict : std::false_type {};
 template <class E>
@@ -131,8 +142,9 @@ class Cbs {
   // kNoSolution means there is none.
   //
   // `suboptimality` w >= 1 turns the search into a focal search: it expands,
-  // among the open nodes whose cost is at most w times the smallest open cost,
-  // the one with the fewest conflicts. w = 1 is plain CBS.
+  // among the open nodes whose cost is at most w times the smallest open key
+  // (cost, or the bound of path_lower_bound), the one with the fewest
+  // conflicts. w = 1 is plain CBS.
   //
   // `memory_budget` (bytes, 0: none) bounds what the generated nodes hold,
   // counted as each node's own share (its new paths, by the environment's
@@ -155,14 +167,17 @@ class Cbs {
     root->constraints.resize(n);
     root->paths.resize(n);
     root->costs.resize(n);
+    root->bounds.resize(n);
     for (size_t a = 0; a < n; ++a) {
       if (!env_.low_level(a, root->constraints[a], root->paths, &root->paths[a])) {
         result.outcome = env_.stop() ? CbsOutcome::kStopped : CbsOutcome::kNoSolution;
         return result;
       }
       root->costs[a] = env_.path_cost(root->paths[a]);
+      root->bounds[a] = path_lower_bound(root->paths[a], root->costs[a]);
     }
     root->cost = team_cost(root->costs);
+    root->bound = team_cost(root->bounds);
     evaluate(*root);
     root->id = result.generated++;
     if (root->key() >= cutoff_) return result;
@@ -200,7 +215,8 @@ class Cbs {
         result.outcome = CbsOutcome::kSolved;
         result.paths = std::move(node->paths);
         result.cost = node->cost;
-        result.lower_bound = node->cost;
+        // In focal search the smallest open key, taken before the pop; else the cost.
+        result.lower_bound = std::min(result.lower_bound, node->cost);
         return result;
       }
       const auto [i, j] = env_.conflict_agents(*conflict);
@@ -232,11 +248,13 @@ class Cbs {
             child->num_conflicts < node->num_conflicts) {
           const size_t agent = child->replan.front();
           node->paths[agent] = std::move(child->paths[agent]);
+          node->bound = child->bound;
           node->costs[agent] = child->costs[agent];
+          node->bounds[agent] = child->bounds[agent];
           if constexpr (kHasChoose) {
             const long key = node->key();
             evaluate(*node);
-            node->h = std::max(node->h, key - node->cost);
+            node->h = std::max(node->h, key - node->bound);
           } else {
             node->conflict = std::move(child->conflict);
             node->num_conflicts = child->num_conflicts;
@@ -251,7 +269,7 @@ class Cbs {
       if (bypassed) continue;
       for (auto& child : children) {
         if constexpr (kHasChoose) {
-          if (child->planned) child->h = std::max(child->h, node->key() - child->cost);
+          if (child->planned) child->h = std::max(child->h, node->key() - child->bound);
         }
         if (child->key() >= cutoff_) continue;
         child->id = result.generated++;
@@ -267,21 +285,23 @@ class Cbs {
     std::vector<std::vector<Constraint>> constraints;  // per agent
     std::vector<Path> paths;
     std::vector<long> costs;
+    std::vector<long> bounds;  // per agent: path_lower_bound, else the cost
     long cost = 0;
-    long h = 0;  // from choose_conflict; 0 without it
+    long bound = 0;  // the team's bound from `bounds`: at most the cheapest cost below
+    long h = 0;      // from choose_conflict; 0 without it
     std::optional<typename Environment::Conflict> conflict;
     long num_conflicts = 0;
     long id = 0;
     bool planned = true;
     std::vector<size_t> replan;  // agents whose constraints this node added
-    long key() const { return cost + h; }
+    long key() const { return bound + h; }
   };
 
   static constexpr bool kHasChoose = cbs_detail::HasChooseConflict<Environment>::value;
 
   // The node's key, raised to its parent's (with choose_conflict only).
   static long pathmax(Node& node, long parent_key) {
-    if constexpr (kHasChoose) node.h = std::max(node.h, parent_key - node.cost);
+    if constexpr (kHasChoose) node.h = std::max(node.h, parent_key - node.bound);
     return node.key();
   }
 
@@ -307,9 +327,14 @@ class Cbs {
       auto best = nodes_.begin();
       if (w_ > 1.0) {
         const double bound = w_ * static_cast<double>(min_cost());
+        // The smallest key's node may itself cost more than the bound (a
+        // focal low level's path): then it is the pick only if none in focal.
+        bool any = false;
         for (auto it = nodes_.begin();
              it != nodes_.end() && static_cast<double>((*it)->key()) <= bound; ++it) {
-          if ((*it)->num_conflicts < (*best)->num_conflicts) best = it;
+          if (static_cast<double>((*it)->cost) > bound) continue;
+          if (!any || (*it)->num_conflicts < (*best)->num_conflicts) best = it;
+          any = true;
         }
       }
       std::shared_ptr<Node> n = *best;
@@ -337,13 +362,23 @@ class Cbs {
       if (!env_.low_level(agent, child.constraints[agent], child.paths, &child.paths[agent]))
         return false;
       child.costs[agent] = env_.path_cost(child.paths[agent]);
+      child.bounds[agent] = path_lower_bound(child.paths[agent], child.costs[agent]);
       if constexpr (cbs_detail::HasPathBytes<Environment>::value) {
         bytes_ += env_.path_bytes(child.paths[agent]);
       }
     }
     child.cost = team_cost(child.costs);
+    child.bound = team_cost(child.bounds);
     evaluate(child);
     return true;
+  }
+
+  long path_lower_bound(const Path& path, long cost) const {
+    if constexpr (cbs_detail::HasPathLowerBound<Environment>::value) {
+      return std::min(cost, env_.path_lower_bound(path));
+    } else {
+      return cost;
+    }
   }
 
   long team_cost(const std::vector<long>& costs) const {

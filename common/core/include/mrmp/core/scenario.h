@@ -49,7 +49,10 @@ struct PlannerOptions {
   int growth_samples = 200;    // samples added per growth round
   int neighbors = 10;          // k of the k-nearest connection
   double suboptimality = 1.0;  // CBS-MP search phase: focal bound w >= 1 (1: plain CBS)
-  int certify_limit = 256;     // CBS-MP: conflict-tree nodes spent proving optimality (0: none)
+  // CBS-MP search phase: the low level's focal bound (ECBS), 1 <= w_ll; used
+  // up to `suboptimality` (1: exact A*, the earliest arrival)
+  double low_level_suboptimality = 1.0;
+  int certify_limit = 256;  // CBS-MP: conflict-tree nodes spent proving optimality (0: none)
 };
 
 struct Scenario {

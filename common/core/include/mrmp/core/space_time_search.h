@@ -5,6 +5,12 @@
 // steps) and, when allowed, wait one step in place; vertices may be revisited.
 // A walk ends at the goal at an arrival step from which the agent can stay at
 // the goal forever. Among those walks it returns one with the earliest arrival.
+//
+// With `suboptimality` w > 1 it is a focal search (as ECBS's low level): it
+// expands, among the open states whose f is at most w times the smallest open
+// f, the one with the fewest conflicts. The walk it returns then arrives no
+// later than w times the earliest arrival, and `lower_bound` (the smallest
+// open f when it ended) is at most the earliest arrival.
 #pragma once
 
 #include <functional>
@@ -40,6 +46,7 @@ struct SpaceTimeQuery {
   std::function<bool(int vertex, int step)> state_ok;
   StopFn stop;
   long max_expansions = 2'000'000;
+  double suboptimality = 1.0;  // w >= 1: see above
 };
 
 struct SpaceTimeResult {
@@ -48,6 +55,7 @@ struct SpaceTimeResult {
   std::vector<TimedState> path;
   long expansions = 0;
   int conflicts = 0;
+  int lower_bound = 0;  // no walk arrives earlier (the arrival itself when w = 1)
 };
 
 SpaceTimeResult space_time_astar(const SpaceTimeQuery& query);
