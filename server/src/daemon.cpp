@@ -510,6 +510,11 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
   if (o.conflict_tree_limit != 0) sc.planner.conflict_tree_limit = o.conflict_tree_limit;
   sc.planner.seed = o.seed;
   sc.planner.allow_wait = o.allow_wait;
+  // 0: the workspace's default; anything else (NaN included) is checked by
+  // check_request, which refuses a bound below 1 with invalid_option.
+  if (o.suboptimality != 0.0) sc.planner.suboptimality = o.suboptimality;
+  if (o.low_level_suboptimality != 0.0)
+    sc.planner.low_level_suboptimality = o.low_level_suboptimality;
   return job;
 }
 

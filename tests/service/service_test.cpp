@@ -3,6 +3,9 @@
 // loopback Cyclone DDS (deploy/cyclonedds-loopback.xml). Each test gets its
 // own domain id and discovery tag, so that tests run in parallel stay apart.
 // Every plan goes through the independent validator.
+#include <algorithm>
+
+#include "mrmp/core/planner.h"
 #include "service_util.h"
 
 namespace mrmp {
@@ -42,6 +45,42 @@ TEST_F(Service, TeamRequestIsAnsweredWithValidPlans) {
     if (!roadmaps) std::this_thread::sleep_for(100ms);
   }
   EXPECT_TRUE(roadmaps) << "server_status never listed the demo's roadmaps";
+}
+
+// The focal bounds travel with the request: the daemon plans crossing-8 in
+// ECBS mode and answers the plan that in-process planning with the same
+// options and seed gives.
+TEST_F(Service, FocalBoundsReachThePlanner) {
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
+  Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  sc.planner.suboptimality = 1.1;
+  sc.planner.low_level_suboptimality = 1.1;
+  const std::string id = team.submit(request_from(sc));
+  auto status = team.wait(id, 90s);
+  ASSERT_TRUE(status) << daemon->log();
+  ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED) << status->error_code << ": " << status->message;
+  Plan plan = msg::assemble_plan(team.plans(*status, 10s));
+  expect_valid(sc, plan);
+  const Plan local = plan_team(sc);
+  ASSERT_EQ(local.status, Status::kSolved);
+  EXPECT_NEAR(plan.cost, local.cost, 1e-9);
+  for (const AgentPath& l : local.agents) {
+    auto d = std::find_if(plan.agents.begin(), plan.agents.end(),
+                          [&](const AgentPath& p) { return p.id == l.id; });
+    ASSERT_NE(d, plan.agents.end()) << l.id;
+    ASSERT_EQ(d->waypoints.size(), l.waypoints.size()) << l.id;
+    for (size_t k = 0; k < l.waypoints.size(); ++k) {
+      EXPECT_EQ(d->waypoints[k].t, l.waypoints[k].t) << l.id << " waypoint " << k;
+      EXPECT_EQ(d->waypoints[k].q, l.waypoints[k].q) << l.id << " waypoint " << k;
+    }
+  }
+  sc.planner.suboptimality = 1.0;
+  sc.planner.low_level_suboptimality = 1.0;
+  const Plan exact = plan_team(sc);
+  ASSERT_EQ(exact.status, Status::kSolved);
+  EXPECT_GE(plan.cost, exact.lower_bound - 1e-9);
 }
 
 // (b) Three robot-client processes publish goals with one team_id; a team
@@ -189,6 +228,9 @@ TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
   });
   add("time limit 0", "invalid_time_limit", "", [](auto& r) { r.options.time_limit = 0; });
   add("negative time limit", "invalid_time_limit", "", [](auto& r) { r.options.time_limit = -5; });
+  add("focal bound below 1", "invalid_option", "", [](auto& r) { r.options.suboptimality = 0.5; });
+  add("NaN low-level focal bound", "invalid_option", "",
+      [](auto& r) { r.options.low_level_suboptimality = std::nan(""); });
   add("unknown algorithm", "unknown_algorithm", "", [](auto& r) { r.options.algorithm = "rrt"; });
   add("unknown objective", "unknown_objective", "", [](auto& r) { r.options.objective = "speed"; });
   add("unknown team", "unknown_team", "", [](auto& r) {

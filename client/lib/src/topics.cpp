@@ -165,6 +165,8 @@ TeamRequest from_msg(const mrmp_msg_TeamRequest& m) {
   r.options.conflict_tree_limit = o.conflict_tree_limit;
   r.options.seed = o.seed;
   r.options.allow_wait = o.allow_wait;
+  r.options.suboptimality = o.suboptimality;
+  r.options.low_level_suboptimality = o.low_level_suboptimality;
   return r;
 }
 
@@ -333,6 +335,8 @@ Message<mrmp_msg_TeamRequest> to_msg(const TeamRequest& v) {
   m.options.conflict_tree_limit = o.conflict_tree_limit;
   m.options.seed = o.seed;
   m.options.allow_wait = o.allow_wait;
+  m.options.suboptimality = o.suboptimality;
+  m.options.low_level_suboptimality = o.low_level_suboptimality;
   return out;
 }
 
@@ -461,6 +465,8 @@ TeamRequest team_request_for(const Scenario& sc) {
   req.options.conflict_tree_limit = sc.planner.conflict_tree_limit;
   req.options.seed = sc.planner.seed;
   req.options.allow_wait = sc.planner.allow_wait;
+  req.options.suboptimality = sc.planner.suboptimality;
+  req.options.low_level_suboptimality = sc.planner.low_level_suboptimality;
   return req;
 }
 

@@ -240,16 +240,19 @@ class RoadmapEnvironment {
       int n = 0;
       for (int t = 1; t <= steps && !near.empty(); ++t) {
         const size_t step = static_cast<size_t>(t0_step + t);
-        // With the focal low level, the robot's own box at that whole step,
-        // as the others' are; with exact A*, the motion's box (coarser, but
-        // it only breaks ties there, and the answers stay the tested ones).
-        const Aabb mine = !precise_conflicts ? box
-                          : t == steps || u == v
-                              ? boxes[static_cast<size_t>(v)]
-                              : robot_aabb(robot,
-                                           model.interpolate(rm.vertex(u), rm.vertex(v),
-                                                             static_cast<double>(t) / steps),
-                                           &tf);
+        // With the focal low level, the robot's box at that whole step, as
+        // the others' are (interpolated between the end vertices' boxes:
+        // exact for a robot that only translates, and only a tie-break
+        // count anyway); with exact A*, the motion's box (coarser, and the
+        // answers stay the tested ones).
+        Aabb mine = box;
+        if (precise_conflicts) {
+          const double s = u == v ? 1.0 : static_cast<double>(t) / steps;
+          const Aabb& bu = boxes[static_cast<size_t>(u)];
+          const Aabb& bv = boxes[static_cast<size_t>(v)];
+          mine.min = (1.0 - s) * bu.min + s * bv.min;
+          mine.max = (1.0 - s) * bu.max + s * bv.max;
+        }
         for (const Path* o : near) {
           const Aabb& ob = (*o)->step_boxes[std::min(step, (*o)->step_boxes.size() - 1)];
           if ((mine.min.array() <= ob.max.array()).all() &&

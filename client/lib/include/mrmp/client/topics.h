@@ -104,6 +104,8 @@ struct RequestOptions {
   int conflict_tree_limit = 0;       // 0: default
   uint64_t seed = 1;
   bool allow_wait = false;
+  double suboptimality = 0.0;            // 0: default (1, plain CBS)
+  double low_level_suboptimality = 0.0;  // 0: default (1, exact A*)
 };
 
 struct TeamRequest {
