@@ -97,17 +97,7 @@ TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
     const Plan warm = msg::assemble_plan(team.plans(*status, 10s));
     expect_valid(sc, warm);
     EXPECT_EQ(warm.stats.reused, reuse);  // RobotPlan.reused_plan
-    ASSERT_EQ(warm.agents.size(), cold.agents.size());
-    for (const AgentPath& c : cold.agents) {
-      auto w = std::find_if(warm.agents.begin(), warm.agents.end(),
-                            [&](const AgentPath& a) { return a.id == c.id; });
-      ASSERT_NE(w, warm.agents.end()) << c.id;
-      ASSERT_EQ(w->waypoints.size(), c.waypoints.size()) << c.id;
-      for (size_t k = 0; k < c.waypoints.size(); ++k) {
-        EXPECT_EQ(w->waypoints[k].t, c.waypoints[k].t) << c.id << " waypoint " << k;
-        EXPECT_EQ(w->waypoints[k].q, c.waypoints[k].q) << c.id << " waypoint " << k;
-      }
-    }
+    expect_same_paths(cold, warm);
     EXPECT_NE(daemon->log().find("stored roadmaps loaded"), std::string::npos);
     EXPECT_EQ(daemon->log().find("the plan memo's") != std::string::npos, reuse) << daemon->log();
     daemon->signal(SIGTERM);

@@ -3,8 +3,6 @@
 // loopback Cyclone DDS (deploy/cyclonedds-loopback.xml). Each test gets its
 // own domain id and discovery tag, so that tests run in parallel stay apart.
 // Every plan goes through the independent validator.
-#include <algorithm>
-
 #include "mrmp/core/planner.h"
 #include "service_util.h"
 
@@ -66,16 +64,7 @@ TEST_F(Service, FocalBoundsReachThePlanner) {
   const Plan local = plan_team(sc);
   ASSERT_EQ(local.status, Status::kSolved);
   EXPECT_NEAR(plan.cost, local.cost, 1e-9);
-  for (const AgentPath& l : local.agents) {
-    auto d = std::find_if(plan.agents.begin(), plan.agents.end(),
-                          [&](const AgentPath& p) { return p.id == l.id; });
-    ASSERT_NE(d, plan.agents.end()) << l.id;
-    ASSERT_EQ(d->waypoints.size(), l.waypoints.size()) << l.id;
-    for (size_t k = 0; k < l.waypoints.size(); ++k) {
-      EXPECT_EQ(d->waypoints[k].t, l.waypoints[k].t) << l.id << " waypoint " << k;
-      EXPECT_EQ(d->waypoints[k].q, l.waypoints[k].q) << l.id << " waypoint " << k;
-    }
-  }
+  expect_same_paths(local, plan);
   sc.planner.suboptimality = 1.0;
   sc.planner.low_level_suboptimality = 1.0;
   const Plan exact = plan_team(sc);

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -173,6 +174,21 @@ class Service : public ::testing::Test {
     EXPECT_FALSE(report.violation.has_value()) << report.violation->message;
     EXPECT_GT(report.samples, 0);
     EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
+  }
+
+  // The same agents with the same waypoints (times and configurations exactly).
+  static void expect_same_paths(const Plan& a, const Plan& b) {
+    ASSERT_EQ(b.agents.size(), a.agents.size());
+    for (const AgentPath& p : a.agents) {
+      auto q = std::find_if(b.agents.begin(), b.agents.end(),
+                            [&](const AgentPath& x) { return x.id == p.id; });
+      ASSERT_NE(q, b.agents.end()) << p.id;
+      ASSERT_EQ(q->waypoints.size(), p.waypoints.size()) << p.id;
+      for (size_t k = 0; k < p.waypoints.size(); ++k) {
+        EXPECT_EQ(q->waypoints[k].t, p.waypoints[k].t) << p.id << " waypoint " << k;
+        EXPECT_EQ(q->waypoints[k].q, p.waypoints[k].q) << p.id << " waypoint " << k;
+      }
+    }
   }
 
   std::string name_;

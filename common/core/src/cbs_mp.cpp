@@ -216,48 +216,54 @@ class RoadmapEnvironment {
     // An edge's box is the union of its end vertices' boxes: coarse, but this
     // only breaks ties.
     const std::vector<Aabb>& boxes = vertex_boxes(agent);
-    std::vector<const Path*> near;
+    std::vector<Aabb> mine;  // per step of the motion being counted
     const bool precise_conflicts = suboptimality_ > 1.0;
     q.conflicts = [&](int u, int v, int t0_step, int steps) {
       if (others.empty()) return 0;
       Aabb box = boxes[static_cast<size_t>(u)];
       box.min = box.min.cwiseMin(boxes[static_cast<size_t>(v)].min);
       box.max = box.max.cwiseMax(boxes[static_cast<size_t>(v)].max);
-      near.clear();
-      for (const Path* o : others) {
-        if (!overlap(box, (*o)->bounds)) continue;  // else no step box can overlap
-        const std::vector<Aabb>& chunks = (*o)->chunk_boxes;
-        const size_t c0 = std::min(static_cast<size_t>(t0_step + 1) / kChunk, chunks.size() - 1);
-        const size_t c1 =
-            std::min(static_cast<size_t>(t0_step + steps) / kChunk, chunks.size() - 1);
-        for (size_t c = c0; c <= c1; ++c) {
-          if (overlap(box, chunks[c])) {
-            near.push_back(o);
-            break;
-          }
+      // With the focal low level, the robot's box at each whole step, as
+      // the others' are (interpolated between the end vertices' boxes:
+      // exact for a robot that only translates, and only a tie-break count
+      // anyway); with exact A*, the motion's box (coarser, and the answers
+      // stay the tested ones). Either lies inside `box`.
+      mine.assign(static_cast<size_t>(steps) + 1, box);
+      if (precise_conflicts) {
+        const Aabb& bu = boxes[static_cast<size_t>(u)];
+        const Aabb& bv = boxes[static_cast<size_t>(v)];
+        for (int t = 1; t <= steps; ++t) {
+          const double s = u == v ? 1.0 : static_cast<double>(t) / steps;
+          mine[static_cast<size_t>(t)].min = (1.0 - s) * bu.min + s * bv.min;
+          mine[static_cast<size_t>(t)].max = (1.0 - s) * bu.max + s * bv.max;
         }
       }
       int n = 0;
-      for (int t = 1; t <= steps && !near.empty(); ++t) {
-        const size_t step = static_cast<size_t>(t0_step + t);
-        // With the focal low level, the robot's box at that whole step, as
-        // the others' are (interpolated between the end vertices' boxes:
-        // exact for a robot that only translates, and only a tie-break
-        // count anyway); with exact A*, the motion's box (coarser, and the
-        // answers stay the tested ones).
-        Aabb mine = box;
-        if (precise_conflicts) {
-          const double s = u == v ? 1.0 : static_cast<double>(t) / steps;
-          const Aabb& bu = boxes[static_cast<size_t>(u)];
-          const Aabb& bv = boxes[static_cast<size_t>(v)];
-          mine.min = (1.0 - s) * bu.min + s * bv.min;
-          mine.max = (1.0 - s) * bu.max + s * bv.max;
-        }
-        for (const Path* o : near) {
-          const Aabb& ob = (*o)->step_boxes[std::min(step, (*o)->step_boxes.size() - 1)];
-          if ((mine.min.array() <= ob.max.array()).all() &&
-              (ob.min.array() <= mine.max.array()).all())
-            ++n;
+      for (const Path* o : others) {
+        if (!overlap(box, (*o)->bounds)) continue;  // else no step box can overlap
+        const std::vector<Aabb>& chunks = (*o)->chunk_boxes;
+        const std::vector<Aabb>& steps_of = (*o)->step_boxes;
+        // Steps are looked at only in chunks whose box meets `box`: the
+        // others' step boxes lie in their chunk's, and `mine` in `box`.
+        for (int t = 1; t <= steps;) {
+          const size_t step = static_cast<size_t>(t0_step + t);
+          const size_t c = std::min(step / kChunk, chunks.size() - 1);
+          // The steps of this chunk within the motion (the last chunk also
+          // stands for every step after the path's end).
+          const int end = c + 1 == chunks.size()
+                              ? steps
+                              : std::min(steps, static_cast<int>((c + 1) * kChunk) - t0_step - 1);
+          if (overlap(box, chunks[c])) {
+            for (int k = t; k <= end; ++k) {
+              const size_t sk = static_cast<size_t>(t0_step + k);
+              const Aabb& ob = steps_of[std::min(sk, steps_of.size() - 1)];
+              const Aabb& m = mine[static_cast<size_t>(k)];
+              if ((m.min.array() <= ob.max.array()).all() &&
+                  (ob.min.array() <= m.max.array()).all())
+                ++n;
+            }
+          }
+          t = end + 1;
         }
       }
       return n;
