@@ -3,6 +3,7 @@
 #include <chrono>
 #include <queue>
 #include <set>
+#include <unordered_map>
 
 #include "mrmp/core/cbs.h"
 #include "mrmp/core/conflict_detection.h"
@@ -69,7 +70,13 @@ class RoadmapEnvironment {
     // kTouch: per vertex, the last step to leave it and still touch in time
     // (computed on first use, shared by the copies in descendant nodes).
     mutable std::shared_ptr<const std::vector<int>> latest;
+    // kAvoid, kTouch: whether the agent's motions (u, v, departure) break it,
+    // as found so far. The low level meets the same motions against the same
+    // constraint in every descendant node, so the copies share what one found
+    // (a cache of a fixed function: no answer changes). At most kVerdicts.
+    mutable std::shared_ptr<std::unordered_map<uint64_t, bool>> verdicts;
   };
+  static constexpr size_t kVerdicts = 1 << 14;
   struct Conflict {
     TeamConflict at;
     Config qi, qj;               // both agents at the conflict's sub-step
@@ -200,10 +207,29 @@ class RoadmapEnvironment {
             return false;                                      // kTouch: cannot touch it
           }
         }
-        const double s = static_cast<double>(c.substep - k0) / static_cast<double>(k1 - k0);
-        const Config mine =
-            u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s);
-        if (violates(c, mine)) return false;
+        auto check = [&] {
+          const double s = static_cast<double>(c.substep - k0) / static_cast<double>(k1 - k0);
+          const Config mine =
+              u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s);
+          return violates(c, mine);
+        };
+        if (c.kind == Constraint::Kind::kNotAt || u >= (1 << 24) || v >= (1 << 24) ||
+            t0_step >= (1 << 16)) {
+          if (check()) return false;
+          continue;
+        }
+        if (!c.verdicts) c.verdicts = std::make_shared<std::unordered_map<uint64_t, bool>>();
+        const uint64_t key = (static_cast<uint64_t>(u) << 40) | (static_cast<uint64_t>(v) << 16) |
+                             static_cast<uint64_t>(t0_step);
+        auto found = c.verdicts->find(key);
+        bool broken;
+        if (found != c.verdicts->end()) {
+          broken = found->second;
+        } else {
+          broken = check();
+          if (c.verdicts->size() < kVerdicts) c.verdicts->emplace(key, broken);
+        }
+        if (broken) return false;
       }
       return true;
     };
@@ -341,7 +367,7 @@ class RoadmapEnvironment {
     const long k = c.at.substep;
     std::vector<Transform> tf;
     auto about = [&tf](Kind kind, long at, const Config& q, const MountedRobot* r) {
-      Constraint out{kind, at, q, r, Aabb{Vec3::Zero(), Vec3::Zero()}, nullptr, {}};
+      Constraint out{kind, at, q, r, Aabb{Vec3::Zero(), Vec3::Zero()}, nullptr, {}, {}};
       if (r) {
         out.box = robot_aabb(*r, q, &tf);
         out.placed = std::make_shared<const PlacedRobot>(place(*r, q));
