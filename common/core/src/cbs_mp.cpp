@@ -73,10 +73,13 @@ class RoadmapEnvironment {
     // kAvoid, kTouch: whether the agent's motions (u, v, departure) break it,
     // as found so far. The low level meets the same motions against the same
     // constraint in every descendant node, so the copies share what one found
-    // (a cache of a fixed function: no answer changes). At most kVerdicts.
+    // (a cache of a fixed function: no answer changes). At most kVerdicts
+    // per constraint and kVerdictBudget in all, so that the cache stays small
+    // next to the tree's own memory budget.
     mutable std::shared_ptr<std::unordered_map<uint64_t, bool>> verdicts;
   };
-  static constexpr size_t kVerdicts = 1 << 14;
+  static constexpr size_t kVerdicts = 1 << 12;
+  static constexpr size_t kVerdictBudget = size_t{1} << 21;  // about 100 MB
   struct Conflict {
     TeamConflict at;
     Config qi, qj;               // both agents at the conflict's sub-step
@@ -227,7 +230,10 @@ class RoadmapEnvironment {
           broken = found->second;
         } else {
           broken = check();
-          if (c.verdicts->size() < kVerdicts) c.verdicts->emplace(key, broken);
+          if (c.verdicts->size() < kVerdicts && verdict_entries_ < kVerdictBudget) {
+            c.verdicts->emplace(key, broken);
+            ++verdict_entries_;
+          }
         }
         if (broken) return false;
       }
@@ -500,6 +506,7 @@ class RoadmapEnvironment {
   CbsMpStats& stats_;
   bool complete_;
   double suboptimality_;
+  size_t verdict_entries_ = 0;  // in every constraint's verdicts (see Constraint)
   ConflictDetector detector_;
   std::vector<std::vector<Aabb>> boxes_;
 };
