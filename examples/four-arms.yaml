@@ -1,7 +1,17 @@
 # Scenario II of the CBS-MP paper, small: four planar arms (URDF) around a
-# shared centre, starting interlocked in a pinwheel (each forearm bent across
-# the next arm's way). Every arm turns its shoulder a quarter turn and flips its
-# elbow, which sweeps the forearms through the crowded middle.
+# shared centre, starting interlocked in a pinwheel: every forearm tip is within
+# 0.2 m of the centre and every arm 5 to 10 cm from its neighbours (the start of
+# `mrmp bench paper --scenario 2` at N = 4). Each arm must reach the mirrored
+# pinwheel, so every forearm sweeps through the crowded middle, and moving all
+# arms straight to their goals at once collides: the arms must take turns.
+#
+# CBS-MP solves it in focal mode: suboptimality 1.5 lets the tree expand, among
+# the nodes within 1.5 times the smallest bound, the one with the fewest
+# conflicts (seeds 1-5: 1.0-1.9 s). The exact search (1.0), and 1.2, did not
+# finish within 30 s on any of those seeds. The initial roadmaps suffice, so
+# the tree limit is 256 rather than the paper's 16: at 16 the tree overflows,
+# the roadmaps grow and the query restarts about five times (seeds 1-5: 3 of 5
+# solved within 30 s).
 workspace:
   name: four-arm-cell
   bounds: {min: [0, 0, 0], max: [6, 6, 1.5]}
@@ -15,12 +25,13 @@ robot_models:
     tip_link: tool
 
 agents:
-  - {id: arm-west,  model: arm, base: {xyz: [1.4, 3.0, 0]},                          start: [0, 1.57], goal: [1.57, -1.57]}
-  - {id: arm-south, model: arm, base: {xyz: [3.0, 1.4, 0], rpy: [0, 0, 1.5708]},     start: [0, 1.57], goal: [1.57, -1.57]}
-  - {id: arm-east,  model: arm, base: {xyz: [4.6, 3.0, 0], rpy: [0, 0, 3.14159]},    start: [0, 1.57], goal: [1.57, -1.57]}
-  - {id: arm-north, model: arm, base: {xyz: [3.0, 4.6, 0], rpy: [0, 0, -1.5708]},    start: [0, 1.57], goal: [1.57, -1.57]}
+  - {id: arm-west,  model: arm, base: {xyz: [1.4, 3.0, 0]},                          start: [-0.47, 0.95], goal: [0.47, -0.95]}
+  - {id: arm-south, model: arm, base: {xyz: [3.0, 1.4, 0], rpy: [0, 0, 1.5708]},     start: [-0.47, 0.95], goal: [0.47, -0.95]}
+  - {id: arm-east,  model: arm, base: {xyz: [4.6, 3.0, 0], rpy: [0, 0, 3.14159]},    start: [-0.47, 0.95], goal: [0.47, -0.95]}
+  - {id: arm-north, model: arm, base: {xyz: [3.0, 4.6, 0], rpy: [0, 0, -1.5708]},    start: [-0.47, 0.95], goal: [0.47, -0.95]}
 
 planner:
-  conflict_tree_limit: 16
+  conflict_tree_limit: 256
+  suboptimality: 1.5
   time_limit: 60
   seed: 1

@@ -184,15 +184,9 @@ TEST(PaperScenarioII, ValidAndEntangled) {
   }
 }
 
-TEST(PaperScenarioII, SameCellAsTheHandWrittenExample) {
-  // four-arms.yaml: the same arms and ring, another pinwheel.
+TEST(PaperScenarioII, FourArmsIsTheHandWrittenExample) {
   const Scenario file = io::load_scenario(example("four-arms.yaml"));
-  Scenario sc = paper::arms(4);
-  for (size_t i = 0; i < sc.agents.size(); ++i) {
-    sc.agents[i].start = file.agents[i].start;
-    sc.agents[i].goal = file.agents[i].goal;
-  }
-  expect_same_problem(sc, file);
+  expect_same_problem(paper::arms(4), file);
   EXPECT_THROW(paper::arms(1), std::invalid_argument);
   EXPECT_THROW(paper::arms(9), std::invalid_argument);
 }

@@ -18,6 +18,9 @@ struct Node {
   int g;
   int vertex;
   int parent;  // index into the node store
+  // Focal search: false while `conflicts` is only the parent's count (a lower
+  // bound), before the motion from the parent has been counted.
+  bool counted = true;
 };
 
 // Lowest f first; among equal f the fewest conflicts, then the later arrival
@@ -73,6 +76,13 @@ namespace {
 // made non-decreasing along a walk (a child's f is at least its parent's,
 // still a lower bound as every walk through the child passes its parent), so
 // the smallest open f never falls and FOCAL only ever gains states from OPEN.
+//
+// Conflicts are counted lazily: a state enters with its parent's count, a
+// lower bound of its own, and its motion is counted when it first leaves
+// FOCAL; if that raises the count, it goes back in. A state is expanded only
+// once counted, with no other in FOCAL below its count, as if every state
+// had been counted on entry; most never leave FOCAL, and counting is the
+// search's most expensive step.
 SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
   SpaceTimeResult result;
   const std::vector<int>& h = *q.heuristic;
@@ -82,6 +92,8 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
   using FocalKey = std::tuple<int, int, int, int, int>;  // conflicts, f, -g, vertex, index
   std::set<OpenKey> open;
   std::set<FocalKey> focal;
+  // Per state, the fewest conflicts of a counted copy: a copy whose count (or
+  // lower bound) is no smaller cannot do better, and is dropped.
   std::unordered_map<uint64_t, int> best_conflicts;
   std::unordered_set<uint64_t> expanded;
   long bound = -1;  // FOCAL holds the open states with f <= bound
@@ -94,15 +106,15 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
     auto it = best_conflicts.find(key(vertex, g));
     return it != best_conflicts.end() && it->second <= conflicts;
   };
-  auto push = [&](int vertex, int g, int conflicts, int parent, int parent_f) {
+  auto push = [&](int vertex, int g, int conflicts, int parent, int parent_f, bool counted) {
     const int hv = h[static_cast<size_t>(vertex)];
     if (hv < 0 || g > q.max_step) return;
     if (known_at_least_as_good(vertex, g, conflicts)) return;
     if (q.state_ok && !q.state_ok(vertex, g)) return;
-    best_conflicts[key(vertex, g)] = conflicts;
+    if (counted) best_conflicts[key(vertex, g)] = conflicts;
     const int f = std::max(
         parent_f, g + std::max(hv, vertex == q.goal ? std::max(0, q.goal_hold_from - g) : 0));
-    Node n{f, conflicts, g, vertex, parent};
+    Node n{f, conflicts, g, vertex, parent, counted};
     store.push_back(n);
     const int index = static_cast<int>(store.size()) - 1;
     open.insert(open_key(n, index));
@@ -112,7 +124,7 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
     return q.conflicts ? q.conflicts(u, v, t0, steps) : 0;
   };
 
-  push(q.start, 0, 0, -1, 0);
+  push(q.start, 0, 0, -1, 0, true);
   for (;;) {
     // States already expanded (pushed again with fewer conflicts, or reached
     // through FOCAL) leave OPEN from its front, so that its smallest f is a
@@ -145,7 +157,30 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
       bound = new_bound;
     }
     const int index = std::get<4>(*focal.begin());
-    const Node node = store[static_cast<size_t>(index)];
+    Node& entry = store[static_cast<size_t>(index)];
+    if (!entry.counted && (expanded.count(key(entry.vertex, entry.g)) ||
+                           known_at_least_as_good(entry.vertex, entry.g, entry.conflicts))) {
+      focal.erase(focal.begin());  // done, or a counted copy is at least as good
+      open.erase(open_key(entry, index));
+      continue;
+    }
+    if (!entry.counted) {
+      const Node& parent = store[static_cast<size_t>(entry.parent)];
+      const int counted = parent.conflicts +
+                          conflicts_of(parent.vertex, entry.vertex, parent.g, entry.g - parent.g);
+      entry.counted = true;
+      auto best = best_conflicts.try_emplace(key(entry.vertex, entry.g), counted).first;
+      best->second = std::min(best->second, counted);
+      if (counted > entry.conflicts) {
+        focal.erase(focal.begin());
+        open.erase(open_key(entry, index));
+        entry.conflicts = counted;
+        open.insert(open_key(entry, index));
+        focal.insert(focal_key(entry, index));
+        continue;
+      }
+    }
+    const Node node = entry;
     focal.erase(focal.begin());
     open.erase(open_key(node, index));
     if (!expanded.insert(key(node.vertex, node.g)).second) continue;
@@ -161,7 +196,7 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
           known_at_least_as_good(to, g, node.conflicts))
         return;
       if (!q.motion_ok(node.vertex, to, node.g, steps)) return;
-      push(to, g, node.conflicts + conflicts_of(node.vertex, to, node.g, steps), index, node.f);
+      push(to, g, node.conflicts, index, node.f, !q.conflicts);
     };
     if (q.allow_wait) try_move(node.vertex, 1);
     for (const RoadmapEdge& e : q.roadmap->edges(node.vertex)) try_move(e.to, e.steps);

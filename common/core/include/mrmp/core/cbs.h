@@ -67,7 +67,9 @@
 //
 // Bypass (as in ICBS): a child whose new path keeps the parent's cost and has
 // fewer conflicting pairs replaces the parent's path instead of branching. Its
-// path obeys all of the parent's constraints, so no solution is lost.
+// path obeys all of the parent's constraints, so no solution is lost. In focal
+// search (as in EECBS) the child's cost need only stay within w times the
+// smallest open key.
 #pragma once
 
 #include <algorithm>
@@ -224,6 +226,11 @@ class Cbs {
       result.involved.insert(j);
       std::vector<std::shared_ptr<Node>> children;
       bool bypassed = false;
+      // Focal search bypasses a child that stays within the bound.
+      const bool focal = suboptimality_ > 1.0;
+      const double focal_bound =
+          suboptimality_ *
+          static_cast<double>(open.empty() ? node->key() : std::min(open.min_cost(), node->key()));
       for (auto& spec : env_.constraints_from_conflict(*conflict)) {
         auto child = std::make_shared<Node>(*node);
         child->replan.clear();
@@ -244,13 +251,18 @@ class Cbs {
           if (env_.stop()) break;
           continue;  // this branch has no solution
         }
-        if (child->replan.size() == 1 && child->cost == node->cost &&
-            child->num_conflicts < node->num_conflicts) {
+        if (child->replan.size() == 1 && child->num_conflicts < node->num_conflicts &&
+            (focal ? static_cast<double>(child->cost) <= focal_bound : child->cost == node->cost)) {
           const size_t agent = child->replan.front();
           node->paths[agent] = std::move(child->paths[agent]);
-          node->bound = child->bound;
           node->costs[agent] = child->costs[agent];
-          node->bounds[agent] = child->bounds[agent];
+          node->cost = child->cost;
+          // In focal search the agent keeps its bound: the child's holds
+          // under the child's constraints, more than the node's.
+          if (!focal) {
+            node->bound = child->bound;
+            node->bounds[agent] = child->bounds[agent];
+          }
           if constexpr (kHasChoose) {
             const long key = node->key();
             evaluate(*node);

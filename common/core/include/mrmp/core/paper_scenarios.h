@@ -46,7 +46,7 @@ double crossing_side(int robots, CrossingLayout layout);
 // within 0.2 m of the centre and every arm 5 to 10 cm from its neighbours, and
 // must reach the mirrored pinwheel: every forearm crosses the crowded middle,
 // and moving all arms straight to their goals at once collides. Conflict-tree
-// limit 16. (four-arms.yaml is a hand-written variant with another pinwheel.)
+// limit 16. At N = 4 it is examples/four-arms.yaml.
 Scenario arms(int arms);
 
 constexpr double kArmRingRadius = 1.6;
