@@ -7,7 +7,7 @@
 #
 # CBS-MP solves it in focal mode: suboptimality 1.5 lets the tree expand, among
 # the nodes within 1.5 times the smallest bound, the one with the fewest
-# conflicts (seeds 1-5: 1.0-1.9 s). The exact search (1.0), and 1.2, did not
+# conflicts (seeds 1-5: 1.0-2.0 s). The exact search (1.0), and 1.2, did not
 # finish within 30 s on any of those seeds. The initial roadmaps suffice, so
 # the tree limit is 256 rather than the paper's 16: at 16 the tree overflows,
 # the roadmaps grow and the query restarts about five times (seeds 1-5: 3 of 5
