@@ -166,7 +166,14 @@ int run_plan(const PlanArgs& args) {
     }
   }
   if (plan.status == Status::kSolved) return 0;
-  spdlog::error("planning {}: {}", to_string(plan.status), plan.error ? plan.error->message : "");
+  // The typed code and the agent at fault, as the daemon logs them.
+  std::string what;
+  if (plan.error) {
+    what = " [" + plan.error->code + "]";
+    if (!plan.error->agent.empty()) what += " (agent " + plan.error->agent + ")";
+  }
+  spdlog::error("planning {}{}: {}", to_string(plan.status), what,
+                plan.error ? plan.error->message : "");
   return plan.status == Status::kInvalidRequest ? 2 : 1;
 }
 
