@@ -62,16 +62,18 @@ class Persistence : public Service {
 // needs no growth: searched again (--no-plan-reuse) it returns the same plan,
 // and with the plan memo the daemon answers it without a search.
 TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
-  // The bundled Scenario I crossing of 16 robots (one growth cold, seed 1).
+  // The bundled Scenario I crossing of 16 robots (one growth cold with seed 4).
   const Scenario sc = io::load_scenario(example("crossing-16.yaml"));
+  constexpr uint64_t kSeed = 4;
   std::map<std::string, std::pair<long, long>> before;
   Plan cold;
   {
     auto daemon = start_daemon();
     client::TeamClient team;
     ASSERT_TRUE(team.wait_for_server(10s));
-    auto status = plan_demo(team, sc);
+    auto status = plan_demo(team, sc, kSeed);
     ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
+    ASSERT_GE(status->roadmap_growths, 1);
     cold = msg::assemble_plan(team.plans(*status, 10s));
     expect_valid(sc, cold);
     for (int i = 0; i < 50 && before.empty(); ++i) {
@@ -91,7 +93,7 @@ TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
     client::TeamClient team;
     ASSERT_TRUE(team.wait_for_server(10s));
     EXPECT_EQ(sizes(team, sc.workspace.name), before) << daemon->log();
-    auto status = plan_demo(team, sc);
+    auto status = plan_demo(team, sc, kSeed);
     ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
     EXPECT_EQ(status->roadmap_growths, 0);
     const Plan warm = msg::assemble_plan(team.plans(*status, 10s));

@@ -154,7 +154,7 @@ TEST(CbsMp, DeadlineGivesTimeout) {
 // first limit and grow them on every repeat).
 TEST(CbsMp, RepeatOnGrownRoadmapsNeedsNoGrowth) {
   Scenario sc = io::load_scenario(example("crossing-16.yaml"));
-  sc.planner.seed = 2;  // this seed's cold run grows its roadmaps once
+  sc.planner.seed = 4;  // this seed's cold run grows its roadmaps once
   RoadmapSet set(sc.workspace);
   PlanContext ctx;
   ctx.roadmaps = &set;

@@ -14,6 +14,9 @@ namespace mrmp {
 namespace {
 
 constexpr int kSubsteps = 10;
+// Focal mode: the most time steps a conflict's constraints extend past the
+// step that holds it, while the two robots keep colliding (see first_conflict).
+constexpr int kIntervalSteps = 10;
 constexpr size_t kChunk = 8;  // steps per chunk box of a path (see PathData)
 
 using Clock = std::chrono::steady_clock;
@@ -92,12 +95,13 @@ class RoadmapEnvironment {
   // `suboptimality` w > 1: the low level is a focal search (ECBS), returning
   // a path at most w times the cheapest, with fewer conflicts.
   RoadmapEnvironment(Team& team, const Termination& stop, CbsMpStats& stats, bool complete,
-                     double suboptimality)
+                     double suboptimality, int interval_steps)
       : team_(team),
         stop_(stop),
         stats_(stats),
         complete_(complete),
         suboptimality_(suboptimality),
+        interval_steps_(interval_steps),
         detector_(robots(team)),
         boxes_(team.agents().size()) {}
 
@@ -338,6 +342,15 @@ class RoadmapEnvironment {
     return r.found;
   }
 
+  // The earliest conflict. For the two-way split, also both agents'
+  // configurations at every sub-step of the time step holding it and, in
+  // focal mode, of the steps after it while the two keep colliding (up to
+  // kIntervalSteps): robots that cross collide for several steps, and a
+  // constraint on one step only moves the collision to the next, one tree
+  // level per step (Scenario I, N = 64: 1 of 3 seeds solved within 60 s with
+  // one step, 3 of 3 with the interval). Each child still excludes the
+  // conflict found, so the search progresses; focal mode's bound is the
+  // agents' shortest arrivals alone, which no split affects.
   std::optional<Conflict> first_conflict(const std::vector<Path>& paths, long* num_conflicts) {
     const auto t0 = Clock::now();
     std::vector<const std::vector<Config>*> samples;
@@ -349,7 +362,23 @@ class RoadmapEnvironment {
         *c, at(paths[c->i]->samples, c->substep), at(paths[c->j]->samples, c->substep), 0, {}, {}};
     if (!complete_) {
       out.window = (c->substep / kSubsteps) * kSubsteps;
-      for (long k = out.window; k <= out.window + kSubsteps; ++k) {
+      long end = out.window + kSubsteps;
+      if (interval_steps_ > 0) {
+        const std::vector<Config>& si = paths[c->i]->samples;
+        const std::vector<Config>& sj = paths[c->j]->samples;
+        const MountedRobot& ri = *team_.agents()[c->i].robot;
+        const MountedRobot& rj = *team_.agents()[c->j].robot;
+        const long last = static_cast<long>(std::max(si.size(), sj.size())) - 1;
+        for (int s = 0; s < interval_steps_ && end < last; ++s) {
+          bool hit = false;
+          for (long k = end + 1; k <= end + kSubsteps && !hit; ++k) {
+            hit = robots_collide(ri, at(si, k), rj, at(sj, k));
+          }
+          if (!hit) break;
+          end += kSubsteps;
+        }
+      }
+      for (long k = out.window; k <= end; ++k) {
         out.wi.push_back(at(paths[c->i]->samples, k));
         out.wj.push_back(at(paths[c->j]->samples, k));
       }
@@ -389,7 +418,8 @@ class RoadmapEnvironment {
                               true};
     if (complete_) return {avoid_i, avoid_j, both};
     // The search phase: each child avoids the other robot over the whole time
-    // step holding the conflict, as the paper's step-level constraint does;
+    // step holding the conflict, as the paper's step-level constraint does
+    // (in focal mode, over the collision interval: see first_conflict);
     // stronger than one sub-step, so the tree stays small.
     CbsChild<Constraint> step_i, step_j;
     for (size_t m = 0; m < c.wi.size(); ++m) {
@@ -506,6 +536,7 @@ class RoadmapEnvironment {
   CbsMpStats& stats_;
   bool complete_;
   double suboptimality_;
+  int interval_steps_;
   size_t verdict_entries_ = 0;  // in every constraint's verdicts (see Constraint)
   ConflictDetector detector_;
   std::vector<std::vector<Aabb>> boxes_;
@@ -525,7 +556,11 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
   // the certificate, runs with none).
   const double low_level =
       complete ? 1.0 : std::min(suboptimality, team.options().low_level_suboptimality);
-  RoadmapEnvironment env(team, stop, stats, complete, low_level);
+  // Focal mode's two-way split constrains the pair's whole collision
+  // interval (see first_conflict); the exact mode's search keeps the paper's
+  // one step, and the complete split one sub-step.
+  const int interval = !complete && suboptimality > 1.0 ? kIntervalSteps : 0;
+  RoadmapEnvironment env(team, stop, stats, complete, low_level, interval);
   Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality, max_bytes);
   auto r = cbs.search();
   ++stats.queries;
