@@ -202,6 +202,27 @@ TEST(CbsMp, FocalLowLevelPlansValidateWithTheirBound) {
   }
 }
 
+// ECBS on arms, whose boxes are loose: the focal low level counts conflicts
+// with the FCL narrow phase (exact_counts_ in cbs_mp.cpp), and the motion
+// check filters constraints by bounding spheres. The plan validates under the
+// finer independent check, and the same seed repeats it.
+TEST(CbsMp, FocalLowLevelOnArmsValidates) {
+  Scenario sc = io::load_scenario(example("two-arms.yaml"));
+  sc.planner.suboptimality = 1.5;
+  sc.planner.low_level_suboptimality = 1.5;
+  RoadmapSet set(sc.workspace);
+  PlanContext ctx;
+  ctx.roadmaps = &set;
+  ctx.reuse_plans = false;
+  const Plan plan = plan_cbs_mp(sc, ctx);
+  ASSERT_EQ(plan.status, Status::kSolved);
+  expect_valid(sc, plan);
+  EXPECT_GT(plan.lower_bound, 0.0);
+  EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
+  const Plan again = plan_cbs_mp(sc, ctx);
+  test::expect_same_paths(plan, again);
+}
+
 // A conflict tree past its memory budget ends the request with memory_limit
 // (a timeout), not with the machine's memory exhausted; with room it solves.
 TEST(CbsMp, MemoryLimitEndsTheSearch) {

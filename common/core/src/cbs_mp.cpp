@@ -1,6 +1,7 @@
 #include "mrmp/core/cbs_mp.h"
 
 #include <chrono>
+#include <optional>
 #include <queue>
 #include <set>
 #include <unordered_map>
@@ -49,6 +50,9 @@ class RoadmapEnvironment {
     // chunk_boxes[c]: the union of step_boxes[kChunk c .. kChunk (c + 1)], a
     // filter in front of them (the last one also holds the rest at the goal)
     std::vector<Aabb> chunk_boxes;
+    // The robot placed at every whole step, when the focal low level counts
+    // conflicts exactly (see exact_counts_); else empty.
+    std::vector<PlacedRobot> step_placed;
     long lower_bound = 0;  // no path obeying the same constraints arrives earlier
   };
   // Immutable once planned and shared: a conflict-tree node copies its
@@ -102,8 +106,10 @@ class RoadmapEnvironment {
         complete_(complete),
         suboptimality_(suboptimality),
         interval_steps_(interval_steps),
+        exact_counts_(suboptimality > 1.0 && any_loose_box(team)),
         detector_(robots(team)),
-        boxes_(team.agents().size()) {}
+        boxes_(team.agents().size()),
+        placed_(team.agents().size()) {}
 
   size_t num_agents() const { return team_.agents().size(); }
   bool stop() const { return stop_.stop(); }
@@ -114,7 +120,11 @@ class RoadmapEnvironment {
     // Each sample is a heap block of its own (Eigen's VectorXd), with the allocator's overhead.
     return sizeof(PathData) + p->states.size() * sizeof(TimedState) +
            p->samples.size() * (sizeof(Config) + dim * sizeof(double) + 16) +
-           p->step_boxes.size() * sizeof(Aabb);
+           p->step_boxes.size() * sizeof(Aabb) +
+           p->step_placed.size() *
+               (sizeof(PlacedRobot) +
+                (p->step_placed.empty() ? 0 : p->step_placed.front().transforms.size()) *
+                    sizeof(Transform));
   }
 
   bool low_level(size_t agent, const std::vector<Constraint>& constraints_in,
@@ -191,6 +201,8 @@ class RoadmapEnvironment {
         return true;
       };
     }
+    const bool loose_box = model.kind() != RobotKind::kHolonomic2d;
+    PlacedRobot placed_mine{&robot, {}};
     q.motion_ok = [&](int u, int v, int t0_step, int steps) {
       if (cs.empty()) return true;
       const long k0 = static_cast<long>(t0_step) * kSubsteps;
@@ -198,27 +210,40 @@ class RoadmapEnvironment {
       auto it = std::lower_bound(cs.begin(), cs.end(), k0,
                                  [](const Constraint* c, long k) { return c->substep < k; });
       // The robot's bounds along the motion: its box at u grown by the most
-      // any of its points moves (a filter: never tighter than the robot).
+      // any of its points moves (a filter: never tighter than the robot); for
+      // a robot whose box is loose, also its shapes' bounding spheres at u,
+      // grown alike.
       std::optional<Aabb> swept;
+      double grow = 0.0;
+      long placed_at = -1;  // the sub-step `mine` is placed at
+      auto config_at = [&](long k) {
+        const double s = static_cast<double>(k - k0) / static_cast<double>(k1 - k0);
+        return u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s);
+      };
       for (; it != cs.end() && (*it)->substep <= k1; ++it) {
         const Constraint& c = **it;
         if (c.kind != Constraint::Kind::kNotAt) {
           if (!swept) {
             swept = vertex_boxes(agent)[static_cast<size_t>(u)];
-            const double grow = u == v ? 0.0 : model.max_displacement(rm.vertex(u), rm.vertex(v));
-            swept->min.array() -= grow + kBoxMargin;
-            swept->max.array() += grow + kBoxMargin;
+            grow = (u == v ? 0.0 : model.max_displacement(rm.vertex(u), rm.vertex(v))) + kBoxMargin;
+            swept->min.array() -= grow;
+            swept->max.array() += grow;
           }
-          if (!overlap(*swept, c.box)) {
+          if (!overlap(*swept, c.box) ||
+              (loose_box && !spheres_near(vertex_placed(agent, u), *c.placed, grow))) {
             if (c.kind == Constraint::Kind::kAvoid) continue;  // cannot touch it
             return false;                                      // kTouch: cannot touch it
           }
         }
+        // The robot is placed once per sub-step, for every constraint there.
         auto check = [&] {
-          const double s = static_cast<double>(c.substep - k0) / static_cast<double>(k1 - k0);
-          const Config mine =
-              u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s);
-          return violates(c, mine);
+          if (c.kind == Constraint::Kind::kNotAt) return violates(c, config_at(c.substep));
+          if (placed_at != c.substep) {
+            robot.transforms(config_at(c.substep), &placed_mine.transforms);
+            placed_at = c.substep;
+          }
+          const bool touching = robots_collide(placed_mine, *c.placed);
+          return c.kind == Constraint::Kind::kAvoid ? touching : !touching;
         };
         if (c.kind == Constraint::Kind::kNotAt || u >= (1 << 24) || v >= (1 << 24) ||
             t0_step >= (1 << 16)) {
@@ -254,6 +279,35 @@ class RoadmapEnvironment {
     const std::vector<Aabb>& boxes = vertex_boxes(agent);
     std::vector<Aabb> mine;  // per step of the motion being counted
     const bool precise_conflicts = suboptimality_ > 1.0;
+    // exact_counts_: the whole steps of the motion at which the robot touches
+    // another (FCL), where the others' chunk boxes meet the motion's box grown
+    // by the most any of its points moves.
+    std::vector<std::optional<PlacedRobot>> placed;  // per step of the motion, on demand
+    auto exact_conflicts = [&](int u, int v, int t0_step, int steps, Aabb box) {
+      const Config& qu = rm.vertex(u);
+      const Config& qv = rm.vertex(v);
+      const double grow = (u == v ? 0.0 : model.max_displacement(qu, qv)) + kBoxMargin;
+      box.min.array() -= grow;
+      box.max.array() += grow;
+      placed.assign(static_cast<size_t>(steps) + 1, std::nullopt);
+      int n = 0;
+      for (const Path* o : others) {
+        if (!overlap(box, (*o)->bounds)) continue;
+        const std::vector<Aabb>& chunks = (*o)->chunk_boxes;
+        const std::vector<PlacedRobot>& at_step = (*o)->step_placed;
+        for (int k = 1; k <= steps; ++k) {
+          const size_t sk = static_cast<size_t>(t0_step + k);
+          if (!overlap(box, chunks[std::min(sk / kChunk, chunks.size() - 1)])) continue;
+          std::optional<PlacedRobot>& mine_k = placed[static_cast<size_t>(k)];
+          if (!mine_k) {
+            mine_k = place(robot,
+                           u == v ? qu : model.interpolate(qu, qv, static_cast<double>(k) / steps));
+          }
+          if (robots_collide(*mine_k, at_step[std::min(sk, at_step.size() - 1)])) ++n;
+        }
+      }
+      return n;
+    };
     q.conflicts = [&](int u, int v, int t0_step, int steps) {
       if (others.empty()) return 0;
       Aabb box = boxes[static_cast<size_t>(u)];
@@ -274,6 +328,7 @@ class RoadmapEnvironment {
           mine[static_cast<size_t>(t)].max = (1.0 - s) * bu.max + s * bv.max;
         }
       }
+      if (exact_counts_) return exact_conflicts(u, v, t0_step, steps, box);
       int n = 0;
       for (const Path* o : others) {
         if (!overlap(box, (*o)->bounds)) continue;  // else no step box can overlap
@@ -319,6 +374,7 @@ class RoadmapEnvironment {
       d->samples = sample_path(*ta.prm, r.path, kSubsteps);
       for (size_t k = 0; k < d->samples.size(); k += kSubsteps) {
         d->step_boxes.push_back(robot_aabb(robot, d->samples[k], &tf));
+        if (exact_counts_) d->step_placed.push_back(place(robot, d->samples[k]));
       }
       d->bounds = d->step_boxes.front();
       for (size_t t = 0; t < d->step_boxes.size(); ++t) {
@@ -444,6 +500,32 @@ class RoadmapEnvironment {
     return b;
   }
 
+  // The agent placed at every vertex of its roadmap, on demand.
+  const PlacedRobot& vertex_placed(size_t agent, int u) {
+    std::vector<std::optional<PlacedRobot>>& p = placed_[agent];
+    const TeamAgent& ta = team_.agents()[agent];
+    p.resize(static_cast<size_t>(ta.prm->roadmap().num_vertices()));
+    std::optional<PlacedRobot>& at = p[static_cast<size_t>(u)];
+    if (!at) at = place(*ta.robot, ta.prm->roadmap().vertex(u));
+    return *at;
+  }
+
+  // Whether some shape of robot `a`, each moved by up to `grow`, may reach a
+  // shape of `b`: their bounding spheres.
+  static bool spheres_near(const PlacedRobot& a, const PlacedRobot& b, double grow) {
+    const auto& sa = a.robot->model().shapes();
+    const auto& sb = b.robot->model().shapes();
+    for (size_t i = 0; i < sa.size(); ++i) {
+      const double ra = sa[i].shape.bounding_radius() + grow;
+      for (size_t j = 0; j < sb.size(); ++j) {
+        const double r = ra + sb[j].shape.bounding_radius();
+        if ((a.transforms[i].translation() - b.transforms[j].translation()).squaredNorm() <= r * r)
+          return true;
+      }
+    }
+    return false;
+  }
+
   // For a kTouch constraint at sub-step k: per vertex u, the latest step at
   // which the agent may leave u (along an edge, or by waiting or resting there)
   // and be touching the other robot at k; -1 where none.
@@ -531,15 +613,28 @@ class RoadmapEnvironment {
     return r;
   }
 
+  static bool any_loose_box(const Team& team) {
+    for (const TeamAgent& a : team.agents()) {
+      if (a.robot->model().kind() != RobotKind::kHolonomic2d) return true;
+    }
+    return false;
+  }
+
   Team& team_;
   const Termination& stop_;
   CbsMpStats& stats_;
   bool complete_;
   double suboptimality_;
   int interval_steps_;
+  // The focal low level counts a conflict where the robots' boxes overlap at
+  // a whole step: exact for robots that only translate (holonomic_2d), far
+  // too coarse for an arm, whose box spans its reach. With any other robot in
+  // the team, overlapping boxes are narrow-phase checked.
+  bool exact_counts_;
   size_t verdict_entries_ = 0;  // in every constraint's verdicts (see Constraint)
   ConflictDetector detector_;
   std::vector<std::vector<Aabb>> boxes_;
+  std::vector<std::vector<std::optional<PlacedRobot>>> placed_;  // see vertex_placed
 };
 
 }  // namespace

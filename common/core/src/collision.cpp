@@ -205,6 +205,10 @@ bool robots_collide(const MountedRobot& a, const Config& qa, const PlacedRobot& 
   return placed_collide(a, ta, *b.robot, b.transforms);
 }
 
+bool robots_collide(const PlacedRobot& a, const PlacedRobot& b) {
+  return placed_collide(*a.robot, a.transforms, *b.robot, b.transforms);
+}
+
 ValidityChecker::ValidityChecker(std::shared_ptr<const CollisionWorld> world,
                                  std::shared_ptr<const MountedRobot> robot)
     : world_(std::move(world)), robot_(std::move(robot)) {

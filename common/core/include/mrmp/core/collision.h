@@ -95,6 +95,7 @@ struct PlacedRobot {
 };
 PlacedRobot place(const MountedRobot& robot, const Config& q);
 bool robots_collide(const MountedRobot& a, const Config& qa, const PlacedRobot& b);
+bool robots_collide(const PlacedRobot& a, const PlacedRobot& b);
 
 // Validity of single configurations of one mounted robot: finiteness, C-space
 // bounds (joint limits), workspace bounds and obstacles. Thread-safe.
