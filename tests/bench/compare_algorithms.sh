@@ -2,14 +2,17 @@
 # Plans every given example with the three algorithms over several seeds with
 # `mrmp plan --local`, validates each solved plan with `mrmp validate`, and
 # prints a Markdown table of medians (time, cost) and the solved count.
-# Usage: tests/bench/compare_algorithms.sh [-s SEEDS] [-t TIME_LIMIT] EXAMPLE.yaml...
+# Usage: tests/bench/compare_algorithms.sh [-s SEEDS] [-t TIME_LIMIT] [-a ALGORITHMS] EXAMPLE.yaml...
+# ALGORITHMS: comma-separated (default cbs-mp,decoupled-prm,composite-prm).
 set -euo pipefail
 seeds=5
 limit=60
-while getopts "s:t:" opt; do
+algorithms=cbs-mp,decoupled-prm,composite-prm
+while getopts "s:t:a:" opt; do
   case $opt in
     s) seeds=$OPTARG ;;
     t) limit=$OPTARG ;;
+    a) algorithms=$OPTARG ;;
     *) exit 2 ;;
   esac
 done
@@ -21,7 +24,7 @@ echo "| example | algorithm | solved | validated | median time [s] | median cost
 echo "|---|---|---|---|---|---|---|"
 for scenario in "$@"; do
   name=$(basename "$scenario" .yaml)
-  for alg in cbs-mp decoupled-prm composite-prm; do
+  for alg in ${algorithms//,/ }; do
     : > "$out/times"; : > "$out/costs"; : > "$out/bounds"
     solved=0; valid=0
     for seed in $(seq 1 "$seeds"); do

@@ -405,8 +405,12 @@ class RoadmapEnvironment {
   // constraint on one step only moves the collision to the next, one tree
   // level per step (Scenario I, N = 64: 1 of 3 seeds solved within 60 s with
   // one step, 3 of 3 with the interval). Each child still excludes the
-  // conflict found, so the search progresses; focal mode's bound is the
-  // agents' shortest arrivals alone, which no split affects.
+  // conflict found, so the search progresses, and focal mode's bound is the
+  // agents' shortest arrivals alone, which no split affects. The interval
+  // split is not complete (it drops plans where both robots deviate a little
+  // within the interval), as the one-step split is not either: a tree that
+  // runs out grows the roadmaps, and on fixed roadmaps the complete split
+  // searches them (query_cbs_mp), so no request is wrongly found infeasible.
   std::optional<Conflict> first_conflict(const std::vector<Path>& paths, long* num_conflicts) {
     const auto t0 = Clock::now();
     std::vector<const std::vector<Config>*> samples;

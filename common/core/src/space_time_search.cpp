@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <climits>
 #include <queue>
-#include <set>
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
@@ -21,6 +20,7 @@ struct Node {
   // Focal search: false while `conflicts` is only the parent's count (a lower
   // bound), before the motion from the parent has been counted.
   bool counted = true;
+  bool removed = false;  // focal search: no longer open
 };
 
 // Lowest f first; among equal f the fewest conflicts, then the later arrival
@@ -88,37 +88,54 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
   const std::vector<int>& h = *q.heuristic;
   if (h[static_cast<size_t>(q.start)] < 0) return result;
   std::vector<Node> store;
-  using OpenKey = std::tuple<int, int, int, int, int>;   // f, conflicts, -g, vertex, index
+  // OPEN is two binary heaps by f: `all` (every state pushed, for the
+  // smallest open f) and `pending` (those pushed above the bound, to move
+  // into FOCAL when it rises); FOCAL a heap by fewest conflicts. States that
+  // left OPEN (Node::removed) or were expanded stay in the heaps until they
+  // reach the top, and are skipped there: the states each heap offers, and so
+  // the search's choices, are those of ordered sets erased eagerly.
+  using FKey = std::pair<int, int>;                      // f, index
   using FocalKey = std::tuple<int, int, int, int, int>;  // conflicts, f, -g, vertex, index
-  std::set<OpenKey> open;
-  std::set<FocalKey> focal;
-  // Per state, the fewest conflicts of a counted copy: a copy whose count (or
-  // lower bound) is no smaller cannot do better, and is dropped.
-  std::unordered_map<uint64_t, int> best_conflicts;
-  std::unordered_set<uint64_t> expanded;
+  std::priority_queue<FKey, std::vector<FKey>, std::greater<FKey>> all, pending;
+  std::priority_queue<FocalKey, std::vector<FocalKey>, std::greater<FocalKey>> focal;
+  // Per state: whether it was expanded, and the fewest conflicts of a counted
+  // copy (a copy whose count, or lower bound, is no smaller cannot do better,
+  // and is dropped).
+  struct StateInfo {
+    int best_conflicts = INT_MAX;
+    bool expanded = false;
+  };
+  std::unordered_map<uint64_t, StateInfo> states;
   long bound = -1;  // FOCAL holds the open states with f <= bound
 
-  auto open_key = [](const Node& n, int i) { return OpenKey{n.f, n.conflicts, -n.g, n.vertex, i}; };
   auto focal_key = [](const Node& n, int i) {
     return FocalKey{n.conflicts, n.f, -n.g, n.vertex, i};
   };
+  auto is_expanded = [&](int vertex, int g) {
+    auto it = states.find(key(vertex, g));
+    return it != states.end() && it->second.expanded;
+  };
   auto known_at_least_as_good = [&](int vertex, int g, int conflicts) {
-    auto it = best_conflicts.find(key(vertex, g));
-    return it != best_conflicts.end() && it->second <= conflicts;
+    auto it = states.find(key(vertex, g));
+    return it != states.end() && it->second.best_conflicts <= conflicts;
   };
   auto push = [&](int vertex, int g, int conflicts, int parent, int parent_f, bool counted) {
     const int hv = h[static_cast<size_t>(vertex)];
     if (hv < 0 || g > q.max_step) return;
     if (known_at_least_as_good(vertex, g, conflicts)) return;
     if (q.state_ok && !q.state_ok(vertex, g)) return;
-    if (counted) best_conflicts[key(vertex, g)] = conflicts;
+    if (counted) states[key(vertex, g)].best_conflicts = conflicts;
     const int f = std::max(
         parent_f, g + std::max(hv, vertex == q.goal ? std::max(0, q.goal_hold_from - g) : 0));
     Node n{f, conflicts, g, vertex, parent, counted};
     store.push_back(n);
     const int index = static_cast<int>(store.size()) - 1;
-    open.insert(open_key(n, index));
-    if (f <= bound) focal.insert(focal_key(n, index));
+    all.push({f, index});
+    if (f <= bound) {
+      focal.push(focal_key(n, index));
+    } else {
+      pending.push({f, index});
+    }
   };
   auto conflicts_of = [&](int u, int v, int t0, int steps) {
     return q.conflicts ? q.conflicts(u, v, t0, steps) : 0;
@@ -126,17 +143,14 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
 
   push(q.start, 0, 0, -1, 0, true);
   for (;;) {
-    // States already expanded (pushed again with fewer conflicts, or reached
-    // through FOCAL) leave OPEN from its front, so that its smallest f is a
-    // live one's.
-    while (!open.empty() &&
-           expanded.count(key(std::get<3>(*open.begin()), -std::get<2>(*open.begin())))) {
-      const OpenKey k = *open.begin();
-      open.erase(open.begin());
-      focal.erase(
-          FocalKey{std::get<1>(k), std::get<0>(k), std::get<2>(k), std::get<3>(k), std::get<4>(k)});
+    // The smallest f of a state still open and not expanded.
+    while (!all.empty()) {
+      Node& n = store[static_cast<size_t>(all.top().second)];
+      if (!n.removed && !is_expanded(n.vertex, n.g)) break;
+      n.removed = true;
+      all.pop();
     }
-    if (open.empty()) break;
+    if (all.empty()) break;
     if ((result.expansions & 255) == 0 && q.stop && q.stop()) {
       result.stopped = true;
       return result;
@@ -145,23 +159,25 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
       result.stopped = true;
       return result;
     }
-    const int f_min = std::get<0>(*open.begin());
+    const int f_min = all.top().first;
     const auto new_bound = static_cast<long>(q.suboptimality * f_min + 1e-9);
     if (new_bound > bound) {
-      for (auto it = open.lower_bound(
-               OpenKey{static_cast<int>(bound + 1), INT_MIN, INT_MIN, INT_MIN, INT_MIN});
-           it != open.end() && std::get<0>(*it) <= new_bound; ++it) {
-        const Node& n = store[static_cast<size_t>(std::get<4>(*it))];
-        focal.insert(focal_key(n, std::get<4>(*it)));
+      while (!pending.empty() && pending.top().first <= new_bound) {
+        const int i = pending.top().second;
+        pending.pop();
+        if (!store[static_cast<size_t>(i)].removed) {
+          focal.push(focal_key(store[static_cast<size_t>(i)], i));
+        }
       }
       bound = new_bound;
     }
-    const int index = std::get<4>(*focal.begin());
+    while (store[static_cast<size_t>(std::get<4>(focal.top()))].removed) focal.pop();
+    const int index = std::get<4>(focal.top());
     Node& entry = store[static_cast<size_t>(index)];
-    if (!entry.counted && (expanded.count(key(entry.vertex, entry.g)) ||
+    if (!entry.counted && (is_expanded(entry.vertex, entry.g) ||
                            known_at_least_as_good(entry.vertex, entry.g, entry.conflicts))) {
-      focal.erase(focal.begin());  // done, or a counted copy is at least as good
-      open.erase(open_key(entry, index));
+      focal.pop();  // done, or a counted copy is at least as good
+      entry.removed = true;
       continue;
     }
     if (!entry.counted) {
@@ -169,21 +185,21 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
       const int counted = parent.conflicts +
                           conflicts_of(parent.vertex, entry.vertex, parent.g, entry.g - parent.g);
       entry.counted = true;
-      auto best = best_conflicts.try_emplace(key(entry.vertex, entry.g), counted).first;
-      best->second = std::min(best->second, counted);
+      int& best = states[key(entry.vertex, entry.g)].best_conflicts;
+      best = std::min(best, counted);
       if (counted > entry.conflicts) {
-        focal.erase(focal.begin());
-        open.erase(open_key(entry, index));
+        focal.pop();
         entry.conflicts = counted;
-        open.insert(open_key(entry, index));
-        focal.insert(focal_key(entry, index));
+        focal.push(focal_key(entry, index));
         continue;
       }
     }
+    focal.pop();
+    entry.removed = true;
     const Node node = entry;
-    focal.erase(focal.begin());
-    open.erase(open_key(node, index));
-    if (!expanded.insert(key(node.vertex, node.g)).second) continue;
+    StateInfo& info = states[key(node.vertex, node.g)];
+    if (info.expanded) continue;
+    info.expanded = true;
     ++result.expansions;
     if (node.vertex == q.goal && node.g >= q.goal_hold_from) {
       found_at(store, index, &result);
@@ -192,8 +208,10 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
     }
     auto try_move = [&](int to, int steps) {
       const int g = node.g + steps;
-      if (g > q.max_step || expanded.count(key(to, g)) ||
-          known_at_least_as_good(to, g, node.conflicts))
+      if (g > q.max_step) return;
+      auto it = states.find(key(to, g));
+      if (it != states.end() &&
+          (it->second.expanded || it->second.best_conflicts <= node.conflicts))
         return;
       if (!q.motion_ok(node.vertex, to, node.g, steps)) return;
       push(to, g, node.conflicts, index, node.f, !q.conflicts);
