@@ -7,11 +7,11 @@
 #
 # CBS-MP solves it in focal mode: suboptimality 1.5 lets the tree expand, among
 # the nodes within 1.5 times the smallest bound, the one with the fewest
-# conflicts (seeds 1-5: 1.0-2.0 s). The exact search (1.0), and 1.2, did not
-# finish within 30 s on any of those seeds. The initial roadmaps suffice, so
-# the tree limit is 256 rather than the paper's 16: at 16 the tree overflows,
-# the roadmaps grow and the query restarts about five times (seeds 1-5: 3 of 5
-# solved within 30 s).
+# conflicts, and each split then constrains the pair's whole collision
+# interval (seeds 1-5: 0.9-4.5 s, seed 2 after one roadmap growth). The exact
+# search (1.0) did not finish within 30 s on any of those seeds. The
+# conflict-tree limit is the paper's 16 (before the interval split it took 256
+# to solve all five seeds).
 workspace:
   name: four-arm-cell
   bounds: {min: [0, 0, 0], max: [6, 6, 1.5]}
@@ -31,7 +31,7 @@ agents:
   - {id: arm-north, model: arm, base: {xyz: [3.0, 4.6, 0], rpy: [0, 0, -1.5708]},    start: [-0.47, 0.95], goal: [0.47, -0.95]}
 
 planner:
-  conflict_tree_limit: 256
+  conflict_tree_limit: 16
   suboptimality: 1.5
   time_limit: 60
   seed: 1
