@@ -89,9 +89,11 @@ class RoadmapEnvironment {
   static constexpr size_t kVerdictBudget = size_t{1} << 21;  // about 100 MB
   struct Conflict {
     TeamConflict at;
-    Config qi, qj;               // both agents at the conflict's sub-step
-    long window = 0;             // first sub-step of the time step holding it
-    std::vector<Config> wi, wj;  // both agents at every sub-step of that step
+    Config qi, qj;    // both agents at the conflict's sub-step
+    long window = 0;  // first sub-step of the time step holding it
+    // The two-way split's constraints: both agents at sub-steps wk (see first_conflict).
+    std::vector<Config> wi, wj;
+    std::vector<long> wk;
   };
 
   // `complete`: split conflicts three ways, so that no plan is lost (see
@@ -399,9 +401,10 @@ class RoadmapEnvironment {
   }
 
   // The earliest conflict. For the two-way split, also both agents'
-  // configurations at every sub-step of the time step holding it and, in
-  // focal mode, of the steps after it while the two keep colliding (up to
-  // kIntervalSteps): robots that cross collide for several steps, and a
+  // configurations at every sub-step of the time step holding it or, in
+  // focal mode, at the whole steps from it on while the two keep colliding
+  // (up to kIntervalSteps more) and at the conflict's sub-step: robots that
+  // cross collide for several steps, and a
   // constraint on one step only moves the collision to the next, one tree
   // level per step (Scenario I, N = 64: 1 of 3 seeds solved within 60 s with
   // one step, 3 of 3 with the interval). Each child still excludes the
@@ -419,7 +422,8 @@ class RoadmapEnvironment {
     stats_.conflict_detection_s += seconds_since(t0);
     if (!c) return std::nullopt;
     Conflict out{
-        *c, at(paths[c->i]->samples, c->substep), at(paths[c->j]->samples, c->substep), 0, {}, {}};
+        *c, at(paths[c->i]->samples, c->substep), at(paths[c->j]->samples, c->substep), 0, {}, {},
+        {}};
     if (!complete_) {
       out.window = (c->substep / kSubsteps) * kSubsteps;
       long end = out.window + kSubsteps;
@@ -438,7 +442,15 @@ class RoadmapEnvironment {
           end += kSubsteps;
         }
       }
+      // The one-step split holds every sub-step of the step; the interval's
+      // its whole steps and the conflict's own sub-step, as every sub-step
+      // of up to 11 steps would make each motion check meet hundreds of
+      // constraints (four-arms, ECBS 1.5 / 1.5, seeds 1-3: 4.5 / 53 / 1.5 s
+      // with every sub-step, 1.5 / 4.0 / 0.6 s with these).
+      const long stride = interval_steps_ > 0 ? kSubsteps : 1;
       for (long k = out.window; k <= end; ++k) {
+        if ((k - out.window) % stride != 0 && k != c->substep) continue;
+        out.wk.push_back(k);
         out.wi.push_back(at(paths[c->i]->samples, k));
         out.wj.push_back(at(paths[c->j]->samples, k));
       }
@@ -483,7 +495,7 @@ class RoadmapEnvironment {
     // stronger than one sub-step, so the tree stays small.
     CbsChild<Constraint> step_i, step_j;
     for (size_t m = 0; m < c.wi.size(); ++m) {
-      const long km = c.window + static_cast<long>(m);
+      const long km = c.wk[m];
       step_i.constraints.push_back({c.at.i, about(Kind::kAvoid, km, c.wj[m], rj)});
       step_j.constraints.push_back({c.at.j, about(Kind::kAvoid, km, c.wi[m], ri)});
     }
