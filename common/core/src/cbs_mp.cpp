@@ -404,10 +404,10 @@ class RoadmapEnvironment {
   // configurations at every sub-step of the time step holding it or, in
   // focal mode, at the whole steps from it on while the two keep colliding
   // (up to kIntervalSteps more) and at the conflict's sub-step: robots that
-  // cross collide for several steps, and a
-  // constraint on one step only moves the collision to the next, one tree
-  // level per step (Scenario I, N = 64: 1 of 3 seeds solved within 60 s with
-  // one step, 3 of 3 with the interval). Each child still excludes the
+  // cross collide for several steps, and a constraint on one step only moves
+  // the collision to the next, one tree level per step (Scenario I, N = 64:
+  // 1 of 3 seeds solved within 60 s with one step, 3 of 3 with the
+  // interval). Each child still excludes the
   // conflict found, so the search progresses, and focal mode's bound is the
   // agents' shortest arrivals alone, which no split affects. The interval
   // split is not complete (it drops plans where both robots deviate a little
