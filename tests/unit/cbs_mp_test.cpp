@@ -172,24 +172,34 @@ TEST(CbsMp, RepeatOnGrownRoadmapsNeedsNoGrowth) {
   expect_valid(sc, warm);
 }
 
+// Plans `sc` with a focal bound of w on both levels, on `ctx`'s roadmaps: the
+// plan validates, its bound is positive and at most its cost, and the same
+// seed plans it again.
+Plan expect_focal_plan_repeats(Scenario& sc, double w, const PlanContext& ctx) {
+  sc.planner.suboptimality = w;
+  sc.planner.low_level_suboptimality = w;
+  const Plan plan = plan_cbs_mp(sc, ctx);
+  EXPECT_EQ(plan.status, Status::kSolved);
+  expect_valid(sc, plan);
+  EXPECT_GT(plan.lower_bound, 0.0);
+  EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
+  const Plan again = plan_cbs_mp(sc, ctx);
+  test::expect_same_paths(plan, again);
+  EXPECT_NEAR(again.cost, plan.cost, 1e-9);
+  return plan;
+}
+
 // ECBS mode (a focal bound on both levels): the plan validates, its bound is
 // a real one below its cost (the agents' shortest arrivals alone, as no
 // certificate runs: at most the exact search's certified bound on the same
 // roadmaps), and the same seed gives the same plan.
 TEST(CbsMp, FocalLowLevelPlansValidateWithTheirBound) {
   Scenario sc = io::load_scenario(example("crossing-8.yaml"));
-  sc.planner.suboptimality = 1.1;
-  sc.planner.low_level_suboptimality = 1.1;
   RoadmapSet set(sc.workspace);
   PlanContext ctx;
   ctx.roadmaps = &set;
   ctx.reuse_plans = false;
-  const Plan plan = plan_cbs_mp(sc, ctx);
-  expect_valid(sc, plan);
-  EXPECT_GT(plan.lower_bound, 0.0);
-  const Plan again = plan_cbs_mp(sc, ctx);
-  test::expect_same_paths(plan, again);
-  EXPECT_NEAR(again.cost, plan.cost, 1e-9);
+  const Plan plan = expect_focal_plan_repeats(sc, 1.1, ctx);
   // The exact search on the same (kept) roadmaps.
   Scenario exact = sc;
   exact.planner.suboptimality = 1.0;
@@ -208,19 +218,11 @@ TEST(CbsMp, FocalLowLevelPlansValidateWithTheirBound) {
 // finer independent check, and the same seed repeats it.
 TEST(CbsMp, FocalLowLevelOnArmsValidates) {
   Scenario sc = io::load_scenario(example("two-arms.yaml"));
-  sc.planner.suboptimality = 1.5;
-  sc.planner.low_level_suboptimality = 1.5;
   RoadmapSet set(sc.workspace);
   PlanContext ctx;
   ctx.roadmaps = &set;
   ctx.reuse_plans = false;
-  const Plan plan = plan_cbs_mp(sc, ctx);
-  ASSERT_EQ(plan.status, Status::kSolved);
-  expect_valid(sc, plan);
-  EXPECT_GT(plan.lower_bound, 0.0);
-  EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
-  const Plan again = plan_cbs_mp(sc, ctx);
-  test::expect_same_paths(plan, again);
+  expect_focal_plan_repeats(sc, 1.5, ctx);
 }
 
 // A conflict tree past its memory budget ends the request with memory_limit

@@ -315,6 +315,7 @@ class RoadmapEnvironment {
       Aabb box = boxes[static_cast<size_t>(u)];
       box.min = box.min.cwiseMin(boxes[static_cast<size_t>(v)].min);
       box.max = box.max.cwiseMax(boxes[static_cast<size_t>(v)].max);
+      if (exact_counts_) return exact_conflicts(u, v, t0_step, steps, box);
       // With the focal low level, the robot's box at each whole step, as
       // the others' are (interpolated between the end vertices' boxes:
       // exact for a robot that only translates, and only a tie-break count
@@ -330,7 +331,6 @@ class RoadmapEnvironment {
           mine[static_cast<size_t>(t)].max = (1.0 - s) * bu.max + s * bv.max;
         }
       }
-      if (exact_counts_) return exact_conflicts(u, v, t0_step, steps, box);
       int n = 0;
       for (const Path* o : others) {
         if (!overlap(box, (*o)->bounds)) continue;  // else no step box can overlap
