@@ -413,6 +413,55 @@ TEST(RobotsCollide, MountedCraneAgainstDrone) {
   EXPECT_TRUE(robots_collide(d, cfg({5, 6.5, 2.1 - kGap, 0}), c, cfg({M_PI / 2, 0})));
 }
 
+TEST(RobotsCollide, ShapeRejectionsAgreeWithFclNarrowPhase) {
+  // robots_collide rejects shape pairs by bounding spheres, enclosing
+  // capsules and (two boxes) separating axes before FCL's narrow phase: over
+  // random boxes, cylinders and spheres in random orientations, most near
+  // contact, its verdict must be FCL's own on the same shapes and transforms.
+  // robots_may_touch must say yes to every collision, and to no pair farther
+  // apart than 1e-5 m.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> size(0.05, 1.5), angle(-M_PI, M_PI), unit(0, 1);
+  auto random_shape = [&] {
+    const double pick = unit(rng);
+    const Vec3 rpy(angle(rng), angle(rng), angle(rng));
+    if (pick < 0.6) return box(size(rng), 0.2 * size(rng), 0.2 * size(rng), Vec3::Zero(), rpy);
+    Shape s = pick < 0.85 ? test::cylinder(0.3 * size(rng), size(rng)) : sphere(0.5 * size(rng));
+    s.pose.rpy = rpy;
+    return s;
+  };
+  int hits = 0, misses = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const MountedRobot a(flyer({random_shape()}), Pose()), b(flyer({random_shape()}), Pose());
+    const double reach = a.radii()[0] + b.radii()[0];
+    const Vec3 dir = Vec3(angle(rng), angle(rng), angle(rng)).normalized();
+    const Vec3 offset = dir * reach * unit(rng);
+    const Config qa = cfg({5, 5, 5, angle(rng)});
+    const Config qb = cfg({5 + offset.x(), 5 + offset.y(), 5 + offset.z(), angle(rng)});
+    const PlacedRobot pa = place(a, qa), pb = place(b, qb);
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(a.geometries()[0].get(), to_fcl(pa.transforms[0]), b.geometries()[0].get(),
+                 to_fcl(pb.transforms[0]), request, result);
+    ASSERT_EQ(robots_collide(pa, pb), result.isCollision()) << "case " << n;
+    // The counting test may only add pairs closer than a micrometre or so.
+    const bool may = robots_may_touch(pa, pb);
+    if (result.isCollision()) {
+      ASSERT_TRUE(may) << "case " << n;
+    } else if (may) {
+      fcl::DistanceRequestd dreq;
+      fcl::DistanceResultd dres;
+      fcl::distance(a.geometries()[0].get(), to_fcl(pa.transforms[0]), b.geometries()[0].get(),
+                    to_fcl(pb.transforms[0]), dreq, dres);
+      ASSERT_LT(dres.min_distance, 1e-5) << "case " << n;
+    }
+    (result.isCollision() ? hits : misses)++;
+  }
+  // Both verdicts are common, so the comparison tests something either way.
+  EXPECT_GT(hits, 2000);
+  EXPECT_GT(misses, 2000);
+}
+
 // ------------------------------------------------------------ motion validation
 
 TEST(MotionValidator, DefaultResolution) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mrmp/core/collision.h"
+#include "mrmp/core/paper_scenarios.h"
 #include "test_util.h"
 
 namespace mrmp {
@@ -708,6 +709,22 @@ TEST(CheckEdge, SameVerdictForSerialChainAmongObstacles) {
   base.xyz = Vec3(5, 5, 0);
   for (uint64_t seed : {11, 12, 13})
     expect_same_verdicts(crane(), base, room(dense_clutter(seed, 0.5)), seed);
+}
+
+TEST(CheckEdge, SameVerdictForArmsReachingPastTheBounds) {
+  // Scenario II's arms among no obstacles: the workspace bounds block the
+  // edges that swing an arm out past them, and the pedestal rests on the floor
+  // (the certificates leave that fixed shape out of the gap to the bounds).
+  // The bounds are drawn in to 1.2 m around each base (the arm reaches
+  // 1.8 m), so that they block often.
+  const Scenario sc = paper::arms(4);
+  for (const Agent& a : {sc.agents[0], sc.agents[1]}) {
+    Workspace ws = sc.workspace;
+    ws.bounds.min.head<2>() = a.base.xyz.head<2>() - Eigen::Vector2d(1.2, 1.2);
+    ws.bounds.max.head<2>() = a.base.xyz.head<2>() + Eigen::Vector2d(1.2, 1.2);
+    for (uint64_t seed : {31, 32})
+      expect_same_verdicts(sc.robot_models.at(a.model), a.base, ws, seed);
+  }
 }
 
 TEST(CheckEdge, SameVerdictWhenGrazingAFace) {

@@ -111,7 +111,8 @@ class RoadmapEnvironment {
         exact_counts_(suboptimality > 1.0 && any_loose_box(team)),
         detector_(robots(team)),
         boxes_(team.agents().size()),
-        placed_(team.agents().size()) {}
+        placed_(team.agents().size()),
+        motion_placed_(team.agents().size()) {}
 
   size_t num_agents() const { return team_.agents().size(); }
   bool stop() const { return stop_.stop(); }
@@ -284,14 +285,12 @@ class RoadmapEnvironment {
     // exact_counts_: the whole steps of the motion at which the robot touches
     // another (FCL), where the others' chunk boxes meet the motion's box grown
     // by the most any of its points moves.
-    std::vector<std::optional<PlacedRobot>> placed;  // per step of the motion, on demand
     auto exact_conflicts = [&](int u, int v, int t0_step, int steps, Aabb box) {
       const Config& qu = rm.vertex(u);
       const Config& qv = rm.vertex(v);
       const double grow = (u == v ? 0.0 : model.max_displacement(qu, qv)) + kBoxMargin;
       box.min.array() -= grow;
       box.max.array() += grow;
-      placed.assign(static_cast<size_t>(steps) + 1, std::nullopt);
       int n = 0;
       for (const Path* o : others) {
         if (!overlap(box, (*o)->bounds)) continue;
@@ -300,12 +299,9 @@ class RoadmapEnvironment {
         for (int k = 1; k <= steps; ++k) {
           const size_t sk = static_cast<size_t>(t0_step + k);
           if (!overlap(box, chunks[std::min(sk / kChunk, chunks.size() - 1)])) continue;
-          std::optional<PlacedRobot>& mine_k = placed[static_cast<size_t>(k)];
-          if (!mine_k) {
-            mine_k = place(robot,
-                           u == v ? qu : model.interpolate(qu, qv, static_cast<double>(k) / steps));
-          }
-          if (robots_collide(*mine_k, at_step[std::min(sk, at_step.size() - 1)])) ++n;
+          if (robots_may_touch(motion_placed(agent, u, v, k, steps),
+                               at_step[std::min(sk, at_step.size() - 1)]))
+            ++n;
         }
       }
       return n;
@@ -526,20 +522,30 @@ class RoadmapEnvironment {
     return *at;
   }
 
-  // Whether some shape of robot `a`, each moved by up to `grow`, may reach a
-  // shape of `b`: their bounding spheres.
-  static bool spheres_near(const PlacedRobot& a, const PlacedRobot& b, double grow) {
-    const auto& sa = a.robot->model().shapes();
-    const auto& sb = b.robot->model().shapes();
-    for (size_t i = 0; i < sa.size(); ++i) {
-      const double ra = sa[i].shape.bounding_radius() + grow;
-      for (size_t j = 0; j < sb.size(); ++j) {
-        const double r = ra + sb[j].shape.bounding_radius();
-        if ((a.transforms[i].translation() - b.transforms[j].translation()).squaredNorm() <= r * r)
-          return true;
-      }
+  // The agent placed at whole step k (1..steps) of its motion u -> v, on
+  // demand and kept for the query: the focal count meets the same motions at
+  // many departure times and in many low-level calls (forward kinematics
+  // was a third of Scenario II's low level). Past kPlacedBudget placements
+  // in all, they are computed each time instead.
+  const PlacedRobot& motion_placed(size_t agent, int u, int v, int k, int steps) {
+    if (u == v) return vertex_placed(agent, u);
+    const TeamAgent& ta = team_.agents()[agent];
+    const Roadmap& rm = ta.prm->roadmap();
+    auto make = [&] {
+      return place(*ta.robot, ta.robot->model().interpolate(rm.vertex(u), rm.vertex(v),
+                                                            static_cast<double>(k) / steps));
+    };
+    if (u >= (1 << 24) || v >= (1 << 24) || k >= (1 << 16) || placed_entries_ >= kPlacedBudget) {
+      placed_scratch_ = make();
+      return placed_scratch_;
     }
-    return false;
+    const uint64_t key = (static_cast<uint64_t>(u) << 40) | (static_cast<uint64_t>(v) << 16) |
+                         static_cast<uint64_t>(k);
+    auto& cache = motion_placed_[agent];
+    auto found = cache.find(key);
+    if (found != cache.end()) return found->second;
+    ++placed_entries_;
+    return cache.emplace(key, make()).first->second;
   }
 
   // For a kTouch constraint at sub-step k: per vertex u, the latest step at
@@ -651,6 +657,11 @@ class RoadmapEnvironment {
   ConflictDetector detector_;
   std::vector<std::vector<Aabb>> boxes_;
   std::vector<std::vector<std::optional<PlacedRobot>>> placed_;  // see vertex_placed
+  // See motion_placed. A placement of a two-link arm is about 0.5 kB.
+  static constexpr size_t kPlacedBudget = size_t{1} << 18;
+  std::vector<std::unordered_map<uint64_t, PlacedRobot>> motion_placed_;
+  size_t placed_entries_ = 0;
+  PlacedRobot placed_scratch_;
 };
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "mrmp/core/collision.h"
 
+#include <fcl/math/bv/OBB.h>
+#include <fcl/narrowphase/detail/primitive_shape_algorithm/capsule_capsule.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -144,7 +147,34 @@ const char* to_string(Validity v) {
 
 MountedRobot::MountedRobot(std::shared_ptr<const RobotModel> model, const Pose& base)
     : model_(std::move(model)), base_pose_(base), base_(base.transform()) {
-  for (const AttachedShape& a : model_->shapes()) geometries_.push_back(make_fcl_geometry(a.shape));
+  for (const AttachedShape& a : model_->shapes()) {
+    const Shape& shape = a.shape;
+    geometries_.push_back(make_fcl_geometry(shape));
+    radii_.push_back(shape.bounding_radius());
+    Capsule c;
+    switch (shape.kind) {
+      case ShapeKind::kBox: {
+        // The longest side is the segment; the radius reaches the corners of
+        // the cross-section.
+        shape.size.maxCoeff(&c.axis);
+        c.half = 0.5 * shape.size[c.axis];
+        c.radius = 0.5 * std::hypot(shape.size[(c.axis + 1) % 3], shape.size[(c.axis + 2) % 3]);
+        break;
+      }
+      case ShapeKind::kCylinder:  // FCL's cylinders lie along z
+        c.axis = 2;
+        c.half = 0.5 * shape.length;
+        c.radius = shape.radius;
+        break;
+      case ShapeKind::kSphere:
+      case ShapeKind::kMesh:
+        c.radius = radii_.back();
+        break;
+    }
+    if (c.radius >= radii_.back())
+      c = Capsule{0, 0.0, radii_.back()};  // never looser than the sphere
+    capsules_.push_back(c);
+  }
 }
 
 Aabb robot_aabb(const MountedRobot& robot, const Config& q, std::vector<Transform>* tf) {
@@ -161,18 +191,57 @@ Aabb robot_aabb(const MountedRobot& robot, const Config& q, std::vector<Transfor
 
 namespace {
 
+// Whether the enclosing capsules of two placed shapes are apart: their axes
+// are farther apart than the radii add up to, with room for rounding (FCL's
+// own closest points between segments).
+bool capsules_apart(const MountedRobot::Capsule& ca, const Transform& ta,
+                    const MountedRobot::Capsule& cb, const Transform& tb) {
+  const Vec3 da = ca.half * ta.linear().col(ca.axis);
+  const Vec3 db = cb.half * tb.linear().col(cb.axis);
+  const Vec3 pa = ta.translation() - da, qa = ta.translation() + da;
+  const Vec3 pb = tb.translation() - db, qb = tb.translation() + db;
+  double s = 0, t = 0;
+  fcl::Vector3d ca_pt, cb_pt;
+  const double d2 =
+      fcl::detail::closestPtSegmentSegment<double>(pa, qa, pb, qb, &s, &t, &ca_pt, &cb_pt);
+  const double r = (ca.radius + cb.radius) * (1.0 + 1e-9) + 1e-9;
+  return d2 > r * r;
+}
+
+// Whether FCL's separating-axis test of oriented boxes (its OBB bounding
+// volumes') finds the two boxes apart. Its projections are widened by 1e-6, so
+// "apart" is proof; "not apart" means overlapping or within about 1e-6 m.
+bool boxes_apart(const Shape& sa, const Transform& ta, const Shape& sb, const Transform& tb) {
+  fcl::Transform3d rel = fcl::Transform3d::Identity();
+  rel.linear() = ta.linear().transpose() * tb.linear();
+  rel.translation() = ta.linear().transpose() * (tb.translation() - ta.translation());
+  return fcl::obbDisjoint<double>(rel, 0.5 * sa.size, 0.5 * sb.size);
+}
+
+// `exact`: FCL's narrow phase decides every pair the rejections leave. Else
+// box pairs that FCL's separating-axis test does not find apart count as
+// touching (see robots_may_touch).
 bool placed_collide(const MountedRobot& a, const std::vector<Transform>& ta, const MountedRobot& b,
-                    const std::vector<Transform>& tb) {
+                    const std::vector<Transform>& tb, bool exact = true) {
+  const size_t na = a.geometries().size(), nb = b.geometries().size();
   const auto& sa = a.model().shapes();
   const auto& sb = b.model().shapes();
   fcl::CollisionRequestd request;
-  for (size_t i = 0; i < sa.size(); ++i) {
-    const double ra = sa[i].shape.bounding_radius();
-    for (size_t j = 0; j < sb.size(); ++j) {
-      // Cheap sphere rejection before the narrow phase.
-      const double rb = sb[j].shape.bounding_radius();
+  for (size_t i = 0; i < na; ++i) {
+    const double ra = a.radii()[i];
+    for (size_t j = 0; j < nb; ++j) {
+      // Cheap rejections before the narrow phase: bounding spheres, then
+      // capsules, then for two boxes the separating axes (an arm's links are
+      // long and thin boxes: Scenario II's low level spent a quarter of its
+      // time, then a third, in FCL's box-box contact test).
+      const double rb = b.radii()[j];
       if ((ta[i].translation() - tb[j].translation()).squaredNorm() > (ra + rb) * (ra + rb))
         continue;
+      if (capsules_apart(a.capsules()[i], ta[i], b.capsules()[j], tb[j])) continue;
+      if (sa[i].shape.kind == ShapeKind::kBox && sb[j].shape.kind == ShapeKind::kBox) {
+        if (boxes_apart(sa[i].shape, ta[i], sb[j].shape, tb[j])) continue;
+        if (!exact) return true;
+      }
       fcl::CollisionResultd result;
       fcl::collide(a.geometries()[i].get(), to_fcl(ta[i]), b.geometries()[j].get(), to_fcl(tb[j]),
                    request, result);
@@ -207,6 +276,25 @@ bool robots_collide(const MountedRobot& a, const Config& qa, const PlacedRobot& 
 
 bool robots_collide(const PlacedRobot& a, const PlacedRobot& b) {
   return placed_collide(*a.robot, a.transforms, *b.robot, b.transforms);
+}
+
+bool robots_may_touch(const PlacedRobot& a, const PlacedRobot& b) {
+  // Pairs that reach FCL's narrow phase go through to_fcl, which rejects
+  // non-finite transforms, as in robots_collide.
+  return placed_collide(*a.robot, a.transforms, *b.robot, b.transforms, false);
+}
+
+bool spheres_near(const PlacedRobot& a, const PlacedRobot& b, double grow) {
+  const std::vector<double>& ra = a.robot->radii();
+  const std::vector<double>& rb = b.robot->radii();
+  for (size_t i = 0; i < ra.size(); ++i) {
+    for (size_t j = 0; j < rb.size(); ++j) {
+      const double r = ra[i] + grow + rb[j];
+      if ((a.transforms[i].translation() - b.transforms[j].translation()).squaredNorm() <= r * r)
+        return true;
+    }
+  }
+  return false;
 }
 
 ValidityChecker::ValidityChecker(std::shared_ptr<const CollisionWorld> world,

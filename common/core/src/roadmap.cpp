@@ -167,13 +167,15 @@ double unit(uint64_t& state) {
 // with sampled configurations ~1 cm apart (tenths of a time step).
 //
 // With `certify`, the same bisection asks for the clearance c at a range's
-// midpoint f instead (ValidityChecker::clearance: distance to the obstacles):
-// no point of the robot moves farther than |g - f| * max_displacement(a, b)
-// between the configurations at f and g, so every sampled g with
-// |g - f| * max_displacement <= c - kMargin is clear of the obstacles. They are
-// clear of the workspace bounds too if every shape's gap to the faces it can
-// move towards is larger than that, else they get the exact (cheap) bounds
-// check, ValidityChecker::check_bounds. The C-space bounds are no distance, but
+// midpoint f instead: the smaller of the distance to the obstacles
+// (ValidityChecker::clearance) and every moving shape's gap to the bound faces
+// it can move towards. No point of the robot moves farther than
+// |g - f| * max_displacement(a, b) between the configurations at f and g, so
+// every sampled g with |g - f| * max_displacement <= c - kMargin is clear of
+// the obstacles and inside the bounds. (Before the gap was part of c, a range
+// whose gap was too small had every configuration bounds-checked: on an arm,
+// whose pedestal rests on the floor, that was every configuration of every
+// edge, 90 % of Scenario II's roadmap time.) The C-space bounds are no distance, but
 // a + f * d is monotone in f in floating point, so the two ends of a certified
 // range are checked against them. The ranges on either side are certified in
 // turn. Where the clearance certifies fewer than kMinCertified configurations
@@ -237,17 +239,23 @@ bool check_edge(const MotionValidator& motion, const Config& a, const Config& b,
       (model.kind() == RobotKind::kHolonomic2d || model.kind() == RobotKind::kPlanar) &&
       base.linear()(2, 0) == 0.0 && base.linear()(2, 1) == 0.0;
   const Aabb& bounds = checker.world().workspace().bounds;
-  // Every shape at q is farther than `gap` from the bound faces it can move towards.
-  const auto clear_of_bounds = [&](const Config& q, double gap) {
+  const bool chain = model.kind() == RobotKind::kSerialChain;
+  // The smallest gap at q from a shape to a bound face it can move towards.
+  // A serial chain's base geometry never moves, and it is inside the bounds
+  // wherever the certified configuration s.q is (ValidityChecker::clearance
+  // checks them), so it is left out: a pedestal resting on the floor would
+  // otherwise have no gap and no edge of an arm could be certified.
+  const auto bounds_gap = [&](const Config& q) {
     checker.robot().transforms(q, &s.transforms);
+    double gap = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < s.transforms.size(); ++i) {
+      if (chain && model.shapes()[i].frame < 0) continue;
       const Aabb box = world_aabb(model.shapes()[i].shape, s.transforms[i]);
       for (int axis = 0; axis < (level ? 2 : 3); ++axis) {
-        if (box.min[axis] - bounds.min[axis] <= gap || bounds.max[axis] - box.max[axis] <= gap)
-          return false;
+        gap = std::min({gap, box.min[axis] - bounds.min[axis], bounds.max[axis] - box.max[axis]});
       }
     }
-    return true;
+    return gap;
   };
   const auto in_cspace = [&](const Config& q) {
     for (Eigen::Index i = 0; i < q.size(); ++i) {
@@ -269,7 +277,10 @@ bool check_edge(const MotionValidator& motion, const Config& a, const Config& b,
       const double f = fr[mid];
       // The clearance that would certify the whole range: no need to measure more.
       const double enough = reach * std::max(f - fr[r.lo], fr[r.hi - 1] - f) + 2 * kMargin;
-      const double c = checker.clearance(s.q, enough) - kMargin;
+      // Every point of the robot stays within reach * |g - f| of where it is
+      // at f, so a range within the smaller of the obstacle clearance and the
+      // gap to the bounds is clear of both.
+      const double c = std::min(checker.clearance(s.q, enough), bounds_gap(s.q)) - kMargin;
       if (c > 0) {
         const double df = reach > 0 ? c / reach : std::numeric_limits<double>::infinity();
         const size_t lo =
@@ -281,20 +292,12 @@ bool check_edge(const MotionValidator& motion, const Config& a, const Config& b,
                                                  fr.begin() + static_cast<long>(r.hi), f + df) -
                                 fr.begin());
         if (hi - lo >= kMinCertified) {
-          // Clear of the obstacles. Clear of the bounds too if no shape moves
-          // farther than its gap to them; else they are checked exactly.
+          // The C-space bounds are no distance: a + f * d is monotone in f,
+          // so the range's two ends are checked against them.
           at(lo, &s.end);
           if (!in_cspace(s.end)) return false;
           at(hi - 1, &s.end);
           if (!in_cspace(s.end)) return false;
-          const double moved = reach * std::max(f - fr[lo], fr[hi - 1] - f);
-          if (!clear_of_bounds(s.q, moved + kMargin)) {
-            for (size_t k = lo; k < hi; ++k) {
-              if (k == mid) continue;
-              at(k, &s.end);
-              if (checker.check_bounds(s.end) != Validity::kValid) return false;
-            }
-          }
           s.queue.push_back({r.lo, lo, lo - r.lo >= kMinCertified});
           s.queue.push_back({hi, r.hi, r.hi - hi >= kMinCertified});
           continue;

@@ -72,11 +72,26 @@ class MountedRobot {
     model_->shape_transforms(q, base_, out);
   }
 
+  // A capsule that encloses a shape, in the shape's frame: the points within
+  // `radius` of the segment from -half to +half along axis `axis` (half = 0:
+  // a sphere about the origin). For rejecting shape pairs before FCL's narrow
+  // phase, which stays the only test that reports a collision.
+  struct Capsule {
+    int axis = 0;
+    double half = 0.0;
+    double radius = 0.0;
+  };
+  const std::vector<Capsule>& capsules() const { return capsules_; }
+  // Shape::bounding_radius of every shape, computed once.
+  const std::vector<double>& radii() const { return radii_; }
+
  private:
   std::shared_ptr<const RobotModel> model_;
   Pose base_pose_;
   Transform base_;
   std::vector<FclGeometry> geometries_;
+  std::vector<Capsule> capsules_;
+  std::vector<double> radii_;
 };
 
 // Exact world bounds of the whole robot at q (the union of its shapes' world
@@ -96,6 +111,14 @@ struct PlacedRobot {
 PlacedRobot place(const MountedRobot& robot, const Config& q);
 bool robots_collide(const MountedRobot& a, const Config& qa, const PlacedRobot& b);
 bool robots_collide(const PlacedRobot& a, const PlacedRobot& b);
+// robots_collide, except that two boxes FCL's separating-axis test (of its
+// OBB bounding volumes) does not find apart count as touching: they overlap,
+// or are within about 1e-6 m. Faster than FCL's box-box contact test; for
+// counting conflicts in the focal low level, not for validity.
+bool robots_may_touch(const PlacedRobot& a, const PlacedRobot& b);
+// Whether some shape of `a`, each moved by up to `grow`, may reach a shape of
+// `b`: their bounding spheres meet. False proves the two cannot touch.
+bool spheres_near(const PlacedRobot& a, const PlacedRobot& b, double grow);
 
 // Validity of single configurations of one mounted robot: finiteness, C-space
 // bounds (joint limits), workspace bounds and obstacles. Thread-safe.
