@@ -468,7 +468,15 @@ class RoadmapEnvironment {
     const MountedRobot* ri = agents[c.at.i].robot.get();
     const MountedRobot* rj = agents[c.at.j].robot.get();
     const long k = c.at.substep;
-    const auto about = &RoadmapEnvironment::make_constraint;
+    std::vector<Transform> tf;
+    auto about = [&tf](Kind kind, long at, const Config& q, const MountedRobot* r) {
+      Constraint out{kind, at, q, r, Aabb{Vec3::Zero(), Vec3::Zero()}, nullptr, {}, {}};
+      if (r) {
+        out.box = robot_aabb(*r, q, &tf);
+        out.placed = std::make_shared<const PlacedRobot>(place(*r, q));
+      }
+      return out;
+    };
     CbsChild<Constraint> avoid_i{{{c.at.i, about(Kind::kAvoid, k, c.qj, rj)}}, false};
     CbsChild<Constraint> avoid_j{{{c.at.j, about(Kind::kAvoid, k, c.qi, ri)}}, false};
     CbsChild<Constraint> both{{{c.at.i, about(Kind::kTouch, k, c.qj, rj)},
@@ -490,36 +498,7 @@ class RoadmapEnvironment {
     return {step_i, step_j};
   }
 
-  // When neither child of an interval split has a path (an agent that may not
-  // wait can be left no first move by a long interval: Scenario II at focal
-  // bounds of 2, where trees died after two nodes and the roadmaps grew
-  // again and again), the paper's constraint alone: each agent avoids the
-  // other at the conflict's sub-step. Weaker than the interval's, which hold
-  // that sub-step too, and the conflict found is still excluded.
-  std::vector<CbsChild<Constraint>> fallback_from_conflict(const Conflict& c) const {
-    if (complete_ || c.wk.size() <= 1) return {};
-    using Kind = Constraint::Kind;
-    const auto& agents = team_.agents();
-    const long k = c.at.substep;
-    return {
-        {{{c.at.i, make_constraint(Kind::kAvoid, k, c.qj, agents[c.at.j].robot.get())}}, false},
-        {{{c.at.j, make_constraint(Kind::kAvoid, k, c.qi, agents[c.at.i].robot.get())}}, false}};
-  }
-
  private:
-  // A constraint of `kind` at sub-step `at` about robot `r` at q (about the
-  // agent's own configuration q when r is null: kNotAt).
-  static Constraint make_constraint(Constraint::Kind kind, long at, const Config& q,
-                                    const MountedRobot* r) {
-    Constraint out{kind, at, q, r, Aabb{Vec3::Zero(), Vec3::Zero()}, nullptr, {}, {}};
-    if (r) {
-      std::vector<Transform> tf;
-      out.box = robot_aabb(*r, q, &tf);
-      out.placed = std::make_shared<const PlacedRobot>(place(*r, q));
-    }
-    return out;
-  }
-
   // The agent's bounds at every vertex of its roadmap, which stays fixed for
   // the whole query.
   const std::vector<Aabb>& vertex_boxes(size_t agent) {
