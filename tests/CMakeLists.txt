@@ -35,7 +35,8 @@ endif()
 
 add_test(NAME cli.bad_input
   COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/crossing-8.yaml
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
 
 # `mrmp bench paper` end to end on the smallest size (CI smoke, seconds).
 add_test(NAME cli.bench_paper_smoke

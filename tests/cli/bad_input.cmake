@@ -23,24 +23,7 @@ if(NOT err MATCHES "bad.yaml:10: agents\\[0\\].start: expected 3 values")
 endif()
 
 # A goal inside a walled room: infeasible, naming the agent.
-file(WRITE ${WORK}/walled.yaml "workspace:
-  name: rooms
-  bounds: {min: [0, 0, 0], max: [10, 10, 1]}
-  obstacles:
-    - {shape: box, size: [3, 0.2, 1], pose: {xyz: [7, 5.6, 0.5]}}
-    - {shape: box, size: [3, 0.2, 1], pose: {xyz: [7, 8.4, 0.5]}}
-    - {shape: box, size: [0.2, 3, 1], pose: {xyz: [5.6, 7, 0.5]}}
-    - {shape: box, size: [0.2, 3, 1], pose: {xyz: [8.4, 7, 0.5]}}
-robot_models:
-  box:
-    kind: holonomic_2d
-    geometry: [{shape: box, size: [0.5, 0.5, 0.5], pose: {xyz: [0, 0, 0.25]}}]
-    max_velocity: [1.0, 1.0]
-agents:
-  - {id: free-one, model: box, start: [1, 1], goal: [9, 1]}
-  - {id: boxed-out, model: box, start: [1, 9], goal: [7, 7]}
-")
-execute_process(COMMAND ${MRMP} plan ${WORK}/walled.yaml --local --no-progress RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${MRMP} plan ${DATA}/walled-room.yaml --local --no-progress RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 1 OR NOT "${out}${err}" MATCHES "planning infeasible \\[infeasible\\] \\(agent boxed-out\\)")
   message(FATAL_ERROR "walled-in goal: expected exit 1, the code and the agent, got ${rc}")

@@ -114,11 +114,8 @@ TEST(CbsMp, GoalInsideObstacleIsInfeasibleNamingTheAgent) {
 
 TEST(CbsMp, GoalInClosedRoomIsInfeasibleNamingTheAgent) {
   // Four walls around (7, 7): nothing gets in or out.
-  const Scenario sc = room(R"(    - {shape: box, size: [3, 0.2, 1], pose: {xyz: [7, 5.6, 0.5]}}
-    - {shape: box, size: [3, 0.2, 1], pose: {xyz: [7, 8.4, 0.5]}}
-    - {shape: box, size: [0.2, 3, 1], pose: {xyz: [5.6, 7, 0.5]}}
-    - {shape: box, size: [0.2, 3, 1], pose: {xyz: [8.4, 7, 0.5]}})",
-                           "[7, 7]");
+  const Scenario sc =
+      io::load_scenario(std::string(MRMP_SOURCE_DIR) + "/tests/data/walled-room.yaml");
   const Plan plan = plan_cbs_mp(sc);
   EXPECT_EQ(plan.status, Status::kInfeasible);
   ASSERT_TRUE(plan.error.has_value());

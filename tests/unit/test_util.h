@@ -14,38 +14,19 @@
 
 namespace mrmp::test {
 
+using mrmp::make_box;
 inline Shape box(double sx, double sy, double sz, const Vec3& xyz = Vec3::Zero(),
                  const Vec3& rpy = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kBox;
-  s.size = Vec3(sx, sy, sz);
-  s.pose.xyz = xyz;
-  s.pose.rpy = rpy;
-  return s;
+  return make_box(sx, sy, sz, xyz, rpy);
 }
-
 inline Shape sphere(double r, const Vec3& xyz = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kSphere;
-  s.radius = r;
-  s.pose.xyz = xyz;
-  return s;
+  return make_sphere(r, xyz);
 }
-
 inline Shape cylinder(double r, double length, const Vec3& xyz = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kCylinder;
-  s.radius = r;
-  s.length = length;
-  s.pose.xyz = xyz;
-  return s;
+  return make_cylinder(r, length, xyz);
 }
-
 inline Config cfg(std::initializer_list<double> v) {
-  Config q(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) q[i++] = x;
-  return q;
+  return make_config(v);
 }
 
 // A bundled example, by file name.

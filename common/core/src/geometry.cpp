@@ -29,6 +29,32 @@ const char* to_string(ShapeKind kind) {
   return "?";
 }
 
+Shape make_box(double sx, double sy, double sz, const Vec3& xyz, const Vec3& rpy) {
+  Shape s;
+  s.kind = ShapeKind::kBox;
+  s.size = Vec3(sx, sy, sz);
+  s.pose.xyz = xyz;
+  s.pose.rpy = rpy;
+  return s;
+}
+
+Shape make_sphere(double r, const Vec3& xyz) {
+  Shape s;
+  s.kind = ShapeKind::kSphere;
+  s.radius = r;
+  s.pose.xyz = xyz;
+  return s;
+}
+
+Shape make_cylinder(double r, double length, const Vec3& xyz) {
+  Shape s;
+  s.kind = ShapeKind::kCylinder;
+  s.radius = r;
+  s.length = length;
+  s.pose.xyz = xyz;
+  return s;
+}
+
 double Shape::bounding_radius() const {
   switch (kind) {
     case ShapeKind::kBox:

@@ -8,39 +8,6 @@ namespace mrmp::paper {
 
 namespace {
 
-Shape box(double sx, double sy, double sz, const Vec3& xyz, const Vec3& rpy = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kBox;
-  s.size = Vec3(sx, sy, sz);
-  s.pose.xyz = xyz;
-  s.pose.rpy = rpy;
-  return s;
-}
-
-Shape sphere(double r, const Vec3& xyz) {
-  Shape s;
-  s.kind = ShapeKind::kSphere;
-  s.radius = r;
-  s.pose.xyz = xyz;
-  return s;
-}
-
-Shape cylinder(double r, double length, const Vec3& xyz) {
-  Shape s;
-  s.kind = ShapeKind::kCylinder;
-  s.radius = r;
-  s.length = length;
-  s.pose.xyz = xyz;
-  return s;
-}
-
-Config cfg(std::initializer_list<double> v) {
-  Config q(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) q[i++] = x;
-  return q;
-}
-
 Joint revolute(std::string name, const Vec3& origin, const Vec3& axis, double lower, double upper,
                double velocity, std::vector<Shape> link) {
   Joint j;
@@ -103,17 +70,17 @@ Scenario crossing(int robots, CrossingLayout layout) {
   sc.workspace.name = "crossing-" + std::to_string(robots);
   sc.workspace.bounds = Aabb{Vec3(0, 0, 0), Vec3(side, side, 1)};
   sc.robot_models["box"] = std::make_shared<RobotModel>(
-      "box", RobotKind::kHolonomic2d, std::vector<Shape>{box(0.5, 0.5, 0.5, Vec3(0, 0, 0.25))},
+      "box", RobotKind::kHolonomic2d, std::vector<Shape>{make_box(0.5, 0.5, 0.5, Vec3(0, 0, 0.25))},
       std::vector<Joint>{}, Eigen::Vector2d(1.0, 1.0));
   for (int k = 0; k < lanes; ++k) {
     const double lane = first + k * spacing;
-    sc.agents.push_back(
-        agent("lr-" + std::to_string(k), "box", cfg({0.5, lane}), cfg({side - 0.5, lane})));
+    sc.agents.push_back(agent("lr-" + std::to_string(k), "box", make_config({0.5, lane}),
+                              make_config({side - 0.5, lane})));
   }
   for (int k = 0; k < lanes; ++k) {
     const double lane = first + k * spacing;
-    sc.agents.push_back(
-        agent("bt-" + std::to_string(k), "box", cfg({lane, 0.5}), cfg({lane, side - 0.5})));
+    sc.agents.push_back(agent("bt-" + std::to_string(k), "box", make_config({lane, 0.5}),
+                              make_config({lane, side - 0.5})));
   }
   sc.planner = paper_options(64);
   return sc;
@@ -149,11 +116,11 @@ Scenario arms(int n) {
   // upper arm 1 m, elbow, forearm 0.8 m, both about z.
   std::vector<Joint> joints;
   joints.push_back(revolute("shoulder", Vec3(0, 0, 0.5), Vec3::UnitZ(), -3.1, 3.1, 1.0,
-                            {box(1.0, 0.15, 0.15, Vec3(0.5, 0, 0))}));
+                            {make_box(1.0, 0.15, 0.15, Vec3(0.5, 0, 0))}));
   joints.push_back(revolute("elbow", Vec3(1.0, 0, 0), Vec3::UnitZ(), -2.5, 2.5, 1.5,
-                            {box(0.8, 0.12, 0.12, Vec3(0.4, 0, 0))}));
+                            {make_box(0.8, 0.12, 0.12, Vec3(0.4, 0, 0))}));
   sc.robot_models["arm"] = std::make_shared<RobotModel>(
-      "arm", RobotKind::kSerialChain, std::vector<Shape>{cylinder(0.15, 0.4, Vec3(0, 0, 0.2))},
+      "arm", RobotKind::kSerialChain, std::vector<Shape>{make_cylinder(0.15, 0.4, Vec3(0, 0, 0.2))},
       std::move(joints), Eigen::Vector2d(1.0, 1.5));
   for (int i = 0; i < n; ++i) {
     // Arm 0 to the west of the centre (as four-arms.yaml's first arm), then
@@ -162,8 +129,9 @@ Scenario arms(int n) {
     Pose base;
     base.xyz = centre + radius * Vec3(std::cos(around), std::sin(around), 0);
     base.rpy = Vec3(0, 0, wrap_angle(around + M_PI));
-    sc.agents.push_back(agent("arm-" + std::to_string(i), "arm", cfg({pin.shoulder, pin.elbow}),
-                              cfg({-pin.shoulder, -pin.elbow}), base));
+    sc.agents.push_back(agent("arm-" + std::to_string(i), "arm",
+                              make_config({pin.shoulder, pin.elbow}),
+                              make_config({-pin.shoulder, -pin.elbow}), base));
   }
   sc.planner = paper_options(16);
   return sc;
@@ -175,30 +143,30 @@ Scenario heterogeneous() {
   sc.workspace.name = "construction-site";
   sc.workspace.bounds = Aabb{Vec3(0, 0, 0), Vec3(10, 8, 4)};
   sc.workspace.obstacles = {
-      box(0.6, 0.6, 1.2, Vec3(5, 4, 0.6)),  // the crane's pedestal
-      box(1.0, 1.0, 2.0, Vec3(2, 5.5, 1.0), Vec3(0, 0, 0.5)),
-      sphere(0.6, Vec3(8, 2, 2.5)),
+      make_box(0.6, 0.6, 1.2, Vec3(5, 4, 0.6)),  // the crane's pedestal
+      make_box(1.0, 1.0, 2.0, Vec3(2, 5.5, 1.0), Vec3(0, 0, 0.5)),
+      make_sphere(0.6, Vec3(8, 2, 2.5)),
   };
   std::vector<Joint> crane;
   crane.push_back(revolute("slew", Vec3(0, 0, 1.4), Vec3::UnitZ(), -3.14, 3.14, 0.8,
-                           {box(2.0, 0.2, 0.2, Vec3(1.0, 0, 0))}));
+                           {make_box(2.0, 0.2, 0.2, Vec3(1.0, 0, 0))}));
   crane.push_back(revolute("luff", Vec3(2.0, 0, 0), Vec3::UnitY(), -1.5, 1.5, 1.0,
-                           {box(0.2, 0.2, 1.0, Vec3(0, 0, -0.5))}));
+                           {make_box(0.2, 0.2, 1.0, Vec3(0, 0, -0.5))}));
   sc.robot_models["crane"] =
       std::make_shared<RobotModel>("crane", RobotKind::kSerialChain, std::vector<Shape>{},
                                    std::move(crane), Eigen::Vector2d(0.8, 1.0));
   sc.robot_models["agv"] = std::make_shared<RobotModel>(
-      "agv", RobotKind::kPlanar, std::vector<Shape>{box(0.8, 0.6, 0.5, Vec3(0, 0, 0.25))},
+      "agv", RobotKind::kPlanar, std::vector<Shape>{make_box(0.8, 0.6, 0.5, Vec3(0, 0, 0.25))},
       std::vector<Joint>{}, Eigen::Vector3d(1.0, 1.0, 1.5));
   sc.robot_models["drone"] = std::make_shared<RobotModel>(
-      "drone", RobotKind::kFreeFlyer, std::vector<Shape>{sphere(0.3, Vec3::Zero())},
+      "drone", RobotKind::kFreeFlyer, std::vector<Shape>{make_sphere(0.3, Vec3::Zero())},
       std::vector<Joint>{}, Eigen::Vector4d(2.0, 2.0, 1.0, 3.0));
   Pose crane_base;
   crane_base.xyz = Vec3(5, 4, 0);
   sc.agents = {
-      agent("crane-1", "crane", cfg({0, 0}), cfg({2.5, 0.3}), crane_base),
-      agent("agv-1", "agv", cfg({1, 1, 0}), cfg({9, 7, 1.57})),
-      agent("drone-1", "drone", cfg({1, 7, 2.5, 0}), cfg({9, 1, 1.2, 0})),
+      agent("crane-1", "crane", make_config({0, 0}), make_config({2.5, 0.3}), crane_base),
+      agent("agv-1", "agv", make_config({1, 1, 0}), make_config({9, 7, 1.57})),
+      agent("drone-1", "drone", make_config({1, 7, 2.5, 0}), make_config({9, 1, 1.2, 0})),
   };
   sc.planner = paper_options(64);
   return sc;

@@ -6,6 +6,13 @@
 
 namespace mrmp {
 
+Config make_config(std::initializer_list<double> values) {
+  Config q(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double x : values) q[i++] = x;
+  return q;
+}
+
 const char* to_string(RobotKind kind) {
   switch (kind) {
     case RobotKind::kHolonomic2d:

@@ -48,6 +48,12 @@ struct Shape {
   double min_extent() const;
 };
 
+// Primitive shapes at a pose, for scenarios built in code and for tests.
+Shape make_box(double sx, double sy, double sz, const Vec3& xyz = Vec3::Zero(),
+               const Vec3& rpy = Vec3::Zero());
+Shape make_sphere(double r, const Vec3& xyz = Vec3::Zero());
+Shape make_cylinder(double r, double length, const Vec3& xyz = Vec3::Zero());
+
 struct Aabb {
   Vec3 min;
   Vec3 max;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,9 @@
 namespace mrmp {
 
 using Config = Eigen::VectorXd;
+
+// A configuration from its values, for scenarios built in code and for tests.
+Config make_config(std::initializer_list<double> values);
 
 enum class RobotKind { kHolonomic2d, kPlanar, kFreeFlyer, kSerialChain };
 
