@@ -415,7 +415,7 @@ TEST(RobotsCollide, MountedCraneAgainstDrone) {
 
 TEST(RobotsCollide, ShapeRejectionsAgreeWithFclNarrowPhase) {
   // robots_collide rejects shape pairs by bounding spheres, enclosing
-  // capsules and (two boxes) separating axes before FCL's narrow phase: over
+  // capsules and the separating axes of enclosing boxes before FCL's narrow phase: over
   // random boxes, cylinders and spheres in random orientations, most near
   // contact, its verdict must be FCL's own on the same shapes and transforms.
   // robots_may_touch must say yes to every collision, and to no pair farther

@@ -174,6 +174,18 @@ MountedRobot::MountedRobot(std::shared_ptr<const RobotModel> model, const Pose& 
     if (c.radius >= radii_.back())
       c = Capsule{0, 0.0, radii_.back()};  // never looser than the sphere
     capsules_.push_back(c);
+    switch (shape.kind) {
+      case ShapeKind::kBox:
+        box_halves_.push_back(0.5 * shape.size);
+        break;
+      case ShapeKind::kCylinder:
+        box_halves_.push_back(Vec3(shape.radius, shape.radius, 0.5 * shape.length));
+        break;
+      case ShapeKind::kSphere:
+      case ShapeKind::kMesh:
+        box_halves_.push_back(Vec3::Constant(radii_.back()));
+        break;
+    }
   }
 }
 
@@ -209,13 +221,14 @@ bool capsules_apart(const MountedRobot::Capsule& ca, const Transform& ta,
 }
 
 // Whether FCL's separating-axis test of oriented boxes (its OBB bounding
-// volumes') finds the two boxes apart. Its projections are widened by 1e-6, so
-// "apart" is proof; "not apart" means overlapping or within about 1e-6 m.
-bool boxes_apart(const Shape& sa, const Transform& ta, const Shape& sb, const Transform& tb) {
+// volumes') finds two boxes with half extents ha and hb apart. Its
+// projections are widened by 1e-6, so "apart" is proof; "not apart" means
+// overlapping or within about 1e-6 m.
+bool boxes_apart(const Vec3& ha, const Transform& ta, const Vec3& hb, const Transform& tb) {
   fcl::Transform3d rel = fcl::Transform3d::Identity();
   rel.linear() = ta.linear().transpose() * tb.linear();
   rel.translation() = ta.linear().transpose() * (tb.translation() - ta.translation());
-  return fcl::obbDisjoint<double>(rel, 0.5 * sa.size, 0.5 * sb.size);
+  return fcl::obbDisjoint<double>(rel, ha, hb);
 }
 
 // `exact`: FCL's narrow phase decides every pair the rejections leave. Else
@@ -231,17 +244,18 @@ bool placed_collide(const MountedRobot& a, const std::vector<Transform>& ta, con
     const double ra = a.radii()[i];
     for (size_t j = 0; j < nb; ++j) {
       // Cheap rejections before the narrow phase: bounding spheres, then
-      // capsules, then for two boxes the separating axes (an arm's links are
-      // long and thin boxes: Scenario II's low level spent a quarter of its
-      // time, then a third, in FCL's box-box contact test).
+      // capsules, then the separating axes of enclosing boxes (an arm's links
+      // are long and thin boxes: Scenario II's low level spent a quarter of
+      // its time, then a third, in FCL's box-box contact test; and a link
+      // passing above a pedestal is told apart from it by its height).
       const double rb = b.radii()[j];
       if ((ta[i].translation() - tb[j].translation()).squaredNorm() > (ra + rb) * (ra + rb))
         continue;
       if (capsules_apart(a.capsules()[i], ta[i], b.capsules()[j], tb[j])) continue;
-      if (sa[i].shape.kind == ShapeKind::kBox && sb[j].shape.kind == ShapeKind::kBox) {
-        if (boxes_apart(sa[i].shape, ta[i], sb[j].shape, tb[j])) continue;
-        if (!exact) return true;
-      }
+      if (boxes_apart(a.box_halves()[i], ta[i], b.box_halves()[j], tb[j])) continue;
+      // Two boxes are their own enclosing boxes.
+      if (!exact && sa[i].shape.kind == ShapeKind::kBox && sb[j].shape.kind == ShapeKind::kBox)
+        return true;
       fcl::CollisionResultd result;
       fcl::collide(a.geometries()[i].get(), to_fcl(ta[i]), b.geometries()[j].get(), to_fcl(tb[j]),
                    request, result);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <nanoflann.hpp>
+#include <tuple>
+#include <utility>
 
 #include "mrmp/core/space_time_search.h"
 
@@ -172,10 +174,12 @@ double unit(uint64_t& state) {
 // it can move towards. No point of the robot moves farther than
 // |g - f| * max_displacement(a, b) between the configurations at f and g, so
 // every sampled g with |g - f| * max_displacement <= c - kMargin is clear of
-// the obstacles and inside the bounds. (Before the gap was part of c, a range
-// whose gap was too small had every configuration bounds-checked: on an arm,
-// whose pedestal rests on the floor, that was every configuration of every
-// edge, 90 % of Scenario II's roadmap time.) The C-space bounds are no distance, but
+// the obstacles and inside the bounds. Where only the gap is too small (along
+// a wall), the obstacle clearance's range is certified and its configurations
+// get the exact (cheap) bounds check, ValidityChecker::check_bounds. (Before
+// the gap was part of c, every such range was bounds-checked: on an arm, whose
+// pedestal rests on the floor, that was every configuration of every edge,
+// 90 % of Scenario II's roadmap time.) The C-space bounds are no distance, but
 // a + f * d is monotone in f in floating point, so the two ends of a certified
 // range are checked against them. The ranges on either side are certified in
 // turn. Where the clearance certifies fewer than kMinCertified configurations
@@ -277,31 +281,49 @@ bool check_edge(const MotionValidator& motion, const Config& a, const Config& b,
       const double f = fr[mid];
       // The clearance that would certify the whole range: no need to measure more.
       const double enough = reach * std::max(f - fr[r.lo], fr[r.hi - 1] - f) + 2 * kMargin;
-      // Every point of the robot stays within reach * |g - f| of where it is
-      // at f, so a range within the smaller of the obstacle clearance and the
-      // gap to the bounds is clear of both.
-      const double c = std::min(checker.clearance(s.q, enough), bounds_gap(s.q)) - kMargin;
-      if (c > 0) {
+      // The sampled configurations within clearance c of f, [lo, hi).
+      const auto within = [&](double c) -> std::pair<size_t, size_t> {
+        if (c <= 0) return {mid, mid};
         const double df = reach > 0 ? c / reach : std::numeric_limits<double>::infinity();
-        const size_t lo =
-            static_cast<size_t>(std::lower_bound(fr.begin() + static_cast<long>(r.lo),
-                                                 fr.begin() + static_cast<long>(mid), f - df) -
-                                fr.begin());
-        const size_t hi =
-            static_cast<size_t>(std::upper_bound(fr.begin() + static_cast<long>(mid),
-                                                 fr.begin() + static_cast<long>(r.hi), f + df) -
-                                fr.begin());
-        if (hi - lo >= kMinCertified) {
-          // The C-space bounds are no distance: a + f * d is monotone in f,
-          // so the range's two ends are checked against them.
-          at(lo, &s.end);
-          if (!in_cspace(s.end)) return false;
-          at(hi - 1, &s.end);
-          if (!in_cspace(s.end)) return false;
-          s.queue.push_back({r.lo, lo, lo - r.lo >= kMinCertified});
-          s.queue.push_back({hi, r.hi, r.hi - hi >= kMinCertified});
-          continue;
+        const auto first = fr.begin();
+        return {static_cast<size_t>(std::lower_bound(first + static_cast<long>(r.lo),
+                                                     first + static_cast<long>(mid), f - df) -
+                                    first),
+                static_cast<size_t>(std::upper_bound(first + static_cast<long>(mid),
+                                                     first + static_cast<long>(r.hi), f + df) -
+                                    first)};
+      };
+      // Every point of the robot stays within reach * |g - f| of where it is
+      // at f: a range within the obstacle clearance is clear of the
+      // obstacles, and one within the gap to the bounds too is inside them.
+      // Where the gap is the smaller and certifies too little (along a
+      // wall), the obstacle clearance's range gets the exact (cheap) bounds
+      // check at each configuration instead.
+      const double clear = checker.clearance(s.q, enough) - kMargin;
+      const double gap = bounds_gap(s.q) - kMargin;
+      auto [lo, hi] = within(std::min(clear, gap));
+      bool bounds_checked = false;
+      if (hi - lo < kMinCertified && gap < clear) {
+        std::tie(lo, hi) = within(clear);
+        bounds_checked = true;
+      }
+      if (hi - lo >= kMinCertified) {
+        // The C-space bounds are no distance: a + f * d is monotone in f,
+        // so the range's two ends are checked against them.
+        at(lo, &s.end);
+        if (!in_cspace(s.end)) return false;
+        at(hi - 1, &s.end);
+        if (!in_cspace(s.end)) return false;
+        if (bounds_checked) {
+          for (size_t k = lo; k < hi; ++k) {
+            if (k == mid) continue;
+            at(k, &s.end);
+            if (checker.check_bounds(s.end) != Validity::kValid) return false;
+          }
         }
+        s.queue.push_back({r.lo, lo, lo - r.lo >= kMinCertified});
+        s.queue.push_back({hi, r.hi, r.hi - hi >= kMinCertified});
+        continue;
       }
       tight = true;
     }

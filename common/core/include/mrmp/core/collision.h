@@ -84,6 +84,10 @@ class MountedRobot {
   const std::vector<Capsule>& capsules() const { return capsules_; }
   // Shape::bounding_radius of every shape, computed once.
   const std::vector<double>& radii() const { return radii_; }
+  // Half extents of a box about each shape's origin, in its frame, that
+  // encloses it: a box's own, a cylinder's (r, r, length / 2), else the
+  // cube around the bounding sphere.
+  const std::vector<Vec3>& box_halves() const { return box_halves_; }
 
  private:
   std::shared_ptr<const RobotModel> model_;
@@ -92,6 +96,7 @@ class MountedRobot {
   std::vector<FclGeometry> geometries_;
   std::vector<Capsule> capsules_;
   std::vector<double> radii_;
+  std::vector<Vec3> box_halves_;
 };
 
 // Exact world bounds of the whole robot at q (the union of its shapes' world
