@@ -80,7 +80,9 @@ class RoadmapEnvironment {
     // kAvoid, kTouch: whether the agent's motions (u, v, departure) break it,
     // as found so far. The low level meets the same motions against the same
     // constraint in every descendant node, so the copies share what one found
-    // (a cache of a fixed function: no answer changes). At most kVerdicts
+    // (a cache of a fixed function: no answer changes, as a constraint lives
+    // in one query's tree and the roadmaps, so the vertex ids in the keys,
+    // stay fixed for the query; growth starts a new one). At most kVerdicts
     // per constraint and kVerdictBudget in all, so that the cache stays small
     // next to the tree's own memory budget.
     mutable std::shared_ptr<std::unordered_map<uint64_t, bool>> verdicts;
@@ -523,7 +525,8 @@ class RoadmapEnvironment {
   }
 
   // The agent placed at whole step k (1..steps) of its motion u -> v, on
-  // demand and kept for the query: the focal count meets the same motions at
+  // demand and kept for the query (its roadmaps stay fixed until the query
+  // ends, and growth starts a new one): the focal count meets the same motions at
   // many departure times and in many low-level calls (forward kinematics
   // was a third of Scenario II's low level). Past kPlacedBudget placements
   // in all, they are computed each time instead.
