@@ -9,6 +9,7 @@
 
 #include "mrmp/core/composite_prm.h"
 #include "mrmp/core/decoupled_prm.h"
+#include "mrmp/core/paper_scenarios.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/planner.h"
 #include "mrmp/io/scenario_loader.h"
@@ -140,10 +141,15 @@ TEST(CbsMp, CancelFlagStopsThePlanner) {
 }
 
 TEST(CbsMp, DeadlineGivesTimeout) {
-  Scenario sc = io::load_scenario(example("crossing-16.yaml"));
-  sc.planner.time_limit = 0.05;
+  // Scenario II's eight arms: no seed has been solved within 30 s (crossing-16,
+  // used here before, now solves within 0.05 s on a quiet machine).
+  Scenario sc = paper::arms(8);
+  sc.planner.suboptimality = 1.5;
+  sc.planner.time_limit = 0.2;
   const Plan plan = plan_cbs_mp(sc);
   EXPECT_EQ(plan.status, Status::kTimeout);
+  // The deadline is kept to within a low-level call or a roadmap round.
+  EXPECT_LT(plan.stats.planning_time_s, 5.0);
 }
 
 // Roadmaps grown by one request: the same request again starts at their
