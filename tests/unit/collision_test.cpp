@@ -27,11 +27,7 @@ using test::box;
 using test::sphere;
 
 Shape cylinder(double r, double length, const Vec3& xyz, const Vec3& rpy = Vec3::Zero()) {
-  Shape s;
-  s.kind = ShapeKind::kCylinder;
-  s.radius = r;
-  s.length = length;
-  s.pose.xyz = xyz;
+  Shape s = make_cylinder(r, length, xyz);
   s.pose.rpy = rpy;
   return s;
 }

@@ -14,7 +14,6 @@
 
 namespace mrmp::test {
 
-using mrmp::make_box;
 inline Shape box(double sx, double sy, double sz, const Vec3& xyz = Vec3::Zero(),
                  const Vec3& rpy = Vec3::Zero()) {
   return make_box(sx, sy, sz, xyz, rpy);
