@@ -152,6 +152,28 @@ TEST(CbsMp, DeadlineGivesTimeout) {
   EXPECT_LT(plan.stats.planning_time_s, 5.0);
 }
 
+// Scenario II's interlocked arms on denser roadmaps: the interval split of
+// an early conflict left both arms no first move (a neighbour sweeps in for
+// eleven steps), every tree died at its root's first split, and the
+// roadmaps grew again and again, ten times in 2 s, around the same dead
+// split. Weaker splits (a shorter interval, then the conflict's sub-step)
+// keep the tree going instead.
+TEST(CbsMp, ADeadIntervalSplitIsWeakenedNotGrownAround) {
+  Scenario sc = paper::arms(8);
+  sc.planner.roadmap_samples = 1000;
+  sc.planner.seed = 1;
+  sc.planner.suboptimality = 1.5;
+  sc.planner.low_level_suboptimality = 1.5;
+  sc.planner.time_limit = 4.0;
+  CbsMpStats stats;
+  const Plan plan = plan_cbs_mp(sc, nullptr, &stats);
+  EXPECT_EQ(plan.status, Status::kTimeout);  // no seed of eight arms solves in seconds
+  EXPECT_GE(stats.weakened_splits, 1);
+  // Before: one node per query (ct_expanded == queries), a growth after each.
+  EXPECT_GT(stats.ct_expanded, 2 * stats.queries);
+  EXPECT_LE(stats.roadmap_growths, 3);
+}
+
 // Roadmaps grown by one request: the same request again starts at their
 // level, needs no growth and returns the same plan (it used to overflow the
 // first limit and grow them on every repeat).

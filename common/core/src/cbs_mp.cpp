@@ -458,6 +458,32 @@ class RoadmapEnvironment {
 
   std::pair<size_t, size_t> conflict_agents(const Conflict& c) const { return {c.at.i, c.at.j}; }
 
+  // The same conflict with the interval split's interval halved (in whole
+  // steps), then the conflict's own sub-step alone (the paper's constraint);
+  // none past that, or for the complete split and the one-step split. Every
+  // weaker split still holds the conflict's sub-step, so each child still
+  // excludes the conflict found. An interval can leave an agent that may not
+  // wait no first move at all (Scenario II: interlocked arms, where a
+  // neighbour sweeping in for 11 steps left both children without a path,
+  // and the roadmaps grew again and again around the same dead split).
+  std::optional<Conflict> weaker_conflict(const Conflict& c) const {
+    if (complete_ || interval_steps_ <= 0 || c.wk.size() <= 1) return std::nullopt;
+    const long span = (c.wk.back() - c.window) / kSubsteps;  // whole steps past the window
+    Conflict out = c;
+    out.wk.clear();
+    out.wi.clear();
+    out.wj.clear();
+    const long keep = span > 0 ? c.window + (span / 2) * kSubsteps : -1;
+    for (size_t m = 0; m < c.wk.size(); ++m) {
+      if (c.wk[m] <= keep || c.wk[m] == c.at.substep) {
+        out.wk.push_back(c.wk[m]);
+        out.wi.push_back(c.wi[m]);
+        out.wj.push_back(c.wj[m]);
+      }
+    }
+    return out;
+  }
+
   // Agents i and j collide at sub-step k, at configurations p_i and p_j.
   // Complete split (the certificate phase). The paper's two children: i avoids p_j at k; j avoids
   // p_i at k. They miss the plans where, at k, i touches p_j and j touches p_i while the two are
@@ -691,6 +717,7 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
   ++stats.queries;
   stats.ct_expanded += r.expanded;
   stats.ct_generated += r.generated;
+  stats.weakened_splits += r.weakened;
   return r;
 }
 

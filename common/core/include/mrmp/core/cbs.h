@@ -47,6 +47,13 @@
 //   // The bytes a path holds, for the tree's memory budget (see Cbs).
 //   size_t path_bytes(const Path& path) const;
 //
+//   // A weaker form of `conflict` (its children constrain less, and still
+//   // exclude the conflict found), or none. For a split stronger than the
+//   // conflict needs: when no child of a split has a path (and none
+//   // bypassed), the node is split again with the weaker form, and again,
+//   // before it is given up.
+//   std::optional<Conflict> weaker_conflict(const Conflict& conflict) const;
+//
 //   // For a low level that may return a path costlier than the agent's
 //   // cheapest under its constraints (a focal low level, as in ECBS): a lower
 //   // bound of that cheapest cost. Nodes are then keyed by the team's sum (or
@@ -97,6 +104,11 @@ template <class E>
 struct HasPathLowerBound<E, std::void_t<decltype(std::declval<const E&>().path_lower_bound(
                                 std::declval<const typename E::Path&>()))>> : std::true_type {};
 template <class E, class = void>
+struct HasWeakerConflict : std::false_type {};
+template <class E>
+struct HasWeakerConflict<E, std::void_t<decltype(std::declval<const E&>().weaker_conflict(
+                                std::declval<const typename E::Conflict&>()))>> : std::true_type {};
+template <class E, class = void>
 struct HasChooseConflict : std::false_type {};
 template <class E>
 struct HasChooseConflict<
@@ -130,6 +142,7 @@ struct CbsResult {
   long lower_bound = 0;  // smallest cost left open when the search ended (== cost when solved)
   long expanded = 0;
   long generated = 0;
+  long weakened = 0;          // splits retried with weaker_conflict
   std::set<size_t> involved;  // agents that took part in a conflict
 };
 
@@ -231,52 +244,74 @@ class Cbs {
       const double focal_bound =
           suboptimality_ *
           static_cast<double>(open.empty() ? node->key() : std::min(open.min_cost(), node->key()));
-      for (auto& spec : env_.constraints_from_conflict(*conflict)) {
-        auto child = std::make_shared<Node>(*node);
-        child->replan.clear();
-        for (auto& [agent, constraint] : spec.constraints) {
-          child->constraints[agent].push_back(std::move(constraint));
-          if (std::find(child->replan.begin(), child->replan.end(), agent) == child->replan.end()) {
-            child->replan.push_back(agent);
+      // The children of `specs` that have a path (or are lazy), into
+      // `children`; a bypass ends it early and sets `bypassed`.
+      auto split = [&](std::vector<CbsChild<Constraint>> specs) {
+        for (auto& spec : specs) {
+          auto child = std::make_shared<Node>(*node);
+          child->replan.clear();
+          for (auto& [agent, constraint] : spec.constraints) {
+            child->constraints[agent].push_back(std::move(constraint));
+            if (std::find(child->replan.begin(), child->replan.end(), agent) ==
+                child->replan.end()) {
+              child->replan.push_back(agent);
+            }
           }
-        }
-        if (spec.lazy) {
-          child->planned = false;
-          child->num_conflicts =
-              std::numeric_limits<long>::max();  // after planned nodes of equal cost
+          if (spec.lazy) {
+            child->planned = false;
+            child->num_conflicts =
+                std::numeric_limits<long>::max();  // after planned nodes of equal cost
+            children.push_back(std::move(child));
+            continue;
+          }
+          if (!plan_child(*child)) {
+            if (env_.stop()) return;
+            continue;  // this branch has no solution
+          }
+          if (child->replan.size() == 1 && child->num_conflicts < node->num_conflicts &&
+              (focal ? static_cast<double>(child->cost) <= focal_bound
+                     : child->cost == node->cost)) {
+            const size_t agent = child->replan.front();
+            node->paths[agent] = std::move(child->paths[agent]);
+            node->costs[agent] = child->costs[agent];
+            node->cost = child->cost;
+            // In focal search the agent keeps its bound: the child's holds
+            // under the child's constraints, more than the node's.
+            if (!focal) {
+              node->bound = child->bound;
+              node->bounds[agent] = child->bounds[agent];
+            }
+            if constexpr (kHasChoose) {
+              const long key = node->key();
+              evaluate(*node);
+              node->h = std::max(node->h, key - node->bound);
+            } else {
+              node->conflict = std::move(child->conflict);
+              node->num_conflicts = child->num_conflicts;
+            }
+            open.push(node);
+            --result.expanded;  // the node goes back to the open list
+            bypassed = true;
+            break;
+          }
           children.push_back(std::move(child));
-          continue;
         }
-        if (!plan_child(*child)) {
-          if (env_.stop()) break;
-          continue;  // this branch has no solution
-        }
-        if (child->replan.size() == 1 && child->num_conflicts < node->num_conflicts &&
-            (focal ? static_cast<double>(child->cost) <= focal_bound : child->cost == node->cost)) {
-          const size_t agent = child->replan.front();
-          node->paths[agent] = std::move(child->paths[agent]);
-          node->costs[agent] = child->costs[agent];
-          node->cost = child->cost;
-          // In focal search the agent keeps its bound: the child's holds
-          // under the child's constraints, more than the node's.
-          if (!focal) {
-            node->bound = child->bound;
-            node->bounds[agent] = child->bounds[agent];
+      };
+      split(env_.constraints_from_conflict(*conflict));
+      if constexpr (cbs_detail::HasWeakerConflict<Environment>::value) {
+        // A split that is stronger than the conflict demands (constraints
+        // over a whole collision interval) may leave neither child a path
+        // where a weaker one would: split again with less, down to the
+        // environment's weakest, before giving the node up.
+        // (After a bypass the node's conflict is its new one, or none.)
+        if (!bypassed && children.empty()) {
+          std::optional<typename Environment::Conflict> weaker = *conflict;
+          while (!bypassed && children.empty() && !env_.stop() &&
+                 (weaker = env_.weaker_conflict(*weaker))) {
+            ++result.weakened;
+            split(env_.constraints_from_conflict(*weaker));
           }
-          if constexpr (kHasChoose) {
-            const long key = node->key();
-            evaluate(*node);
-            node->h = std::max(node->h, key - node->bound);
-          } else {
-            node->conflict = std::move(child->conflict);
-            node->num_conflicts = child->num_conflicts;
-          }
-          open.push(node);
-          --result.expanded;  // the node goes back to the open list
-          bypassed = true;
-          break;
         }
-        children.push_back(std::move(child));
       }
       if (bypassed) continue;
       for (auto& child : children) {

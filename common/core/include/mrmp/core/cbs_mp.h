@@ -45,7 +45,8 @@ struct CbsMpStats {
   double roadmap_growth_s = 0;
   int roadmap_growths = 0;
   int queries = 0;
-  long touch_calls = 0;  // low-level calls for the third (lazy) child
+  long weakened_splits = 0;  // conflicts split again with a shorter interval (see cbs.h)
+  long touch_calls = 0;      // low-level calls for the third (lazy) child
   long touch_expansions = 0;
   long touch_found = 0;
 };
