@@ -68,10 +68,16 @@ class ToyWithWeaker : public Toy {
   mutable int asked = 0;
 };
 
+// The conflict tree over `env`, sum of costs, at most 100 nodes, focal bound w.
+template <class Env>
+CbsResult<long> search(Env& env, double w = 1.0) {
+  Cbs<Env> cbs(env, CbsCost::kSumOfCosts, 100, std::numeric_limits<long>::max(), w);
+  return cbs.search();
+}
+
 TEST(Cbs, WithoutAWeakerFormADeadSplitEndsTheSearch) {
   Toy env(3, 1);
-  Cbs<Toy> cbs(env, CbsCost::kSumOfCosts, 100);
-  const auto r = cbs.search();
+  const auto r = search(env);
   EXPECT_EQ(r.outcome, CbsOutcome::kNoSolution);
   EXPECT_EQ(r.weakened, 0);
   EXPECT_EQ(env.low_level_calls, 4);  // the root's two agents, then both children
@@ -81,8 +87,7 @@ TEST(Cbs, ADeadSplitIsSplitAgainWeakerUntilAChildHasAPath) {
   for (double w : {1.0, 2.0}) {
     SCOPED_TRACE(w);
     ToyWithWeaker env(3, 1);
-    Cbs<ToyWithWeaker> cbs(env, CbsCost::kSumOfCosts, 100, std::numeric_limits<long>::max(), w);
-    const auto r = cbs.search();
+    const auto r = search(env, w);
     ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
     EXPECT_EQ(r.weakened, 2);  // strength 3 -> 2 -> 1
     // One agent took the weakest constraint's longer path: cost 1 + 2.
@@ -93,8 +98,7 @@ TEST(Cbs, ADeadSplitIsSplitAgainWeakerUntilAChildHasAPath) {
 
 TEST(Cbs, TheWeakestFormFailingToo) {
   ToyWithWeaker env(3, 0);  // no constraint leaves a path
-  Cbs<ToyWithWeaker> cbs(env, CbsCost::kSumOfCosts, 100);
-  const auto r = cbs.search();
+  const auto r = search(env);
   EXPECT_EQ(r.outcome, CbsOutcome::kNoSolution);
   EXPECT_EQ(r.weakened, 2);
   EXPECT_EQ(env.asked, 3);  // the third answer is none
@@ -102,8 +106,7 @@ TEST(Cbs, TheWeakestFormFailingToo) {
 
 TEST(Cbs, ASplitWithAPathIsNotWeakened) {
   ToyWithWeaker env(1, 1);
-  Cbs<ToyWithWeaker> cbs(env, CbsCost::kSumOfCosts, 100);
-  const auto r = cbs.search();
+  const auto r = search(env);
   ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
   EXPECT_EQ(r.weakened, 0);
   EXPECT_EQ(env.asked, 0);
@@ -116,8 +119,7 @@ TEST(Cbs, ABypassIsNotADeadSplit) {
   // At w = 2 the first child's cost (3) is within the focal bound (2 x 2) and
   // it clears the only conflict, so it bypasses the root.
   ToyWithWeaker env(1, 1);
-  Cbs<ToyWithWeaker> cbs(env, CbsCost::kSumOfCosts, 100, std::numeric_limits<long>::max(), 2.0);
-  const auto r = cbs.search();
+  const auto r = search(env, 2.0);
   ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
   EXPECT_EQ(r.weakened, 0);
   EXPECT_EQ(env.asked, 0);
