@@ -305,9 +305,9 @@ class Cbs {
         // environment's weakest, before giving the node up.
         // (After a bypass the node's conflict is its new one, or none.)
         if (!bypassed && children.empty()) {
-          std::optional<typename Environment::Conflict> weaker = *conflict;
-          while (!bypassed && children.empty() && !env_.stop() &&
-                 (weaker = env_.weaker_conflict(*weaker))) {
+          for (auto weaker = env_.weaker_conflict(*conflict);
+               weaker && children.empty() && !bypassed && !env_.stop();
+               weaker = env_.weaker_conflict(*weaker)) {
             ++result.weakened;
             split(env_.constraints_from_conflict(*weaker));
           }
