@@ -316,5 +316,69 @@ TEST(SpaceTimeSearchProperty, FocalIsBoundedAndObeysItsConstraints) {
   EXPECT_TRUE(ok);
 }
 
+// The focal search checks motions against the constraints lazily (when a
+// state first reaches the top of FOCAL or holds the smallest open f). That
+// must not change what it does: with constraints that do not depend on time,
+// the same search on a roadmap from which the failing edges were removed
+// (so no failing motion is ever generated) expands as many states and finds
+// the same walk, conflicts and bound.
+TEST(SpaceTimeSearchProperty, LazyMotionChecksDoNotChangeTheFocalSearch) {
+  const RobotModel model = point_model();
+  const bool ok = rc::check("random roadmaps, static constraints and conflicts", [&] {
+    const int n = *rc::gen::inRange(4, 30);
+    const uint64_t salt = *rc::gen::inRange<uint64_t>(1, 1u << 30);
+    auto mix = [salt](int u, int v, int t0) {
+      uint64_t x = salt ^ (static_cast<uint64_t>(u) * 73856093u) ^
+                   (static_cast<uint64_t>(v) * 19349663u) ^ (static_cast<uint64_t>(t0) * 83492791u);
+      x ^= x >> 13;
+      x *= 0x9E3779B97F4A7C15ull;
+      return x >> 40;
+    };
+    auto passes = [&](int u, int v) {
+      return u == v || mix(std::min(u, v), std::max(u, v), 0) % 3 != 0;
+    };
+    Roadmap full(model), pruned(model);
+    for (int i = 0; i < n; ++i) {
+      full.add_vertex(Config::Constant(2, static_cast<double>(i)));
+      pruned.add_vertex(Config::Constant(2, static_cast<double>(i)));
+    }
+    auto add = [&](int a, int b, int steps) {
+      full.add_edge(a, b, steps, 1.0);
+      if (passes(a, b)) pruned.add_edge(a, b, steps, 1.0);
+    };
+    for (int i = 1; i < n; ++i) add(*rc::gen::inRange(0, i), i, *rc::gen::inRange(1, 4));
+    const int extra = *rc::gen::inRange(0, 2 * n);
+    for (int e = 0; e < extra; ++e) {
+      const int a = *rc::gen::inRange(0, n);
+      const int b = *rc::gen::inRange(0, n);
+      if (a != b) add(a, b, *rc::gen::inRange(1, 4));
+    }
+    const int goal = *rc::gen::inRange(1, n);
+    // The heuristic of the pruned roadmap (admissible on both: the full one's
+    // walks that reach the goal obey the constraints only along pruned edges).
+    const std::vector<int> h = steps_to_goal(pruned, goal);
+    SpaceTimeQuery q;
+    q.start = 0;
+    q.goal = goal;
+    q.heuristic = &h;
+    q.max_step = 60;
+    q.allow_wait = *rc::gen::arbitrary<bool>();
+    q.goal_hold_from = *rc::gen::inRange(0, 8);
+    q.suboptimality = *rc::gen::element(1.1, 1.5, 2.0);
+    q.motion_ok = [&](int u, int v, int, int) { return passes(u, v); };
+    q.conflicts = [&](int u, int v, int t0, int) { return static_cast<int>(mix(v, u, t0) % 3); };
+    q.roadmap = &pruned;
+    const SpaceTimeResult eager = space_time_astar(q);
+    q.roadmap = &full;
+    const SpaceTimeResult lazy = space_time_astar(q);
+    RC_ASSERT(lazy.found == eager.found);
+    RC_ASSERT(lazy.expansions == eager.expansions);
+    RC_ASSERT(lazy.lower_bound == eager.lower_bound);
+    RC_ASSERT(lazy.conflicts == eager.conflicts);
+    RC_ASSERT(lazy.path == eager.path);
+  });
+  EXPECT_TRUE(ok);
+}
+
 }  // namespace
 }  // namespace mrmp
