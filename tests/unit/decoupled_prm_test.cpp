@@ -246,6 +246,29 @@ TEST(DecoupledPrmProperty, SolvedPlansValidate) {
   EXPECT_TRUE(ok);
 }
 
+// A pseudo-random function of (u, v, t0) for the given salt: the random
+// constraints and conflict counts of the space-time search's property tests.
+uint64_t scramble(uint64_t salt, int u, int v, int t0) {
+  uint64_t x = salt ^ (static_cast<uint64_t>(u) * 73856093u) ^
+               (static_cast<uint64_t>(v) * 19349663u) ^ (static_cast<uint64_t>(t0) * 83492791u);
+  x ^= x >> 13;
+  x *= 0x9E3779B97F4A7C15ull;
+  return x >> 40;
+}
+
+// A query from vertex 0 to `goal`, with a random choice of waits and of the
+// step from which the goal can be held (inside a property).
+SpaceTimeQuery random_query(int goal, const std::vector<int>& h) {
+  SpaceTimeQuery q;
+  q.start = 0;
+  q.goal = goal;
+  q.heuristic = &h;
+  q.max_step = 60;
+  q.allow_wait = *rc::gen::arbitrary<bool>();
+  q.goal_hold_from = *rc::gen::inRange(0, 8);
+  return q;
+}
+
 // The focal low level (ECBS) on random roadmaps, against exact A* on the same
 // query: it finds a walk whenever A* does, arriving no later than w times
 // A*'s arrival; its lower bound is at most that arrival; and its walk is a
@@ -267,21 +290,9 @@ TEST(SpaceTimeSearchProperty, FocalIsBoundedAndObeysItsConstraints) {
     const int goal = *rc::gen::inRange(1, n);
     const std::vector<int> h = steps_to_goal(rm, goal);
     const uint64_t salt = *rc::gen::inRange<uint64_t>(1, 1u << 30);
-    auto mix = [salt](int u, int v, int t0) {
-      uint64_t x = salt ^ (static_cast<uint64_t>(u) * 73856093u) ^
-                   (static_cast<uint64_t>(v) * 19349663u) ^ (static_cast<uint64_t>(t0) * 83492791u);
-      x ^= x >> 13;
-      x *= 0x9E3779B97F4A7C15ull;
-      return x >> 40;
-    };
-    SpaceTimeQuery q;
+    auto mix = [salt](int u, int v, int t0) { return scramble(salt, u, v, t0); };
+    SpaceTimeQuery q = random_query(goal, h);
     q.roadmap = &rm;
-    q.start = 0;
-    q.goal = goal;
-    q.heuristic = &h;
-    q.max_step = 60;
-    q.allow_wait = *rc::gen::arbitrary<bool>();
-    q.goal_hold_from = *rc::gen::inRange(0, 8);
     q.motion_ok = [&](int u, int v, int t0, int) { return mix(u, v, t0) % 5 != 0; };
     q.conflicts = [&](int u, int v, int t0, int) { return static_cast<int>(mix(v, u, t0) % 3); };
     const SpaceTimeResult exact = space_time_astar(q);
@@ -327,13 +338,7 @@ TEST(SpaceTimeSearchProperty, LazyMotionChecksDoNotChangeTheFocalSearch) {
   const bool ok = rc::check("random roadmaps, static constraints and conflicts", [&] {
     const int n = *rc::gen::inRange(4, 30);
     const uint64_t salt = *rc::gen::inRange<uint64_t>(1, 1u << 30);
-    auto mix = [salt](int u, int v, int t0) {
-      uint64_t x = salt ^ (static_cast<uint64_t>(u) * 73856093u) ^
-                   (static_cast<uint64_t>(v) * 19349663u) ^ (static_cast<uint64_t>(t0) * 83492791u);
-      x ^= x >> 13;
-      x *= 0x9E3779B97F4A7C15ull;
-      return x >> 40;
-    };
+    auto mix = [salt](int u, int v, int t0) { return scramble(salt, u, v, t0); };
     auto passes = [&](int u, int v) {
       return u == v || mix(std::min(u, v), std::max(u, v), 0) % 3 != 0;
     };
@@ -357,13 +362,7 @@ TEST(SpaceTimeSearchProperty, LazyMotionChecksDoNotChangeTheFocalSearch) {
     // The heuristic of the pruned roadmap (admissible on both: the full one's
     // walks that reach the goal obey the constraints only along pruned edges).
     const std::vector<int> h = steps_to_goal(pruned, goal);
-    SpaceTimeQuery q;
-    q.start = 0;
-    q.goal = goal;
-    q.heuristic = &h;
-    q.max_step = 60;
-    q.allow_wait = *rc::gen::arbitrary<bool>();
-    q.goal_hold_from = *rc::gen::inRange(0, 8);
+    SpaceTimeQuery q = random_query(goal, h);
     q.suboptimality = *rc::gen::element(1.1, 1.5, 2.0);
     q.motion_ok = [&](int u, int v, int, int) { return passes(u, v); };
     q.conflicts = [&](int u, int v, int t0, int) { return static_cast<int>(mix(v, u, t0) % 3); };
