@@ -174,6 +174,52 @@ TEST(CbsMp, ADeadIntervalSplitIsWeakenedNotGrownAround) {
   EXPECT_LE(stats.roadmap_growths, 3);
 }
 
+// A target conflict: "parker" reaches its goal, in the middle of a corridor
+// 0.9 m wide, in about 1.7 s from an alcove above it, while "through" must
+// run the whole corridor past that point. Resting there, parker blocks
+// the corridor for ever, so the interval split only moves the collision on;
+// the target split makes parker arrive after the collision, or through avoid
+// parker's goal from the collision on, which it cannot. The plan validates,
+// and parker comes to rest only after through has left that stretch of the
+// corridor. No waiting, as in the paper: parker must loiter in the alcove.
+TEST(CbsMp, ARobotRestingAtItsGoalIsSplitAsATargetConflict) {
+  const Scenario sc = io::parse_scenario(R"(
+workspace:
+  name: corridor-with-alcove
+  bounds: {min: [0, 0, 0], max: [10, 4, 1]}
+  obstacles:
+    - {shape: box, size: [10, 1.05, 1], pose: {xyz: [5, 0.525, 0.5]}}
+    - {shape: box, size: [4.45, 2.05, 1], pose: {xyz: [2.225, 2.975, 0.5]}}
+    - {shape: box, size: [4.45, 2.05, 1], pose: {xyz: [7.775, 2.975, 0.5]}}
+robot_models:
+  box:
+    kind: holonomic_2d
+    geometry: [{shape: box, size: [0.5, 0.5, 0.5], pose: {xyz: [0, 0, 0.25]}}]
+    max_velocity: [1.0, 1.0]
+agents:
+  - {id: through, model: box, start: [0.5, 1.5], goal: [9.5, 1.5]}
+  - {id: parker, model: box, start: [5, 3.2], goal: [5, 1.5]}
+planner: {time_limit: 30, seed: 4, allow_wait: false, suboptimality: 1.5,
+          low_level_suboptimality: 1.5}
+)",
+                                         "corridor.yaml", ".");
+  CbsMpStats stats;
+  const Plan plan = plan_cbs_mp(sc, nullptr, &stats);
+  expect_valid(sc, plan);
+  EXPECT_GE(stats.target_splits, 1);
+  ASSERT_EQ(plan.agents.size(), 2u);
+  const AgentPath& through = plan.agents[0];
+  const AgentPath& parker = plan.agents[1];
+  // The last time through is within reach of parker's goal (boxes 0.5 m wide).
+  double passed = 0;
+  for (const auto& w : through.waypoints) {
+    if (w.q[0] < 5.5) passed = std::max(passed, w.t);
+  }
+  EXPECT_GT(parker.arrival_time(), passed);
+  const Plan again = plan_cbs_mp(sc);
+  test::expect_same_paths(plan, again);
+}
+
 // Roadmaps grown by one request: the same request again starts at their
 // level, needs no growth and returns the same plan (it used to overflow the
 // first limit and grow them on every repeat).

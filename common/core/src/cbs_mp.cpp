@@ -67,7 +67,10 @@ class RoadmapEnvironment {
   // not touch the other robot at configuration q. kTouch and kNotAt make the
   // third child that keeps the split complete (see constraints_from_conflict).
   struct Constraint {
-    enum class Kind { kAvoid, kTouch, kNotAt };
+    // kAvoidFrom and kArriveAfter are the two children of a target conflict
+    // (see first_conflict): avoid the other robot at q at every sub-step from
+    // `substep` on; arrive (come to rest at the goal) after `substep`.
+    enum class Kind { kAvoid, kTouch, kNotAt, kAvoidFrom, kArriveAfter };
     Kind kind = Kind::kAvoid;
     long substep = 0;
     Config q;  // the other robot's (kAvoid, kTouch) or this agent's own (kNotAt)
@@ -96,6 +99,10 @@ class RoadmapEnvironment {
     // The two-way split's constraints: both agents at sub-steps wk (see first_conflict).
     std::vector<Config> wi, wj;
     std::vector<long> wk;
+    // A target conflict: one agent (at.i if rester_is_i, else at.j) rests at
+    // its goal from before the conflict on, and the other one runs into it.
+    bool target = false;
+    bool rester_is_i = false;
   };
 
   // `complete`: split conflicts three ways, so that no plan is lost (see
@@ -110,6 +117,7 @@ class RoadmapEnvironment {
         complete_(complete),
         suboptimality_(suboptimality),
         interval_steps_(interval_steps),
+        target_split_(!complete && interval_steps > 0),
         exact_counts_(suboptimality > 1.0 && any_loose_box(team)),
         detector_(robots(team)),
         boxes_(team.agents().size()),
@@ -139,7 +147,17 @@ class RoadmapEnvironment {
     const Roadmap& rm = ta.prm->roadmap();
     const auto h = ta.prm->steps_to(ta.goal);
     std::vector<const Constraint*> cs;
-    for (const Constraint& c : constraints_in) cs.push_back(&c);
+    std::vector<const Constraint*> from_cs;  // kAvoidFrom
+    int arrive_after = 0;                    // from kArriveAfter: the earliest arrival step
+    for (const Constraint& c : constraints_in) {
+      if (c.kind == Constraint::Kind::kAvoidFrom) {
+        from_cs.push_back(&c);
+      } else if (c.kind == Constraint::Kind::kArriveAfter) {
+        arrive_after = std::max(arrive_after, static_cast<int>(c.substep / kSubsteps) + 1);
+      } else {
+        cs.push_back(&c);
+      }
+    }
     std::sort(cs.begin(), cs.end(),
               [](const Constraint* a, const Constraint* b) { return a->substep < b->substep; });
     const MountedRobot& robot = *ta.robot;
@@ -147,7 +165,10 @@ class RoadmapEnvironment {
     auto violates = [&](const Constraint& c, const Config& mine) {
       switch (c.kind) {
         case Constraint::Kind::kAvoid:
+        case Constraint::Kind::kAvoidFrom:
           return robots_collide(robot, mine, *c.placed);
+        case Constraint::Kind::kArriveAfter:
+          return false;
         case Constraint::Kind::kTouch:
           return !robots_collide(robot, mine, *c.placed);
         case Constraint::Kind::kNotAt:
@@ -161,6 +182,14 @@ class RoadmapEnvironment {
     for (const Constraint* c : cs) {
       if (c->substep > last_goal_violation && violates(*c, goal)) last_goal_violation = c->substep;
     }
+    // Resting at the goal lasts for ever, and so does a kAvoidFrom constraint.
+    for (const Constraint* c : from_cs) {
+      if (violates(*c, goal)) {
+        stats_.low_level_s += seconds_since(t0);
+        ++stats_.low_level_calls;
+        return false;
+      }
+    }
     const long last_constraint = cs.empty() ? 0 : cs.back()->substep;
     std::vector<Transform> tf;
     SpaceTimeQuery q;
@@ -169,12 +198,20 @@ class RoadmapEnvironment {
     q.goal = ta.goal;
     q.heuristic = &h->steps;
     q.allow_wait = team_.options().allow_wait;
-    q.goal_hold_from =
-        last_goal_violation < 0 ? 0 : static_cast<int>(last_goal_violation / kSubsteps) + 1;
-    const int last_constraint_step = static_cast<int>(last_constraint / kSubsteps) + 1;
+    q.goal_hold_from = std::max(
+        arrive_after,
+        last_goal_violation < 0 ? 0 : static_cast<int>(last_goal_violation / kSubsteps) + 1);
+    long last_from = 0;
+    for (const Constraint* c : from_cs) last_from = std::max(last_from, c->substep);
+    const int last_constraint_step =
+        static_cast<int>(std::max(last_constraint, last_from) / kSubsteps) + 1;
     // After the last constraint an agent can take its shortest way home, so no
-    // earliest arrival lies beyond this horizon.
-    q.max_step = std::max(q.goal_hold_from, last_constraint_step) + h->max_steps + 1;
+    // earliest arrival lies beyond this horizon. kAvoidFrom constraints hold
+    // on after it, and may make that way longer: they get twice the slack. (A
+    // walk longer still is not found; the focal search phase that makes these
+    // constraints is not complete anyway, see first_conflict.)
+    q.max_step = std::max(q.goal_hold_from, last_constraint_step) +
+                 (from_cs.empty() ? 1 : 2) * h->max_steps + 1;
     q.stop = [this] { return stop_.stop(); };
     q.suboptimality = suboptimality_;
     // A kTouch constraint pins the agent near another robot at one instant.
@@ -208,10 +245,50 @@ class RoadmapEnvironment {
     }
     const bool loose_box = model.kind() != RobotKind::kHolonomic2d;
     PlacedRobot placed_mine{&robot, {}};
+    // A kAvoidFrom constraint: every sub-step of the motion from the
+    // constraint's on, against the other robot standing still. A motion
+    // wholly after it has the same verdict at any departure, kept per edge.
+    auto avoids_from = [&](const Constraint& c, int u, int v, long k0, long k1) {
+      const long from = std::max(k0, c.substep);
+      if (from > k1) return true;
+      Aabb swept = vertex_boxes(agent)[static_cast<size_t>(u)];
+      const double grow =
+          (u == v ? 0.0 : model.max_displacement(rm.vertex(u), rm.vertex(v))) + kBoxMargin;
+      swept.min.array() -= grow;
+      swept.max.array() += grow;
+      if (!overlap(swept, c.box) ||
+          (loose_box && !spheres_near(vertex_placed(agent, u), *c.placed, grow)))
+        return true;
+      const bool whole = from == k0 && u < (1 << 24) && v < (1 << 24);
+      const uint64_t key = (static_cast<uint64_t>(u) << 40) | (static_cast<uint64_t>(v) << 16);
+      if (whole && c.verdicts) {
+        auto found = c.verdicts->find(key);
+        if (found != c.verdicts->end()) return !found->second;
+      }
+      bool broken = false;
+      PlacedRobot at{&robot, {}};
+      for (long k = from; k <= k1 && !broken; ++k) {
+        const double s = static_cast<double>(k - k0) / static_cast<double>(k1 - k0);
+        robot.transforms(u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s),
+                         &at.transforms);
+        broken = robots_collide(at, *c.placed);
+      }
+      if (whole) {
+        if (!c.verdicts) c.verdicts = std::make_shared<std::unordered_map<uint64_t, bool>>();
+        if (c.verdicts->size() < kVerdicts && verdict_entries_ < kVerdictBudget) {
+          c.verdicts->emplace(key, broken);
+          ++verdict_entries_;
+        }
+      }
+      return !broken;
+    };
     q.motion_ok = [&](int u, int v, int t0_step, int steps) {
-      if (cs.empty()) return true;
       const long k0 = static_cast<long>(t0_step) * kSubsteps;
       const long k1 = k0 + static_cast<long>(steps) * kSubsteps;
+      for (const Constraint* c : from_cs) {
+        if (!avoids_from(*c, u, v, k0, k1)) return false;
+      }
+      if (cs.empty()) return true;
       auto it = std::lower_bound(cs.begin(), cs.end(), k0,
                                  [](const Constraint* c, long k) { return c->substep < k; });
       // The robot's bounds along the motion: its box at u grown by the most
@@ -422,6 +499,21 @@ class RoadmapEnvironment {
     Conflict out{
         *c, at(paths[c->i]->samples, c->substep), at(paths[c->j]->samples, c->substep), 0, {}, {},
         {}};
+    // A target conflict (as in MAPF's target reasoning): one robot already
+    // rests at its goal and the other runs into it. The interval split would
+    // only move the collision on by its interval, again and again, while the
+    // moving robot's detours lengthen (Scenario II, N = 8: chains of dozens
+    // of nodes). Its split loses no plan: in any conflict-free plan either
+    // the resting robot arrives after the conflict's step, or it rests there
+    // from then on and the other avoids it at its goal from the conflict on.
+    // Only the focal search phase uses it; the exact search and the complete
+    // split keep the paper's constraints.
+    const auto rests = [&](size_t a) { return path_cost(paths[a]) * kSubsteps <= c->substep; };
+    if (target_split_ && rests(c->i) != rests(c->j)) {
+      out.target = true;
+      out.rester_is_i = rests(c->i);
+      return out;
+    }
     if (!complete_) {
       out.window = (c->substep / kSubsteps) * kSubsteps;
       long end = out.window + kSubsteps;
@@ -505,6 +597,15 @@ class RoadmapEnvironment {
       }
       return out;
     };
+    if (c.target) {
+      const size_t rester = c.rester_is_i ? c.at.i : c.at.j;
+      const size_t mover = c.rester_is_i ? c.at.j : c.at.i;
+      const Config& rest = c.rester_is_i ? c.qi : c.qj;
+      ++stats_.target_splits;
+      return {CbsChild<Constraint>{
+                  {{mover, about(Kind::kAvoidFrom, k, rest, agents[rester].robot.get())}}, false},
+              CbsChild<Constraint>{{{rester, about(Kind::kArriveAfter, k, rest, nullptr)}}, false}};
+    }
     CbsChild<Constraint> avoid_i{{{c.at.i, about(Kind::kAvoid, k, c.qj, rj)}}, false};
     CbsChild<Constraint> avoid_j{{{c.at.j, about(Kind::kAvoid, k, c.qi, ri)}}, false};
     CbsChild<Constraint> both{{{c.at.i, about(Kind::kTouch, k, c.qj, rj)},
@@ -677,6 +778,7 @@ class RoadmapEnvironment {
   bool complete_;
   double suboptimality_;
   int interval_steps_;
+  bool target_split_;  // split target conflicts their own way (see first_conflict)
   // The focal low level counts a conflict where the robots' boxes overlap at
   // a whole step: exact for robots that only translate (holonomic_2d), far
   // too coarse for an arm, whose box spans its reach. With any other robot in

@@ -49,6 +49,7 @@ struct CbsMpStats {
   long touch_calls = 0;      // low-level calls for the third (lazy) child
   long touch_expansions = 0;
   long touch_found = 0;
+  long target_splits = 0;  // conflicts with a robot resting at its goal (see first_conflict)
 };
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr,
