@@ -81,19 +81,23 @@ TEST(CbsMp, MakespanObjective) {
   EXPECT_NEAR(plan.cost, makespan, 1e-9);
 }
 
+// A 0.5 m box robot model, as scenario YAML.
+constexpr const char* kBoxModel = R"(
+robot_models:
+  box:
+    kind: holonomic_2d
+    geometry: [{shape: box, size: [0.5, 0.5, 0.5], pose: {xyz: [0, 0, 0.25]}}]
+    max_velocity: [1.0, 1.0]
+)";
+
 Scenario room(const std::string& extra_obstacles, const std::string& goal_b) {
   const std::string text = R"(
 workspace:
   name: rooms
   bounds: {min: [0, 0, 0], max: [10, 10, 1]}
   obstacles:
-)" + extra_obstacles + R"(
-robot_models:
-  box:
-    kind: holonomic_2d
-    geometry: [{shape: box, size: [0.5, 0.5, 0.5], pose: {xyz: [0, 0, 0.25]}}]
-    max_velocity: [1.0, 1.0]
-agents:
+)" + extra_obstacles + kBoxModel +
+                           R"(agents:
   - {id: free-one, model: box, start: [1, 1], goal: [9, 1]}
   - {id: boxed-out, model: box, start: [1, 9], goal: )" +
                            goal_b + R"(}
@@ -191,12 +195,7 @@ workspace:
     - {shape: box, size: [10, 1.05, 1], pose: {xyz: [5, 0.525, 0.5]}}
     - {shape: box, size: [4.45, 2.05, 1], pose: {xyz: [2.225, 2.975, 0.5]}}
     - {shape: box, size: [4.45, 2.05, 1], pose: {xyz: [7.775, 2.975, 0.5]}}
-robot_models:
-  box:
-    kind: holonomic_2d
-    geometry: [{shape: box, size: [0.5, 0.5, 0.5], pose: {xyz: [0, 0, 0.25]}}]
-    max_velocity: [1.0, 1.0]
-agents:
+)" + std::string(kBoxModel) + R"(agents:
   - {id: through, model: box, start: [0.5, 1.5], goal: [9.5, 1.5]}
   - {id: parker, model: box, start: [5, 3.2], goal: [5, 1.5]}
 planner: {time_limit: 30, seed: 4, allow_wait: false, suboptimality: 1.5,
