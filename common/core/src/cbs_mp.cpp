@@ -502,10 +502,11 @@ class RoadmapEnvironment {
     // A target conflict (as in MAPF's target reasoning): one robot already
     // rests at its goal and the other runs into it. The interval split would
     // only move the collision on by its interval, again and again, while the
-    // moving robot's detours lengthen (Scenario II, N = 8: chains of dozens
-    // of nodes). Its split loses no plan: in any conflict-free plan either
-    // the resting robot arrives after the conflict's step, or it rests there
-    // from then on and the other avoids it at its goal from the conflict on.
+    // moving robot's detours lengthen (Scenario II, N = 8: a chain of more
+    // than ten nodes on one pair). Its split loses no plan: in any
+    // conflict-free plan either the resting robot arrives after the
+    // conflict's step, or it rests there from then on and the other avoids
+    // it at its goal from the conflict on.
     // Only the focal search phase uses it; the exact search and the complete
     // split keep the paper's constraints.
     const auto rests = [&](size_t a) { return path_cost(paths[a]) * kSubsteps <= c->substep; };
