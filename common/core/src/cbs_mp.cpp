@@ -245,86 +245,77 @@ class RoadmapEnvironment {
     }
     const bool loose_box = model.kind() != RobotKind::kHolonomic2d;
     PlacedRobot placed_mine{&robot, {}};
-    // A kAvoidFrom constraint: every sub-step of the motion from the
-    // constraint's on, against the other robot standing still. A motion
-    // wholly after it has the same verdict at any departure, kept per edge.
-    auto avoids_from = [&](const Constraint& c, int u, int v, long k0, long k1) {
-      const long from = std::max(k0, c.substep);
-      if (from > k1) return true;
-      Aabb swept = vertex_boxes(agent)[static_cast<size_t>(u)];
-      const double grow =
-          (u == v ? 0.0 : model.max_displacement(rm.vertex(u), rm.vertex(v))) + kBoxMargin;
-      swept.min.array() -= grow;
-      swept.max.array() += grow;
-      if (!overlap(swept, c.box) ||
-          (loose_box && !spheres_near(vertex_placed(agent, u), *c.placed, grow)))
-        return true;
-      const bool whole = from == k0 && u < (1 << 24) && v < (1 << 24);
-      const uint64_t key = (static_cast<uint64_t>(u) << 40) | (static_cast<uint64_t>(v) << 16);
-      if (whole && c.verdicts) {
-        auto found = c.verdicts->find(key);
-        if (found != c.verdicts->end()) return !found->second;
-      }
-      bool broken = false;
-      PlacedRobot at{&robot, {}};
-      for (long k = from; k <= k1 && !broken; ++k) {
-        const double s = static_cast<double>(k - k0) / static_cast<double>(k1 - k0);
-        robot.transforms(u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s),
-                         &at.transforms);
-        broken = robots_collide(at, *c.placed);
-      }
-      if (whole) {
-        if (!c.verdicts) c.verdicts = std::make_shared<std::unordered_map<uint64_t, bool>>();
-        if (c.verdicts->size() < kVerdicts && verdict_entries_ < kVerdictBudget) {
-          c.verdicts->emplace(key, broken);
-          ++verdict_entries_;
-        }
-      }
-      return !broken;
-    };
     q.motion_ok = [&](int u, int v, int t0_step, int steps) {
+      if (cs.empty() && from_cs.empty()) return true;
       const long k0 = static_cast<long>(t0_step) * kSubsteps;
       const long k1 = k0 + static_cast<long>(steps) * kSubsteps;
-      for (const Constraint* c : from_cs) {
-        if (!avoids_from(*c, u, v, k0, k1)) return false;
-      }
-      if (cs.empty()) return true;
-      auto it = std::lower_bound(cs.begin(), cs.end(), k0,
-                                 [](const Constraint* c, long k) { return c->substep < k; });
       // The robot's bounds along the motion: its box at u grown by the most
       // any of its points moves (a filter: never tighter than the robot); for
       // a robot whose box is loose, also its shapes' bounding spheres at u,
-      // grown alike.
+      // grown alike. False: it cannot touch the constraint's robot.
       std::optional<Aabb> swept;
       double grow = 0.0;
-      long placed_at = -1;  // the sub-step `mine` is placed at
+      auto may_touch = [&](const Constraint& c) {
+        if (!swept) {
+          swept = vertex_boxes(agent)[static_cast<size_t>(u)];
+          grow = (u == v ? 0.0 : model.max_displacement(rm.vertex(u), rm.vertex(v))) + kBoxMargin;
+          swept->min.array() -= grow;
+          swept->max.array() += grow;
+        }
+        return overlap(*swept, c.box) &&
+               (!loose_box || spheres_near(vertex_placed(agent, u), *c.placed, grow));
+      };
       auto config_at = [&](long k) {
         const double s = static_cast<double>(k - k0) / static_cast<double>(k1 - k0);
         return u == v ? rm.vertex(u) : model.interpolate(rm.vertex(u), rm.vertex(v), s);
       };
-      for (; it != cs.end() && (*it)->substep <= k1; ++it) {
-        const Constraint& c = **it;
-        if (c.kind != Constraint::Kind::kNotAt) {
-          if (!swept) {
-            swept = vertex_boxes(agent)[static_cast<size_t>(u)];
-            grow = (u == v ? 0.0 : model.max_displacement(rm.vertex(u), rm.vertex(v))) + kBoxMargin;
-            swept->min.array() -= grow;
-            swept->max.array() += grow;
-          }
-          if (!overlap(*swept, c.box) ||
-              (loose_box && !spheres_near(vertex_placed(agent, u), *c.placed, grow))) {
-            if (c.kind == Constraint::Kind::kAvoid) continue;  // cannot touch it
-            return false;                                      // kTouch: cannot touch it
+      // The robot is placed once per sub-step, for every constraint there.
+      long placed_at = -1;  // the sub-step `placed_mine` is placed at
+      auto touches_at = [&](long k, const Constraint& c) {
+        if (placed_at != k) {
+          robot.transforms(config_at(k), &placed_mine.transforms);
+          placed_at = k;
+        }
+        return robots_collide(placed_mine, *c.placed);
+      };
+      // kAvoidFrom: every sub-step of the motion from the constraint's on,
+      // against the other robot standing still. A motion wholly after it has
+      // the same verdict at any departure, kept per edge.
+      for (const Constraint* cp : from_cs) {
+        const Constraint& c = *cp;
+        const long from = std::max(k0, c.substep);
+        if (from > k1 || !may_touch(c)) continue;
+        const bool whole = from == k0 && u < (1 << 24) && v < (1 << 24);
+        const uint64_t key = (static_cast<uint64_t>(u) << 40) | (static_cast<uint64_t>(v) << 16);
+        if (whole && c.verdicts) {
+          auto found = c.verdicts->find(key);
+          if (found != c.verdicts->end()) {
+            if (found->second) return false;
+            continue;
           }
         }
-        // The robot is placed once per sub-step, for every constraint there.
+        bool broken = false;
+        for (long k = from; k <= k1 && !broken; ++k) broken = touches_at(k, c);
+        if (whole) {
+          if (!c.verdicts) c.verdicts = std::make_shared<std::unordered_map<uint64_t, bool>>();
+          if (c.verdicts->size() < kVerdicts && verdict_entries_ < kVerdictBudget) {
+            c.verdicts->emplace(key, broken);
+            ++verdict_entries_;
+          }
+        }
+        if (broken) return false;
+      }
+      auto it = std::lower_bound(cs.begin(), cs.end(), k0,
+                                 [](const Constraint* c, long k) { return c->substep < k; });
+      for (; it != cs.end() && (*it)->substep <= k1; ++it) {
+        const Constraint& c = **it;
+        if (c.kind != Constraint::Kind::kNotAt && !may_touch(c)) {
+          if (c.kind == Constraint::Kind::kAvoid) continue;  // cannot touch it
+          return false;                                      // kTouch: cannot touch it
+        }
         auto check = [&] {
           if (c.kind == Constraint::Kind::kNotAt) return violates(c, config_at(c.substep));
-          if (placed_at != c.substep) {
-            robot.transforms(config_at(c.substep), &placed_mine.transforms);
-            placed_at = c.substep;
-          }
-          const bool touching = robots_collide(placed_mine, *c.placed);
+          const bool touching = touches_at(c.substep, c);
           return c.kind == Constraint::Kind::kAvoid ? touching : !touching;
         };
         if (c.kind == Constraint::Kind::kNotAt || u >= (1 << 24) || v >= (1 << 24) ||

@@ -132,8 +132,8 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
     auto it = states.find(key(vertex, g));
     return it != states.end() && it->second.best_conflicts <= conflicts;
   };
-  auto push = [&](int vertex, int g, int conflicts, int parent, int parent_f, bool counted,
-                  bool checked) {
+  // A state is pushed counted and checked, or (with lazy checks) neither.
+  auto push = [&](int vertex, int g, int conflicts, int parent, int parent_f, bool counted) {
     const int hv = h[static_cast<size_t>(vertex)];
     if (hv < 0 || g > q.max_step) return;
     if (known_at_least_as_good(vertex, g, conflicts)) return;
@@ -142,7 +142,7 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
     const int f = std::max(
         parent_f, g + std::max(hv, vertex == q.goal ? std::max(0, q.goal_hold_from - g) : 0));
     Node n{f, conflicts, g, vertex, parent, counted};
-    n.checked = checked;
+    n.checked = counted;
     store.push_back(n);
     const int index = static_cast<int>(store.size()) - 1;
     all.push({f, index});
@@ -155,7 +155,7 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
   auto conflicts_of = [&](int u, int v, int t0, int steps) {
     return q.conflicts ? q.conflicts(u, v, t0, steps) : 0;
   };
-  // Counted states are checked: uncounted ones only are pushed unchecked.
+  // With a conflict count, states are pushed uncounted and unchecked.
   const bool lazy_checks = static_cast<bool>(q.conflicts);
   auto motion_valid = [&](int index) {
     Node& n = store[static_cast<size_t>(index)];
@@ -165,7 +165,7 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
     return q.motion_ok(parent.vertex, n.vertex, parent.g, n.g - parent.g);
   };
 
-  push(q.start, 0, 0, -1, 0, true, true);
+  push(q.start, 0, 0, -1, 0, true);
   for (;;) {
     // The smallest f of a state still open, not expanded, and whose motion
     // obeys the constraints.
@@ -245,7 +245,7 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
           (it->second.expanded || it->second.best_conflicts <= node.conflicts))
         return;
       if (!lazy_checks && !q.motion_ok(node.vertex, to, node.g, steps)) return;
-      push(to, g, node.conflicts, index, node.f, !q.conflicts, !lazy_checks);
+      push(to, g, node.conflicts, index, node.f, !lazy_checks);
     };
     if (q.allow_wait) try_move(node.vertex, 1);
     for (const RoadmapEdge& e : q.roadmap->edges(node.vertex)) try_move(e.to, e.steps);
