@@ -219,6 +219,42 @@ planner: {time_limit: 30, seed: 4, allow_wait: false, suboptimality: 1.5,
   test::expect_same_paths(plan, again);
 }
 
+// Focal mode's improvement phase, on Scenario IV's smallest roadmaps (16
+// crossing robots, 10 samples each, held fixed): replanning one agent at a
+// time against the others lowers the focal search's cost, the plan still
+// validates, the same seed gives the same plan, and on the very same roadmaps
+// it costs no more than the prioritized planner's (which cost more before).
+TEST(CbsMp, ImprovementPhaseLowersTheFocalPlansCost) {
+  Scenario sc = paper::crossing(16);
+  sc.planner.seed = 3;
+  sc.planner.roadmap_samples = 10;
+  sc.planner.conflict_tree_limit = 1 << 20;
+  sc.planner.suboptimality = 1.1;
+  sc.planner.low_level_suboptimality = 1.1;
+  Team team(sc);
+  Termination stop(60, nullptr);
+  ASSERT_FALSE(team.prepare(stop, 0).has_value());
+  sc.planner.improve_rounds = 0;
+  CbsMpStats before_stats;
+  const Plan before = query_cbs_mp(team, stop, false, &before_stats);
+  expect_valid(sc, before);
+  EXPECT_EQ(before_stats.improve_calls, 0);
+  sc.planner.improve_rounds = 4;
+  CbsMpStats stats;
+  const Plan improved = query_cbs_mp(team, stop, false, &stats);
+  expect_valid(sc, improved);
+  EXPECT_GE(stats.improved_paths, 1);
+  EXPECT_LT(improved.cost, before.cost - 1e-9);
+  EXPECT_DOUBLE_EQ(improved.lower_bound, before.lower_bound);
+  // The same conflict tree under both: the phase only runs after it.
+  EXPECT_EQ(stats.ct_expanded, before_stats.ct_expanded);
+  const Plan decoupled = query_decoupled_prm(team, stop, false);
+  ASSERT_EQ(decoupled.status, Status::kSolved);
+  EXPECT_GT(before.cost, decoupled.cost);
+  EXPECT_LE(improved.cost, decoupled.cost);
+  test::expect_same_paths(improved, query_cbs_mp(team, stop, false, nullptr));
+}
+
 // Roadmaps grown by one request: the same request again starts at their
 // level, needs no growth and returns the same plan (it used to overflow the
 // first limit and grow them on every repeat).

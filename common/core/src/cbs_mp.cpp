@@ -815,6 +815,50 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
   return r;
 }
 
+// The improvement phase of focal mode: the focal search's plan, made cheaper
+// one agent at a time (as a large-neighbourhood search with neighbourhoods of
+// one agent). Each round replans, in agent order, every agent that arrives
+// later than its shortest walk alone, with the exact low level, against the
+// other agents' current paths as moving obstacles at every sub-step (the
+// instants at which plans are validated), and keeps the new walk when it
+// arrives earlier. So every plan it keeps is conflict-free and no costlier
+// than the one before. It ends after a round without a change, after
+// `rounds` rounds, or at the deadline (keeping what it has).
+void improve_plan(Team& team, const Termination& stop, int rounds,
+                  std::vector<std::vector<TimedState>>& paths,
+                  const std::vector<RoadmapEnvironment::Path>& planned, CbsMpStats& stats) {
+  const auto t0 = Clock::now();
+  const int sub = kSubsteps;
+  const size_t n = paths.size();
+  std::vector<std::shared_ptr<const TimedObstacles::Track>> tracks;
+  for (size_t a = 0; a < n; ++a)
+    tracks.push_back(TimedObstacles::track(team.agents()[a].robot, planned[a]->samples));
+  for (int round = 0; round < rounds; ++round) {
+    bool changed = false;
+    for (size_t a = 0; a < n && !stop.stop(); ++a) {
+      const TeamAgent& ta = team.agents()[a];
+      const int arrival = paths[a].back().step;
+      const int alone = ta.prm->steps_to(ta.goal)->steps[static_cast<size_t>(ta.start)];
+      if (arrival <= alone) continue;
+      TimedObstacles moving(sub);
+      for (size_t b = 0; b < n; ++b) {
+        if (b != a) moving.add(tracks[b]);
+      }
+      ++stats.improve_calls;
+      SpaceTimeResult r =
+          plan_avoiding(ta, moving, team.options().allow_wait, arrival - 1, stop.fn());
+      stats.low_level_expansions += r.expansions;
+      if (!r.found || r.path.back().step >= arrival) continue;
+      paths[a] = std::move(r.path);
+      tracks[a] = TimedObstacles::track(ta.robot, sample_path(*ta.prm, paths[a], sub));
+      ++stats.improved_paths;
+      changed = true;
+    }
+    if (!changed || stop.stop()) break;
+  }
+  stats.improve_s += seconds_since(t0);
+}
+
 }  // namespace
 
 // Two phases. The search: the paper's two-way split, with the size-limited
@@ -946,13 +990,26 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   } else {
     lower_bound = 0;  // nothing certified
   }
+  std::vector<std::vector<TimedState>> paths;
+  for (const RoadmapEnvironment::Path& p : found.paths) paths.push_back(p->states);
+  long cost = found.cost;
+  if (o.suboptimality > 1.0 && o.improve_rounds > 0 && !stop.stop()) {
+    improve_plan(team, stop, o.improve_rounds, paths, found.paths, stats);
+    cost = 0;
+    for (const std::vector<TimedState>& p : paths) {
+      cost = o.objective == Objective::kSumOfCosts ? cost + p.back().step
+                                                   : std::max<long>(cost, p.back().step);
+    }
+    if (Progress* p = stop.progress()) {
+      p->best_cost.store(static_cast<double>(cost) * o.time_step, std::memory_order_relaxed);
+    }
+  }
   plan.status = Status::kSolved;
-  plan.cost = static_cast<double>(found.cost) * o.time_step;
-  plan.lower_bound = static_cast<double>(lower_bound) * o.time_step;
-  for (size_t a = 0; a < found.paths.size(); ++a) {
+  plan.cost = static_cast<double>(cost) * o.time_step;
+  plan.lower_bound = static_cast<double>(std::min(lower_bound, cost)) * o.time_step;
+  for (size_t a = 0; a < paths.size(); ++a) {
     const TeamAgent& ta = team.agents()[a];
-    plan.agents.push_back(
-        to_agent_path(ta.agent->id, *ta.prm, found.paths[a]->states, o.time_step));
+    plan.agents.push_back(to_agent_path(ta.agent->id, *ta.prm, paths[a], o.time_step));
   }
   fill_stats();
   return plan;

@@ -22,33 +22,14 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
       if (stop.stop())
         return failed_plan(stop.stop_status(), {to_string(stop.stop_status()),
                                                 "deadline or cancel while planning", ta.agent->id});
-      const Roadmap& rm = ta.prm->roadmap();
-      const std::vector<int> h = steps_to_goal(rm, ta.goal);
-      const MountedRobot& robot = *ta.robot;
+      const std::shared_ptr<const StepsToGoal> steps = ta.prm->steps_to(ta.goal);
+      const std::vector<int>& h = steps->steps;
+      const long last = moving.last_collision(*ta.robot, ta.prm->roadmap().vertex(ta.goal));
+      const int hold = last < 0 ? 0 : static_cast<int>(last / sub) + 1;
+      const int max_step =
+          std::max(max_arrival, hold) + 4 * std::max(0, h[static_cast<size_t>(ta.start)]) + 20;
       const Prm& prm = *ta.prm;
-      const long last = moving.last_collision(robot, rm.vertex(ta.goal));
-      SpaceTimeQuery q;
-      q.roadmap = &rm;
-      q.start = ta.start;
-      q.goal = ta.goal;
-      q.heuristic = &h;
-      q.allow_wait = o.allow_wait;
-      q.goal_hold_from = last < 0 ? 0 : static_cast<int>(last / sub) + 1;
-      q.max_step = std::max(max_arrival, q.goal_hold_from) +
-                   4 * std::max(0, h[static_cast<size_t>(ta.start)]) + 20;
-      q.stop = stop.fn();
-      q.motion_ok = [&](int u, int v, int t0, int steps) {
-        const Config& a = rm.vertex(u);
-        const Config& b = rm.vertex(v);
-        const long n = static_cast<long>(steps) * sub;
-        for (long k = 0; k <= n; ++k) {
-          const Config c =
-              prm.model().interpolate(a, b, static_cast<double>(k) / static_cast<double>(n));
-          if (moving.collides(robot, c, static_cast<long>(t0) * sub + k)) return false;
-        }
-        return true;
-      };
-      const SpaceTimeResult r = space_time_astar(q);
+      const SpaceTimeResult r = plan_avoiding(ta, moving, o.allow_wait, max_step, stop.fn());
       if (r.found) {
         moving.add(ta.robot, sample_path(prm, r.path, sub));
         plan.agents.push_back(to_agent_path(ta.agent->id, prm, r.path, o.time_step));

@@ -56,6 +56,7 @@ uint64_t request_fingerprint(const Team& team) {
   h.f64(o.suboptimality);
   h.f64(o.low_level_suboptimality);
   h.u64(static_cast<uint64_t>(o.certify_limit));
+  h.u64(static_cast<uint64_t>(o.improve_rounds));
   h.u64(obstacles_signature(sc.workspace));
   h.u64(team.agents().size());
   for (const TeamAgent& ta : team.agents()) {

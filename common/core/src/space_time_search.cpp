@@ -35,6 +35,17 @@ struct NodeOrder {
   }
 };
 
+// The earliest step at which a walk through (vertex, g) can come to rest at
+// the goal (h is admissible; at the goal, not before goal_hold_from), or -1
+// where the goal is unreachable. A state from which this is later than
+// max_step leads to no walk the search may return, so it is never pushed, and
+// its motion never checked.
+int earliest_arrival(const SpaceTimeQuery& q, int vertex, int g) {
+  const int hv = (*q.heuristic)[static_cast<size_t>(vertex)];
+  if (hv < 0) return -1;
+  return g + std::max(hv, vertex == q.goal ? std::max(0, q.goal_hold_from - g) : 0);
+}
+
 // The walk ending at store[index], into `result`.
 void found_at(const std::vector<Node>& store, int index, SpaceTimeResult* result) {
   for (int i = index; i >= 0; i = store[static_cast<size_t>(i)].parent) {
@@ -239,7 +250,8 @@ SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
     }
     auto try_move = [&](int to, int steps) {
       const int g = node.g + steps;
-      if (g > q.max_step) return;
+      const int arrival = earliest_arrival(q, to, g);
+      if (arrival < 0 || arrival > q.max_step) return;
       auto it = states.find(key(to, g));
       if (it != states.end() &&
           (it->second.expanded || it->second.best_conflicts <= node.conflicts))
@@ -308,7 +320,8 @@ SpaceTimeResult space_time_astar(const SpaceTimeQuery& q) {
     }
     auto try_move = [&](int to, int steps) {
       const int g = node.g + steps;
-      if (g > q.max_step || expanded.count(key(to, g)) ||
+      const int arrival = earliest_arrival(q, to, g);
+      if (arrival < 0 || arrival > q.max_step || expanded.count(key(to, g)) ||
           known_at_least_as_good(to, g, node.conflicts))
         return;
       if (!q.motion_ok(node.vertex, to, node.g, steps)) return;

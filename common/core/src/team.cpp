@@ -90,10 +90,10 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
   }
   if (!std::isfinite(o.suboptimality) || o.suboptimality < 1.0 ||
       !std::isfinite(o.low_level_suboptimality) || o.low_level_suboptimality < 1.0 ||
-      o.certify_limit < 0) {
+      o.certify_limit < 0 || o.improve_rounds < 0) {
     return invalid("invalid_option",
-                   "planner.suboptimality and low_level_suboptimality must be at least 1 and "
-                   "certify_limit not negative");
+                   "planner.suboptimality and low_level_suboptimality must be at least 1, and "
+                   "certify_limit and improve_rounds not negative");
   }
   const Workspace& ws = sc.workspace;
   if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() ||
@@ -275,23 +275,56 @@ std::map<std::string, long> Team::roadmap_sizes() const {
   return sizes;
 }
 
+namespace {
+
+bool boxes_overlap(const Aabb& a, const Aabb& b) {
+  return (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
+}
+
+}  // namespace
+
+std::shared_ptr<const TimedObstacles::Track> TimedObstacles::track(
+    std::shared_ptr<const MountedRobot> robot, std::vector<Config> samples) {
+  auto t = std::make_shared<Track>();
+  t->robot = std::move(robot);
+  t->samples = std::move(samples);
+  t->placed.resize(t->samples.size());
+  t->boxes.reserve(t->samples.size());
+  for (size_t k = 0; k < t->samples.size(); ++k) {
+    t->placed[k].robot = t->robot.get();
+    t->boxes.push_back(robot_aabb(*t->robot, t->samples[k], &t->placed[k].transforms));
+  }
+  return t;
+}
+
 void TimedObstacles::add(std::shared_ptr<const MountedRobot> robot, std::vector<Config> samples) {
-  entries_.push_back({std::move(robot), std::move(samples)});
+  add(track(std::move(robot), std::move(samples)));
+}
+
+void TimedObstacles::add(std::shared_ptr<const Track> track) {
+  tracks_.push_back(std::move(track));
 }
 
 bool TimedObstacles::collides(const MountedRobot& robot, const Config& q, long k) const {
-  for (const Entry& e : entries_) {
-    const size_t idx = std::min(static_cast<size_t>(k), e.samples.size() - 1);
-    if (robots_collide(robot, q, *e.robot, e.samples[idx])) return true;
+  thread_local PlacedRobot me;
+  me.robot = &robot;
+  const Aabb box = robot_aabb(robot, q, &me.transforms);
+  for (const auto& t : tracks_) {
+    const size_t idx = std::min(static_cast<size_t>(k), t->samples.size() - 1);
+    if (boxes_overlap(box, t->boxes[idx]) && robots_collide(me, t->placed[idx])) return true;
   }
   return false;
 }
 
 long TimedObstacles::last_collision(const MountedRobot& robot, const Config& q) const {
+  PlacedRobot me;
+  me.robot = &robot;
+  const Aabb box = robot_aabb(robot, q, &me.transforms);
   long last = -1;
-  for (const Entry& e : entries_) {
-    for (long k = static_cast<long>(e.samples.size()) - 1; k > last; --k) {
-      if (robots_collide(robot, q, *e.robot, e.samples[static_cast<size_t>(k)])) {
+  for (const auto& t : tracks_) {
+    for (long k = static_cast<long>(t->samples.size()) - 1; k > last; --k) {
+      const auto idx = static_cast<size_t>(k);
+      if (boxes_overlap(box, t->boxes[idx]) && robots_collide(me, t->placed[idx])) {
         last = k;
         break;
       }
@@ -302,7 +335,7 @@ long TimedObstacles::last_collision(const MountedRobot& robot, const Config& q) 
 
 long TimedObstacles::horizon() const {
   long h = 0;
-  for (const Entry& e : entries_) h = std::max(h, static_cast<long>(e.samples.size()) - 1);
+  for (const auto& t : tracks_) h = std::max(h, static_cast<long>(t->samples.size()) - 1);
   return h;
 }
 
@@ -319,6 +352,37 @@ std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& p
     }
   }
   return out;
+}
+
+SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
+                              int max_step, const StopFn& stop) {
+  const Prm& prm = *agent.prm;
+  const Roadmap& rm = prm.roadmap();
+  const MountedRobot& robot = *agent.robot;
+  const int sub = moving.substeps();
+  const std::shared_ptr<const StepsToGoal> h = prm.steps_to(agent.goal);
+  const long last = moving.last_collision(robot, rm.vertex(agent.goal));
+  SpaceTimeQuery q;
+  q.roadmap = &rm;
+  q.start = agent.start;
+  q.goal = agent.goal;
+  q.heuristic = &h->steps;
+  q.allow_wait = allow_wait;
+  q.goal_hold_from = last < 0 ? 0 : static_cast<int>(last / sub) + 1;
+  q.max_step = max_step;
+  q.stop = stop;
+  q.motion_ok = [&](int u, int v, int t0, int steps) {
+    const Config& a = rm.vertex(u);
+    const Config& b = rm.vertex(v);
+    const long n = static_cast<long>(steps) * sub;
+    for (long k = 0; k <= n; ++k) {
+      const Config c =
+          prm.model().interpolate(a, b, static_cast<double>(k) / static_cast<double>(n));
+      if (moving.collides(robot, c, static_cast<long>(t0) * sub + k)) return false;
+    }
+    return true;
+  };
+  return space_time_astar(q);
 }
 
 AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<TimedState>& path,

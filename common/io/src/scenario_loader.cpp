@@ -334,7 +334,7 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   r.only_keys(n,
               {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit",
                "allow_wait", "seed", "roadmap_samples", "growth_samples", "neighbors",
-               "certify_limit", "suboptimality", "low_level_suboptimality"},
+               "certify_limit", "suboptimality", "low_level_suboptimality", "improve_rounds"},
               p);
   if (n["algorithm"]) {
     const std::string a = r.text(n["algorithm"], "planner.algorithm");
@@ -388,6 +388,9 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
     o.certify_limit = static_cast<int>(r.integer(n["certify_limit"], "planner.certify_limit", 0));
   if (n["neighbors"])
     o.neighbors = static_cast<int>(r.integer(n["neighbors"], "planner.neighbors", 1));
+  if (n["improve_rounds"])
+    o.improve_rounds =
+        static_cast<int>(r.integer(n["improve_rounds"], "planner.improve_rounds", 0));
   return o;
 }
 

@@ -50,6 +50,11 @@ struct CbsMpStats {
   long touch_expansions = 0;
   long touch_found = 0;
   long target_splits = 0;  // conflicts with a robot resting at its goal (see first_conflict)
+  // Focal mode's improvement phase (see query_cbs_mp): replans tried, and
+  // those that arrived earlier and were kept.
+  long improve_calls = 0;
+  long improved_paths = 0;
+  double improve_s = 0;
 };
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr,

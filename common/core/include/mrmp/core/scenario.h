@@ -53,6 +53,8 @@ struct PlannerOptions {
   // up to `suboptimality` (1: exact A*, the earliest arrival)
   double low_level_suboptimality = 1.0;
   int certify_limit = 256;  // CBS-MP: conflict-tree nodes spent proving optimality (0: none)
+  // CBS-MP focal mode: rounds of the improvement phase after the search (0: none)
+  int improve_rounds = 4;
 };
 
 struct Scenario {

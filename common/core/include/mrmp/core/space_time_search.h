@@ -33,7 +33,9 @@ struct SpaceTimeQuery {
   // Steps to the goal per vertex (reverse Dijkstra), -1 where unreachable: the admissible
   // heuristic.
   const std::vector<int>* heuristic = nullptr;
-  int max_step = 1000;      // horizon: states later than this are not expanded
+  // Horizon: no walk arriving later is returned, and no state from which the
+  // heuristic says the goal cannot be reached by then is pushed.
+  int max_step = 1000;
   bool allow_wait = false;  // wait actions of one step
   int goal_hold_from = 0;   // earliest arrival step after which staying at the goal is safe
   // Motion u -> v departing at step t0 and taking `steps` (u == v: a wait of one step).

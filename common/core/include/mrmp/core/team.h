@@ -17,6 +17,7 @@
 #include "mrmp/core/plan_memo.h"
 #include "mrmp/core/roadmap.h"
 #include "mrmp/core/scenario.h"
+#include "mrmp/core/space_time_search.h"
 
 namespace mrmp {
 
@@ -177,9 +178,21 @@ class Team {
 // a robot stays where it is.
 class TimedObstacles {
  public:
+  // One robot's timed path, placed at every sample once: `samples[k]` is the
+  // configuration at sub-step k, `placed[k]` its shapes there and `boxes[k]`
+  // their bounds (a filter in front of the narrow phase).
+  struct Track {
+    std::shared_ptr<const MountedRobot> robot;
+    std::vector<Config> samples;
+    std::vector<PlacedRobot> placed;
+    std::vector<Aabb> boxes;
+  };
+  static std::shared_ptr<const Track> track(std::shared_ptr<const MountedRobot> robot,
+                                            std::vector<Config> samples);
+
   explicit TimedObstacles(int substeps_per_step = 10) : substeps_(substeps_per_step) {}
-  // `samples[k]` is the configuration at sub-step k.
   void add(std::shared_ptr<const MountedRobot> robot, std::vector<Config> samples);
+  void add(std::shared_ptr<const Track> track);
   // True if `robot` at q touches any obstacle robot at sub-step k.
   bool collides(const MountedRobot& robot, const Config& q, long substep) const;
   // Last sub-step at which `robot` resting at q touches an obstacle robot, or -1.
@@ -188,20 +201,22 @@ class TimedObstacles {
   long horizon() const;  // last sub-step at which any obstacle still moves
 
  private:
-  struct Entry {
-    std::shared_ptr<const MountedRobot> robot;
-    std::vector<Config> samples;
-  };
   int substeps_;
-  std::vector<Entry> entries_;
+  std::vector<std::shared_ptr<const Track>> tracks_;
 };
 
 // Configurations of a timed roadmap path at every sub-step up to its arrival.
-std::vector<Config> sample_path(const Prm& prm, const std::vector<struct TimedState>& path,
-                                int substeps);
+std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& path, int substeps);
+
+// The earliest-arriving timed walk of `agent` on its roadmap that touches no
+// robot of `moving` at any sub-step and then rests at its goal without
+// touching them; no state later than `max_step` is expanded. DecoupledPRM
+// plans each agent this way, and CBS-MP's improvement phase replans one.
+SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
+                              int max_step, const StopFn& stop);
 
 // Converts a timed roadmap path into plan waypoints.
-AgentPath to_agent_path(const std::string& id, const Prm& prm,
-                        const std::vector<struct TimedState>& path, double time_step);
+AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<TimedState>& path,
+                        double time_step);
 
 }  // namespace mrmp
