@@ -70,6 +70,7 @@ struct PaperArgs {
   int fixed_ct_limit = 1 << 20;  // Scenario IV: conflict-tree limit of the fixed-roadmap query
   double suboptimality = 1.0;    // the paper's CBS: plain best-first
   double low_level_suboptimality = 1.0;  // CBS-MP's low level: exact A* (ECBS above 1)
+  int improve_rounds = PlannerOptions{}.improve_rounds;  // CBS-MP focal mode's improvement phase
   bool no_skip = false;
 };
 
@@ -280,6 +281,7 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
         sc.planner.time_limit = a.time_limit;
         sc.planner.suboptimality = a.suboptimality;
         sc.planner.low_level_suboptimality = a.low_level_suboptimality;
+        sc.planner.improve_rounds = a.improve_rounds;
         const auto t0 = Clock::now();
         const double c0 = cpu_seconds();
         const Plan plan = plan_team(sc);
@@ -323,6 +325,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
     sc.planner.time_limit = a.time_limit;
     sc.planner.suboptimality = a.suboptimality;
     sc.planner.low_level_suboptimality = a.low_level_suboptimality;
+    sc.planner.improve_rounds = a.improve_rounds;
     sc.planner.roadmap_samples = sizes.front();
     sc.planner.conflict_tree_limit = a.fixed_ct_limit;
     if (auto err = Team::check_request(sc)) {
@@ -533,6 +536,8 @@ std::string command_line(const PaperArgs& a) {
   if (a.suboptimality != 1.0) s << " --suboptimality " << a.suboptimality;
   if (a.low_level_suboptimality != 1.0)
     s << " --low-level-suboptimality " << a.low_level_suboptimality;
+  if (a.improve_rounds != PlannerOptions{}.improve_rounds)
+    s << " --improve-rounds " << a.improve_rounds;
   if (a.no_skip) s << " --no-skip";
   s << " --out " << a.out;
   if (a.plots) s << " --plots";
@@ -583,7 +588,8 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
   f << "- finished: " << utc_now() << ", " << fmt(total_s, 0) << " s in all\n";
   f << "- seeds " << a.first_seed << ".." << a.first_seed + a.seeds - 1 << ", time limit "
     << fmt(a.time_limit, 0) << " s per " << (iv ? "query" : "request") << "; CBS-MP suboptimality "
-    << fmt(a.suboptimality, 2) << ", low level " << fmt(a.low_level_suboptimality, 2) << "\n";
+    << fmt(a.suboptimality, 2) << ", low level " << fmt(a.low_level_suboptimality, 2)
+    << ", improvement rounds " << a.improve_rounds << "\n";
   long solved = 0, validated = 0, rejected = 0;
   for (const Run& r : runs) {
     solved += r.solved;
@@ -713,11 +719,12 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
                                           "validation time REAL"};
   for (const std::string& alg : planners) {
     f << paper_name(alg) << "\n";
-    f << "6 common properties\n";
+    f << "7 common properties\n";
     f << "allow_wait = 0\n";
     f << "conflict_tree_limit = " << (iv ? a.fixed_ct_limit : (a.scenario == 2 ? 16 : 64)) << "\n";
     f << "suboptimality = " << a.suboptimality << "\n";
     f << "low_level_suboptimality = " << a.low_level_suboptimality << "\n";
+    f << "improve_rounds = " << a.improve_rounds << "\n";
     f << "time_step = 0.1\n";
     f << "growth = " << (iv ? "none (fixed roadmaps)" : "200 samples per round") << "\n";
     f << props.size() << " properties for each run\n";
@@ -900,6 +907,10 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
   cmd->add_option("--low-level-suboptimality", args->low_level_suboptimality,
                   "CBS-MP low level's focal bound, up to --suboptimality (ECBS; 1: exact A*)")
       ->capture_default_str();
+  cmd->add_option("--improve-rounds", args->improve_rounds,
+                  "CBS-MP focal mode: rounds of the improvement phase (0: none)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-skip", args->no_skip,
                 "keep running an algorithm at larger sizes after it solved no seed at a size");
   cmd->callback([args, exit_code] { *exit_code = run_paper(*args); });

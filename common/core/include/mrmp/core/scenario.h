@@ -54,7 +54,7 @@ struct PlannerOptions {
   double low_level_suboptimality = 1.0;
   int certify_limit = 256;  // CBS-MP: conflict-tree nodes spent proving optimality (0: none)
   // CBS-MP focal mode: rounds of the improvement phase after the search (0: none)
-  int improve_rounds = 4;
+  int improve_rounds = 1;
 };
 
 struct Scenario {
