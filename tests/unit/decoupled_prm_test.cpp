@@ -9,6 +9,7 @@
 
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/space_time_search.h"
+#include "mrmp/core/team.h"
 #include "mrmp/io/scenario_loader.h"
 #include "test_util.h"
 
@@ -375,6 +376,104 @@ TEST(SpaceTimeSearchProperty, LazyMotionChecksDoNotChangeTheFocalSearch) {
     RC_ASSERT(lazy.lower_bound == eager.lower_bound);
     RC_ASSERT(lazy.conflicts == eager.conflicts);
     RC_ASSERT(lazy.path == eager.path);
+  });
+  EXPECT_TRUE(ok);
+}
+
+// Exact A* on random roadmaps, time-dependent constraints, horizons and goal
+// holds, against a breadth-first sweep over (vertex, step) written here: the
+// earliest arrival is the same, and none is found exactly when the sweep finds
+// none by the horizon. (The search prunes states that cannot arrive by
+// max_step; this is what may not change.)
+TEST(SpaceTimeSearchProperty, ExactSearchFindsTheEarliestArrivalWithinTheHorizon) {
+  const RobotModel model = point_model();
+  const bool ok = rc::check("random roadmaps, constraints and horizons", [&] {
+    const int n = *rc::gen::inRange(4, 25);
+    Roadmap rm(model);
+    for (int i = 0; i < n; ++i) rm.add_vertex(Config::Constant(2, static_cast<double>(i)));
+    for (int i = 1; i < n; ++i)
+      rm.add_edge(*rc::gen::inRange(0, i), i, *rc::gen::inRange(1, 4), 1.0);
+    const int extra = *rc::gen::inRange(0, 2 * n);
+    for (int e = 0; e < extra; ++e) {
+      const int a = *rc::gen::inRange(0, n);
+      const int b = *rc::gen::inRange(0, n);
+      if (a != b) rm.add_edge(a, b, *rc::gen::inRange(1, 4), 1.0);
+    }
+    const int goal = *rc::gen::inRange(1, n);
+    const std::vector<int> h = steps_to_goal(rm, goal);
+    const uint64_t salt = *rc::gen::inRange<uint64_t>(1, 1u << 30);
+    SpaceTimeQuery q = random_query(goal, h);
+    q.roadmap = &rm;
+    q.max_step = *rc::gen::inRange(0, 40);
+    q.motion_ok = [&](int u, int v, int t0, int) { return scramble(salt, u, v, t0) % 4 != 0; };
+    const SpaceTimeResult r = space_time_astar(q);
+    // The sweep: at[t][v] when some walk obeying the constraints is at v at step t.
+    std::vector<std::vector<bool>> at(static_cast<size_t>(q.max_step) + 1,
+                                      std::vector<bool>(static_cast<size_t>(n), false));
+    at[0][0] = true;
+    int earliest = -1;
+    for (int t = 0; t <= q.max_step && earliest < 0; ++t) {
+      for (int v = 0; v < n; ++v) {
+        if (!at[static_cast<size_t>(t)][static_cast<size_t>(v)]) continue;
+        if (v == goal && t >= q.goal_hold_from) earliest = t;
+        auto reach = [&](int to, int steps) {
+          if (t + steps <= q.max_step && q.motion_ok(v, to, t, steps))
+            at[static_cast<size_t>(t + steps)][static_cast<size_t>(to)] = true;
+        };
+        if (q.allow_wait) reach(v, 1);
+        for (const RoadmapEdge& e : rm.edges(v)) reach(e.to, e.steps);
+      }
+    }
+    RC_CLASSIFY(earliest >= 0, "arrives in time");
+    RC_ASSERT(r.found == (earliest >= 0));
+    if (r.found) RC_ASSERT(r.path.back().step == earliest);
+  });
+  EXPECT_TRUE(ok);
+}
+
+// Moving obstacles answer as pairwise FCL checks do: their per-sample boxes
+// only filter, on random placements of a planar arm against two box robots
+// on random timed tracks.
+TEST(TimedObstaclesProperty, BoxFilterGivesThePairwiseAnswer) {
+  const Scenario sc = io::load_scenario(example("four-arms.yaml"));
+  const Scenario boxes = io::load_scenario(example("crossing-8.yaml"));
+  Team arms(sc), crossing(boxes);
+  const MountedRobot& arm = *arms.agents()[0].robot;
+  const auto box0 = crossing.agents()[0].robot;
+  const auto box1 = crossing.agents()[1].robot;
+  const bool ok = rc::check("random placements", [&] {
+    const Vec3 base = arm.base_pose().xyz;
+    auto near = [&](double spread) {
+      Config q(2);
+      q << base.x() + 0.1 * *rc::gen::inRange(-20, 21) * spread,
+          base.y() + 0.1 * *rc::gen::inRange(-20, 21) * spread;
+      return q;
+    };
+    std::vector<Config> t0, t1;
+    const int len0 = *rc::gen::inRange(1, 12), len1 = *rc::gen::inRange(1, 12);
+    for (int k = 0; k < len0; ++k) t0.push_back(near(1.0));
+    for (int k = 0; k < len1; ++k) t1.push_back(near(1.0));
+    TimedObstacles moving(10);
+    moving.add(box0, t0);
+    moving.add(box1, t1);
+    Config q(2);
+    q << 0.1 * *rc::gen::inRange(-31, 32), 0.1 * *rc::gen::inRange(-25, 26);
+    const long k = *rc::gen::inRange(0, 15);
+    auto at = [](const std::vector<Config>& t, long i) {
+      return t[static_cast<size_t>(std::min<long>(i, static_cast<long>(t.size()) - 1))];
+    };
+    const bool pairwise =
+        robots_collide(arm, q, *box0, at(t0, k)) || robots_collide(arm, q, *box1, at(t1, k));
+    RC_CLASSIFY(pairwise, "touching");
+    RC_ASSERT(moving.collides(arm, q, k) == pairwise);
+    // The last of each track's own samples that touches q (goals never
+    // overlap, so no track ends touching a goal).
+    long last = -1;
+    for (size_t i = 0; i < t0.size(); ++i)
+      if (robots_collide(arm, q, *box0, t0[i])) last = std::max(last, static_cast<long>(i));
+    for (size_t i = 0; i < t1.size(); ++i)
+      if (robots_collide(arm, q, *box1, t1[i])) last = std::max(last, static_cast<long>(i));
+    RC_ASSERT(moving.last_collision(arm, q) == last);
   });
   EXPECT_TRUE(ok);
 }
