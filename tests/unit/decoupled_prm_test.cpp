@@ -257,6 +257,22 @@ uint64_t scramble(uint64_t salt, int u, int v, int t0) {
   return x >> 40;
 }
 
+// A random connected roadmap of 4 to max_vertices - 1 vertices (a random
+// tree, then random extra edges; 1 to 3 steps each), inside a property.
+Roadmap random_roadmap(const RobotModel& model, int max_vertices) {
+  const int n = *rc::gen::inRange(4, max_vertices);
+  Roadmap rm(model);
+  for (int i = 0; i < n; ++i) rm.add_vertex(Config::Constant(2, static_cast<double>(i)));
+  for (int i = 1; i < n; ++i) rm.add_edge(*rc::gen::inRange(0, i), i, *rc::gen::inRange(1, 4), 1.0);
+  const int extra = *rc::gen::inRange(0, 2 * n);
+  for (int e = 0; e < extra; ++e) {
+    const int a = *rc::gen::inRange(0, n);
+    const int b = *rc::gen::inRange(0, n);
+    if (a != b) rm.add_edge(a, b, *rc::gen::inRange(1, 4), 1.0);
+  }
+  return rm;
+}
+
 // A query from vertex 0 to `goal`, with a random choice of waits and of the
 // step from which the goal can be held (inside a property).
 SpaceTimeQuery random_query(int goal, const std::vector<int>& h) {
@@ -277,17 +293,8 @@ SpaceTimeQuery random_query(int goal, const std::vector<int>& h) {
 TEST(SpaceTimeSearchProperty, FocalIsBoundedAndObeysItsConstraints) {
   const RobotModel model = point_model();
   const bool ok = rc::check("random roadmaps, constraints and conflicts", [&] {
-    const int n = *rc::gen::inRange(4, 30);
-    Roadmap rm(model);
-    for (int i = 0; i < n; ++i) rm.add_vertex(Config::Constant(2, static_cast<double>(i)));
-    for (int i = 1; i < n; ++i)
-      rm.add_edge(*rc::gen::inRange(0, i), i, *rc::gen::inRange(1, 4), 1.0);
-    const int extra = *rc::gen::inRange(0, 2 * n);
-    for (int e = 0; e < extra; ++e) {
-      const int a = *rc::gen::inRange(0, n);
-      const int b = *rc::gen::inRange(0, n);
-      if (a != b) rm.add_edge(a, b, *rc::gen::inRange(1, 4), 1.0);
-    }
+    const Roadmap rm = random_roadmap(model, 30);
+    const int n = rm.num_vertices();
     const int goal = *rc::gen::inRange(1, n);
     const std::vector<int> h = steps_to_goal(rm, goal);
     const uint64_t salt = *rc::gen::inRange<uint64_t>(1, 1u << 30);
@@ -388,17 +395,8 @@ TEST(SpaceTimeSearchProperty, LazyMotionChecksDoNotChangeTheFocalSearch) {
 TEST(SpaceTimeSearchProperty, ExactSearchFindsTheEarliestArrivalWithinTheHorizon) {
   const RobotModel model = point_model();
   const bool ok = rc::check("random roadmaps, constraints and horizons", [&] {
-    const int n = *rc::gen::inRange(4, 25);
-    Roadmap rm(model);
-    for (int i = 0; i < n; ++i) rm.add_vertex(Config::Constant(2, static_cast<double>(i)));
-    for (int i = 1; i < n; ++i)
-      rm.add_edge(*rc::gen::inRange(0, i), i, *rc::gen::inRange(1, 4), 1.0);
-    const int extra = *rc::gen::inRange(0, 2 * n);
-    for (int e = 0; e < extra; ++e) {
-      const int a = *rc::gen::inRange(0, n);
-      const int b = *rc::gen::inRange(0, n);
-      if (a != b) rm.add_edge(a, b, *rc::gen::inRange(1, 4), 1.0);
-    }
+    const Roadmap rm = random_roadmap(model, 25);
+    const int n = rm.num_vertices();
     const int goal = *rc::gen::inRange(1, n);
     const std::vector<int> h = steps_to_goal(rm, goal);
     const uint64_t salt = *rc::gen::inRange<uint64_t>(1, 1u << 30);
