@@ -135,6 +135,12 @@ TEST(CbsMp, RequestOverLimitsIsInvalid) {
   sc.planner.time_limit = 10;
   sc.planner.conflict_tree_limit = 0;
   EXPECT_EQ(plan_cbs_mp(sc).status, Status::kInvalidRequest);
+  sc.planner.conflict_tree_limit = 64;
+  sc.planner.improve_rounds = -1;
+  const Plan negative = plan_cbs_mp(sc);
+  EXPECT_EQ(negative.status, Status::kInvalidRequest);
+  ASSERT_TRUE(negative.error.has_value());
+  EXPECT_EQ(negative.error->code, "invalid_option");
 }
 
 TEST(CbsMp, CancelFlagStopsThePlanner) {

@@ -151,6 +151,12 @@ TEST(ScenarioLoader, PlannerSectionIsOptional) {
   EXPECT_EQ(sc.planner.seed, 1u);
 }
 
+TEST(ScenarioLoader, ImproveRoundsDefaultsToOneAndParses) {
+  EXPECT_EQ(parse(kBase).planner.improve_rounds, 1);
+  const Scenario off = parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  improve_rounds: 0\n"));
+  EXPECT_EQ(off.planner.improve_rounds, 0);
+}
+
 TEST(ScenarioLoader, EveryBundledExampleLoads) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
@@ -453,6 +459,12 @@ TEST(ScenarioErrors, BoundsMinNotBelowMax) {
 TEST(ScenarioErrors, UnknownAlgorithm) {
   const std::string text = edit(kBase, "  seed: 5\n", "  seed: 5\n  algorithm: a-star\n");
   expect_error(text, "planner.algorithm", "unknown algorithm 'a-star'", line_of(text, "a-star"));
+}
+
+TEST(ScenarioErrors, NegativeImproveRounds) {
+  const std::string text = edit(kBase, "  seed: 5\n", "  seed: 5\n  improve_rounds: -1\n");
+  expect_error(text, "planner.improve_rounds", "must be at least 0",
+               line_of(text, "improve_rounds"));
 }
 
 TEST(ScenarioErrors, NotANumber) {
