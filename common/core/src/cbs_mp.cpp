@@ -845,8 +845,9 @@ void improve_plan(Team& team, const Termination& stop, int rounds,
         if (b != a) moving.add(tracks[b]);
       }
       ++stats.improve_calls;
+      const int hold = moving.rest_step(*ta.robot, ta.prm->roadmap().vertex(ta.goal));
       SpaceTimeResult r =
-          plan_avoiding(ta, moving, team.options().allow_wait, arrival - 1, stop.fn());
+          plan_avoiding(ta, moving, team.options().allow_wait, hold, arrival - 1, stop.fn());
       stats.low_level_expansions += r.expansions;
       if (!r.found || r.path.back().step >= arrival) continue;
       paths[a] = std::move(r.path);

@@ -24,12 +24,11 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
                                                 "deadline or cancel while planning", ta.agent->id});
       const std::shared_ptr<const StepsToGoal> steps = ta.prm->steps_to(ta.goal);
       const std::vector<int>& h = steps->steps;
-      const long last = moving.last_collision(*ta.robot, ta.prm->roadmap().vertex(ta.goal));
-      const int hold = last < 0 ? 0 : static_cast<int>(last / sub) + 1;
+      const int hold = moving.rest_step(*ta.robot, ta.prm->roadmap().vertex(ta.goal));
       const int max_step =
           std::max(max_arrival, hold) + 4 * std::max(0, h[static_cast<size_t>(ta.start)]) + 20;
       const Prm& prm = *ta.prm;
-      const SpaceTimeResult r = plan_avoiding(ta, moving, o.allow_wait, max_step, stop.fn());
+      const SpaceTimeResult r = plan_avoiding(ta, moving, o.allow_wait, hold, max_step, stop.fn());
       if (r.found) {
         moving.add(ta.robot, sample_path(prm, r.path, sub));
         plan.agents.push_back(to_agent_path(ta.agent->id, prm, r.path, o.time_step));

@@ -333,6 +333,11 @@ long TimedObstacles::last_collision(const MountedRobot& robot, const Config& q) 
   return last;
 }
 
+int TimedObstacles::rest_step(const MountedRobot& robot, const Config& q) const {
+  const long last = last_collision(robot, q);
+  return last < 0 ? 0 : static_cast<int>(last / substeps_) + 1;
+}
+
 long TimedObstacles::horizon() const {
   long h = 0;
   for (const auto& t : tracks_) h = std::max(h, static_cast<long>(t->samples.size()) - 1);
@@ -355,20 +360,19 @@ std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& p
 }
 
 SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
-                              int max_step, const StopFn& stop) {
+                              int goal_hold_from, int max_step, const StopFn& stop) {
   const Prm& prm = *agent.prm;
   const Roadmap& rm = prm.roadmap();
   const MountedRobot& robot = *agent.robot;
   const int sub = moving.substeps();
   const std::shared_ptr<const StepsToGoal> h = prm.steps_to(agent.goal);
-  const long last = moving.last_collision(robot, rm.vertex(agent.goal));
   SpaceTimeQuery q;
   q.roadmap = &rm;
   q.start = agent.start;
   q.goal = agent.goal;
   q.heuristic = &h->steps;
   q.allow_wait = allow_wait;
-  q.goal_hold_from = last < 0 ? 0 : static_cast<int>(last / sub) + 1;
+  q.goal_hold_from = goal_hold_from;
   q.max_step = max_step;
   q.stop = stop;
   q.motion_ok = [&](int u, int v, int t0, int steps) {

@@ -197,6 +197,9 @@ class TimedObstacles {
   bool collides(const MountedRobot& robot, const Config& q, long substep) const;
   // Last sub-step at which `robot` resting at q touches an obstacle robot, or -1.
   long last_collision(const MountedRobot& robot, const Config& q) const;
+  // The first whole step from which `robot` may rest at q for good: after
+  // last_collision's sub-step.
+  int rest_step(const MountedRobot& robot, const Config& q) const;
   int substeps() const { return substeps_; }
   long horizon() const;  // last sub-step at which any obstacle still moves
 
@@ -209,11 +212,12 @@ class TimedObstacles {
 std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& path, int substeps);
 
 // The earliest-arriving timed walk of `agent` on its roadmap that touches no
-// robot of `moving` at any sub-step and then rests at its goal without
-// touching them; no state later than `max_step` is expanded. DecoupledPRM
-// plans each agent this way, and CBS-MP's improvement phase replans one.
+// robot of `moving` at any sub-step and comes to rest at its goal no earlier
+// than `goal_hold_from` (moving.rest_step of the goal); no walk arriving after
+// `max_step` is returned. DecoupledPRM plans each agent this way, and CBS-MP's
+// improvement phase replans one.
 SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
-                              int max_step, const StopFn& stop);
+                              int goal_hold_from, int max_step, const StopFn& stop);
 
 // Converts a timed roadmap path into plan waypoints.
 AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<TimedState>& path,
