@@ -94,7 +94,7 @@ struct Run {
   double vertices_mean = 0;  // per agent roadmap
   long vertices_total = 0;   // over distinct roadmaps
   long samples = 0;          // Scenario IV: samples drawn per roadmap
-  double low_level_s = 0, conflict_s = 0, growth_s = 0;
+  double low_level_s = 0, conflict_s = 0, growth_s = 0, improve_s = 0;
   double validate_s = 0;
   bool late = false;  // solved, but after the time limit: counted as a timeout
   bool success() const { return solved && validated == 1 && !late; }
@@ -194,6 +194,7 @@ void fill_stats(Run& r, const Plan& plan, const Scenario& sc) {
   r.low_level_s = plan.stats.low_level_s;
   r.conflict_s = plan.stats.conflict_detection_s;
   r.growth_s = plan.stats.roadmap_growth_s;
+  r.improve_s = plan.stats.improve_s;
   double sum = 0;
   for (const auto& [id, v] : plan.stats.roadmap_vertices) sum += static_cast<double>(v);
   r.vertices_mean = plan.stats.roadmap_vertices.empty()
@@ -374,6 +375,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
           plan.stats.conflict_tree_nodes = stats.ct_expanded;
           plan.stats.low_level_s = stats.low_level_s;
           plan.stats.conflict_detection_s = stats.conflict_detection_s;
+          plan.stats.improve_s = stats.improve_s;
         } else {
           Termination stop(a.time_limit, nullptr);
           plan = query_decoupled_prm(team, stop, false);
@@ -401,7 +403,7 @@ struct Summary {
   double cpu_solved = std::nan("");
   double time_solved = std::nan(""), time_all = std::nan(""), cost = std::nan(""),
          bound = std::nan(""), vertices = std::nan(""), ct = std::nan(""), low_level = std::nan(""),
-         conflict = std::nan(""), growth = std::nan(""),
+         conflict = std::nan(""), growth = std::nan(""), improve = std::nan(""),
          speedup = std::nan("");  // median over seeds of t_alg / t_cbs-mp, where both succeed
   int speedup_pairs = 0;
 };
@@ -417,7 +419,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
       Summary s;
       s.size = size;
       s.algorithm = alg;
-      std::vector<double> cs, ts, ta, c, b, v, ct, ll, cd, gr, sp;
+      std::vector<double> cs, ts, ta, c, b, v, ct, ll, cd, gr, im, sp;
       for (const Run& r : runs) {
         if (r.size != size || r.algorithm != alg) continue;
         s.robots = r.robots;
@@ -440,6 +442,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
           ll.push_back(r.low_level_s);
           cd.push_back(r.conflict_s);
           gr.push_back(r.growth_s);
+          im.push_back(r.improve_s);
           if (alg != "cbs-mp") {
             for (const Run& o : runs) {
               if (o.size == size && o.algorithm == "cbs-mp" && o.seed == r.seed && o.success() &&
@@ -472,6 +475,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
       s.low_level = median(ll);
       s.conflict = median(cd);
       s.growth = median(gr);
+      s.improve = median(im);
       s.speedup = median(sp);
       s.speedup_pairs = static_cast<int>(sp.size());
       out.push_back(s);
@@ -486,7 +490,7 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
        "cpu_s,"
        "cost,lower_bound,conflict_tree_nodes,roadmap_growths,roadmap_vertices_mean,"
        "roadmap_vertices_total,roadmap_samples,low_level_s,conflict_detection_s,roadmap_growth_s,"
-       "validate_s,violation,late\n";
+       "validate_s,violation,late,improve_s\n";
   for (const Run& r : runs) {
     f << scenario << "," << r.size << "," << r.robots << "," << r.algorithm << "," << r.seed << ","
       << r.status << "," << csv_field(r.error) << "," << (r.solved ? 1 : 0) << ","
@@ -497,7 +501,8 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
       << csv_num(r.lower_bound) << "," << r.ct_nodes << "," << r.growths << ","
       << csv_num(r.vertices_mean) << "," << r.vertices_total << "," << r.samples << ","
       << csv_num(r.low_level_s) << "," << csv_num(r.conflict_s) << "," << csv_num(r.growth_s) << ","
-      << csv_num(r.validate_s) << "," << csv_field(r.violation) << "," << (r.late ? 1 : 0) << "\n";
+      << csv_num(r.validate_s) << "," << csv_field(r.violation) << "," << (r.late ? 1 : 0) << ","
+      << csv_num(r.improve_s) << "\n";
   }
 }
 
@@ -508,7 +513,7 @@ void write_summary_csv(const fs::path& file, int scenario, const std::vector<Sum
        "median_cost,"
        "median_lower_bound,median_roadmap_vertices,median_conflict_tree_nodes,"
        "median_low_level_s,median_conflict_detection_s,median_roadmap_growth_s,"
-       "median_speedup_of_cbs_mp,speedup_pairs\n";
+       "median_speedup_of_cbs_mp,speedup_pairs,median_improve_s\n";
   for (const Summary& s : sums) {
     const int ran = s.runs - s.skipped;
     f << scenario << "," << s.size << "," << s.robots << "," << s.algorithm << "," << s.runs << ","
@@ -518,7 +523,8 @@ void write_summary_csv(const fs::path& file, int scenario, const std::vector<Sum
       << csv_num(s.time_solved) << "," << csv_num(s.cpu_solved) << "," << csv_num(s.time_all) << ","
       << csv_num(s.cost) << "," << csv_num(s.bound) << "," << csv_num(s.vertices) << ","
       << csv_num(s.ct) << "," << csv_num(s.low_level) << "," << csv_num(s.conflict) << ","
-      << csv_num(s.growth) << "," << csv_num(s.speedup) << "," << s.speedup_pairs << "\n";
+      << csv_num(s.growth) << "," << csv_num(s.speedup) << "," << s.speedup_pairs << ","
+      << csv_num(s.improve) << "\n";
   }
 }
 
@@ -608,9 +614,9 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
   f << "| " << (iv ? "roadmap samples" : "robots") << " | algorithm | success | failures | "
     << (iv ? "query" : "planning")
     << " time [s] | CPU [s] | time, all [s] | cost [s] | lower bound [s] | "
-    << "roadmap vertices | CT nodes | low level [s] | conflicts [s] | growth [s] | speed-up of "
-       "CBS-MP |\n";
-  f << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    << "roadmap vertices | CT nodes | low level [s] | conflicts [s] | growth [s] | improve [s] | "
+       "speed-up of CBS-MP |\n";
+  f << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Summary& s : sums) {
     const int ran = s.runs - s.skipped;
     f << "| " << s.size << " | " << paper_name(s.algorithm) << " | " << s.validated << "/" << ran
@@ -618,6 +624,7 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
       << " | " << fmt(s.time_all) << " | " << fmt(s.cost, 1) << " | " << fmt(s.bound, 1) << " | "
       << fmt(s.vertices, 0) << " | " << fmt(s.ct, 0) << " | " << fmt(s.low_level) << " | "
       << fmt(s.conflict) << " | " << fmt(s.growth) << " | "
+      << (s.algorithm == "cbs-mp" ? fmt(s.improve) : std::string("-")) << " | "
       << (s.algorithm == "cbs-mp" || s.speedup_pairs == 0
               ? std::string("-")
               : fmt(s.speedup, 1) + "x (" + std::to_string(s.speedup_pairs) + ")")

@@ -12,6 +12,7 @@
 #include "mrmp/core/paper_scenarios.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/planner.h"
+#include "mrmp/io/plan_json.h"
 #include "mrmp/io/scenario_loader.h"
 #include "test_util.h"
 
@@ -245,11 +246,13 @@ TEST(CbsMp, ImprovementPhaseLowersTheFocalPlansCost) {
   const Plan before = query_cbs_mp(team, stop, false, &before_stats);
   expect_valid(sc, before);
   EXPECT_EQ(before_stats.improve_calls, 0);
+  EXPECT_EQ(before_stats.improve_s, 0.0);
   sc.planner.improve_rounds = 4;
   CbsMpStats stats;
   const Plan improved = query_cbs_mp(team, stop, false, &stats);
   expect_valid(sc, improved);
   EXPECT_GE(stats.improved_paths, 1);
+  EXPECT_GT(stats.improve_s, 0.0);
   EXPECT_LT(improved.cost, before.cost - 1e-9);
   EXPECT_DOUBLE_EQ(improved.lower_bound, before.lower_bound);
   // The same conflict tree under both: the phase only runs after it.
@@ -259,6 +262,13 @@ TEST(CbsMp, ImprovementPhaseLowersTheFocalPlansCost) {
   EXPECT_GT(before.cost, decoupled.cost);
   EXPECT_LE(improved.cost, decoupled.cost);
   test::expect_same_paths(improved, query_cbs_mp(team, stop, false, nullptr));
+  // The whole request reports the phase's time in its statistics, and the
+  // plan file carries it.
+  const Plan planned = plan_cbs_mp(sc);
+  expect_valid(sc, planned);
+  EXPECT_GT(planned.stats.improve_s, 0.0);
+  EXPECT_DOUBLE_EQ(io::plan_from_json(io::plan_to_json(planned)).stats.improve_s,
+                   planned.stats.improve_s);
 }
 
 // Roadmaps grown by one request: the same request again starts at their

@@ -1038,6 +1038,7 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     p.stats.conflict_detection_s = stats.conflict_detection_s;
     p.stats.roadmap_growth_s = stats.roadmap_growth_s;
     p.stats.roadmap_growths = stats.roadmap_growths;
+    p.stats.improve_s = stats.improve_s;
     return p;
   };
   if (auto err = Team::check_request(scenario, context.limits))

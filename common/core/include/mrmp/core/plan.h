@@ -45,6 +45,8 @@ struct PlanStats {
   double low_level_s = 0.0;
   double conflict_detection_s = 0.0;
   double roadmap_growth_s = 0.0;
+  // CBS-MP focal mode: the improvement phase after the search (improve_rounds).
+  double improve_s = 0.0;
   // The plan came from the plan memo (plan_memo.h): a repeated request on
   // unchanged roadmaps, answered without a search.
   bool reused = false;
