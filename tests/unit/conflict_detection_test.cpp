@@ -24,7 +24,11 @@ std::shared_ptr<const MountedRobot> holonomic_box(double side = 0.5) {
 }
 
 std::shared_ptr<const MountedRobot> planar_robot(double sx, double sy, bool two_shapes) {
-  std::vector<Shape> shapes{box(sx, sy, 0.4, Vec3(0, 0, 0.2))};
+  // Reserved, not brace-initialised then grown: GCC 12 at -O3 (Release) sees
+  // the reallocation as an out-of-bounds read (-Warray-bounds, a false positive).
+  std::vector<Shape> shapes;
+  shapes.reserve(2);
+  shapes.push_back(box(sx, sy, 0.4, Vec3(0, 0, 0.2)));
   if (two_shapes) shapes.push_back(box(0.2, 0.2, 0.2, Vec3(sx * 0.5, 0, 0.5)));
   auto model = std::make_shared<const RobotModel>("agv", RobotKind::kPlanar, shapes,
                                                   std::vector<Joint>{}, Eigen::Vector3d(1, 1, 1.5));
