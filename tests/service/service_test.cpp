@@ -47,7 +47,9 @@ TEST_F(Service, TeamRequestIsAnsweredWithValidPlans) {
 
 // The focal bounds travel with the request: the daemon plans crossing-8 in
 // ECBS mode and answers the plan that in-process planning with the same
-// options and seed gives.
+// options and seed gives. So does improve_rounds: with the improvement phase
+// off (-1 on the wire) the daemon answers the costlier plan that in-process
+// planning without the phase gives.
 TEST_F(Service, FocalBoundsReachThePlanner) {
   auto daemon = start_daemon();
   client::TeamClient team;
@@ -65,6 +67,21 @@ TEST_F(Service, FocalBoundsReachThePlanner) {
   ASSERT_EQ(local.status, Status::kSolved);
   EXPECT_NEAR(plan.cost, local.cost, 1e-9);
   expect_same_paths(local, plan);
+  Scenario off = sc;
+  off.planner.improve_rounds = 0;
+  const Plan local_off = plan_team(off);
+  ASSERT_EQ(local_off.status, Status::kSolved);
+  // On this seed the phase shortens a path: the two plans tell the field apart.
+  ASSERT_GT(local_off.cost, local.cost + 1e-9);
+  const msg::TeamRequest off_request = request_from(off);
+  ASSERT_EQ(off_request.options.improve_rounds, -1);
+  auto off_status = team.wait(team.submit(off_request), 90s);
+  ASSERT_TRUE(off_status) << daemon->log();
+  ASSERT_EQ(off_status->state, mrmp_msg_STATE_SOLVED) << off_status->error_code;
+  Plan plan_off = msg::assemble_plan(team.plans(*off_status, 10s));
+  expect_valid(off, plan_off);
+  EXPECT_NEAR(plan_off.cost, local_off.cost, 1e-9);
+  expect_same_paths(local_off, plan_off);
   sc.planner.suboptimality = 1.0;
   sc.planner.low_level_suboptimality = 1.0;
   const Plan exact = plan_team(sc);
@@ -220,6 +237,8 @@ TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
   add("focal bound below 1", "invalid_option", "", [](auto& r) { r.options.suboptimality = 0.5; });
   add("NaN low-level focal bound", "invalid_option", "",
       [](auto& r) { r.options.low_level_suboptimality = std::nan(""); });
+  add("negative improvement rounds", "invalid_option", "",
+      [](auto& r) { r.options.improve_rounds = -2; });
   add("unknown algorithm", "unknown_algorithm", "", [](auto& r) { r.options.algorithm = "rrt"; });
   add("unknown objective", "unknown_objective", "", [](auto& r) { r.options.objective = "speed"; });
   add("unknown team", "unknown_team", "", [](auto& r) {

@@ -167,6 +167,7 @@ TeamRequest from_msg(const mrmp_msg_TeamRequest& m) {
   r.options.allow_wait = o.allow_wait;
   r.options.suboptimality = o.suboptimality;
   r.options.low_level_suboptimality = o.low_level_suboptimality;
+  r.options.improve_rounds = o.improve_rounds;
   return r;
 }
 
@@ -337,6 +338,7 @@ Message<mrmp_msg_TeamRequest> to_msg(const TeamRequest& v) {
   m.options.allow_wait = o.allow_wait;
   m.options.suboptimality = o.suboptimality;
   m.options.low_level_suboptimality = o.low_level_suboptimality;
+  m.options.improve_rounds = o.improve_rounds;
   return out;
 }
 
@@ -467,6 +469,8 @@ TeamRequest team_request_for(const Scenario& sc) {
   req.options.allow_wait = sc.planner.allow_wait;
   req.options.suboptimality = sc.planner.suboptimality;
   req.options.low_level_suboptimality = sc.planner.low_level_suboptimality;
+  // On the wire 0 means the workspace's default, so no rounds travel as -1.
+  req.options.improve_rounds = sc.planner.improve_rounds == 0 ? -1 : sc.planner.improve_rounds;
   return req;
 }
 

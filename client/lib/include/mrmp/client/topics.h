@@ -106,6 +106,7 @@ struct RequestOptions {
   bool allow_wait = false;
   double suboptimality = 0.0;            // 0: default (1, plain CBS)
   double low_level_suboptimality = 0.0;  // 0: default (1, exact A*)
+  int improve_rounds = 0;                // 0: default (1); -1: none (0 rounds)
 };
 
 struct TeamRequest {
