@@ -400,7 +400,10 @@ TEST(CbsMpProperty, ValidAndNoWorseThanDecoupledOnTheSameRoadmaps) {
       a.goal << 0.5 + 0.1 * *rc::gen::inRange(0, 90), 9.5 - 1.0 * i;
     }
     if (Team::check_request(sc)) RC_DISCARD("overlapping starts or goals");
-    Termination stop(20, nullptr);
+    // A case that runs out of time is discarded (RC_PRE below), so the
+    // deadline only bounds what such a case costs: at 20 s, three timeouts
+    // and three cases over 8 s made up 95 of one run's 106 s (RC_PARAMS=seed=2).
+    Termination stop(8, nullptr);
     Team team(sc);
     if (team.prepare(stop, 0)) RC_DISCARD("start and goal not joined");
     const Plan cbs = query_cbs_mp(team, stop, false, nullptr);
