@@ -515,8 +515,14 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
   if (o.suboptimality != 0.0) sc.planner.suboptimality = o.suboptimality;
   if (o.low_level_suboptimality != 0.0)
     sc.planner.low_level_suboptimality = o.low_level_suboptimality;
-  // 0: the default; -1: none. Any other negative count is passed on for
-  // check_request to refuse with invalid_option.
+  // 0: the default; -1: none (on the wire 0 is taken for the default).
+  if (o.improve_rounds < -1) {
+    return RequestError{"invalid_option",
+                        "improve_rounds must be -1 (none), 0 (the workspace's default) or a "
+                        "positive number of rounds, got " +
+                            std::to_string(o.improve_rounds),
+                        ""};
+  }
   if (o.improve_rounds != 0)
     sc.planner.improve_rounds = o.improve_rounds == -1 ? 0 : o.improve_rounds;
   return job;
