@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# The test command (README.md): builds with warnings as errors and runs every
-# test, then builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs
+# The test command (README.md): builds (Release) with warnings as errors and
+# runs every test, then builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs
 # the unit tests again under them. Assumes deploy/install-deps.sh has run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${MRMP_JOBS:-2}"
 
-cmake -S . -B build -G Ninja -DMRMP_WERROR=ON
+# Release (-O3) here, -O2 under the sanitizers below: GCC's flow-based
+# warnings (-Warray-bounds, -Wstringop-overflow, ...) differ between the two.
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DMRMP_WERROR=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 

@@ -71,6 +71,7 @@ struct PaperArgs {
   double suboptimality = 1.0;    // the paper's CBS: plain best-first
   double low_level_suboptimality = 1.0;  // CBS-MP's low level: exact A* (ECBS above 1)
   int improve_rounds = PlannerOptions{}.improve_rounds;  // CBS-MP focal mode's improvement phase
+  int split_interval = PlannerOptions{}.split_interval;  // CBS-MP focal mode's split
   bool no_skip = false;
 };
 
@@ -283,6 +284,7 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
         sc.planner.suboptimality = a.suboptimality;
         sc.planner.low_level_suboptimality = a.low_level_suboptimality;
         sc.planner.improve_rounds = a.improve_rounds;
+        sc.planner.split_interval = a.split_interval;
         const auto t0 = Clock::now();
         const double c0 = cpu_seconds();
         const Plan plan = plan_team(sc);
@@ -327,6 +329,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
     sc.planner.suboptimality = a.suboptimality;
     sc.planner.low_level_suboptimality = a.low_level_suboptimality;
     sc.planner.improve_rounds = a.improve_rounds;
+    sc.planner.split_interval = a.split_interval;
     sc.planner.roadmap_samples = sizes.front();
     sc.planner.conflict_tree_limit = a.fixed_ct_limit;
     if (auto err = Team::check_request(sc)) {
@@ -544,6 +547,8 @@ std::string command_line(const PaperArgs& a) {
     s << " --low-level-suboptimality " << a.low_level_suboptimality;
   if (a.improve_rounds != PlannerOptions{}.improve_rounds)
     s << " --improve-rounds " << a.improve_rounds;
+  if (a.split_interval != PlannerOptions{}.split_interval)
+    s << " --split-interval " << a.split_interval;
   if (a.no_skip) s << " --no-skip";
   s << " --out " << a.out;
   if (a.plots) s << " --plots";
@@ -595,7 +600,8 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
   f << "- seeds " << a.first_seed << ".." << a.first_seed + a.seeds - 1 << ", time limit "
     << fmt(a.time_limit, 0) << " s per " << (iv ? "query" : "request") << "; CBS-MP suboptimality "
     << fmt(a.suboptimality, 2) << ", low level " << fmt(a.low_level_suboptimality, 2)
-    << ", improvement rounds " << a.improve_rounds << "\n";
+    << ", improvement rounds " << a.improve_rounds << ", split interval " << a.split_interval
+    << " steps\n";
   long solved = 0, validated = 0, rejected = 0;
   for (const Run& r : runs) {
     solved += r.solved;
@@ -732,6 +738,7 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
     f << "suboptimality = " << a.suboptimality << "\n";
     f << "low_level_suboptimality = " << a.low_level_suboptimality << "\n";
     f << "improve_rounds = " << a.improve_rounds << "\n";
+    f << "split_interval = " << a.split_interval << "\n";
     f << "time_step = 0.1\n";
     f << "growth = " << (iv ? "none (fixed roadmaps)" : "200 samples per round") << "\n";
     f << props.size() << " properties for each run\n";
@@ -918,6 +925,11 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
                   "CBS-MP focal mode: rounds of the improvement phase (0: none)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--split-interval", args->split_interval,
+                  "CBS-MP focal mode: steps a split's constraints may reach past the conflict "
+                  "while the two robots keep colliding")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   cmd->add_flag("--no-skip", args->no_skip,
                 "keep running an algorithm at larger sizes after it solved no seed at a size");
   cmd->callback([args, exit_code] { *exit_code = run_paper(*args); });

@@ -525,6 +525,14 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
   }
   if (o.improve_rounds != 0)
     sc.planner.improve_rounds = o.improve_rounds == -1 ? 0 : o.improve_rounds;
+  if (o.split_interval < 0) {
+    return RequestError{"invalid_option",
+                        "split_interval must be 0 (the workspace's default) or a positive "
+                        "number of steps, got " +
+                            std::to_string(o.split_interval),
+                        ""};
+  }
+  if (o.split_interval != 0) sc.planner.split_interval = o.split_interval;
   return job;
 }
 

@@ -3,6 +3,8 @@
 // loopback Cyclone DDS (deploy/cyclonedds-loopback.xml). Each test gets its
 // own domain id and discovery tag, so that tests run in parallel stay apart.
 // Every plan goes through the independent validator.
+#include <cmath>
+
 #include "mrmp/core/planner.h"
 #include "service_util.h"
 
@@ -87,6 +89,34 @@ TEST_F(Service, FocalBoundsReachThePlanner) {
   const Plan exact = plan_team(sc);
   ASSERT_EQ(exact.status, Status::kSolved);
   EXPECT_GE(plan.cost, exact.lower_bound - 1e-9);
+}
+
+// split_interval travels with the request too: on crossing-16 (ECBS 1.02 /
+// 1.02) one-step splits give another plan than the default's ten, and the
+// daemon answers the one that in-process planning with one step gives.
+TEST_F(Service, SplitIntervalReachesThePlanner) {
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
+  Scenario sc = io::load_scenario(example("crossing-16.yaml"));
+  sc.planner.suboptimality = 1.02;
+  sc.planner.low_level_suboptimality = 1.02;
+  const Plan local_default = plan_team(sc);
+  ASSERT_EQ(local_default.status, Status::kSolved);
+  sc.planner.split_interval = 1;
+  const Plan local = plan_team(sc);
+  ASSERT_EQ(local.status, Status::kSolved);
+  // On this seed the interval changes the plan: the two tell the field apart.
+  ASSERT_GT(std::abs(local.cost - local_default.cost), 1e-9);
+  const msg::TeamRequest request = request_from(sc);
+  ASSERT_EQ(request.options.split_interval, 1);
+  auto status = team.wait(team.submit(request), 90s);
+  ASSERT_TRUE(status) << daemon->log();
+  ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED) << status->error_code << ": " << status->message;
+  Plan plan = msg::assemble_plan(team.plans(*status, 10s));
+  expect_valid(sc, plan);
+  EXPECT_NEAR(plan.cost, local.cost, 1e-9);
+  expect_same_paths(local, plan);
 }
 
 // (b) Three robot-client processes publish goals with one team_id; a team
@@ -239,6 +269,8 @@ TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
       [](auto& r) { r.options.low_level_suboptimality = std::nan(""); });
   add("negative improvement rounds", "invalid_option", "",
       [](auto& r) { r.options.improve_rounds = -2; });
+  add("negative split interval", "invalid_option", "",
+      [](auto& r) { r.options.split_interval = -1; });
   add("unknown algorithm", "unknown_algorithm", "", [](auto& r) { r.options.algorithm = "rrt"; });
   add("unknown objective", "unknown_objective", "", [](auto& r) { r.options.objective = "speed"; });
   add("unknown team", "unknown_team", "", [](auto& r) {

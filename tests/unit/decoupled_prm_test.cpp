@@ -141,6 +141,11 @@ TEST(DecoupledPrm, RequestsOverLimitsAreRejected) {
   auto err = Team::check_request(sc, limits);
   ASSERT_TRUE(err.has_value());
   EXPECT_EQ(err->code, "team_too_large");
+  sc.planner.split_interval = 0;
+  err = Team::check_request(sc);
+  ASSERT_TRUE(err.has_value());
+  EXPECT_EQ(err->code, "invalid_option");
+  EXPECT_NE(err->message.find("split_interval"), std::string::npos) << err->message;
 }
 
 TEST(DecoupledPrm, CancelledBeforeStart) {

@@ -79,6 +79,10 @@ TEST(PlanMemo, AnyChangeOfRequestOrRoadmapMeansANewSearch) {
   EXPECT_FALSE(d.stats.reused);
   EXPECT_TRUE(plan_on(decoupled, &set).stats.reused);  // decoupled-prm uses the memo too
 
+  Scenario other_split = sc;
+  other_split.planner.split_interval = 40;
+  EXPECT_FALSE(plan_on(other_split, &set).stats.reused);
+
   // A longer deadline is the same request.
   Scenario longer = sc;
   longer.planner.time_limit = sc.planner.time_limit * 2;

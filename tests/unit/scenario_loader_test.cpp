@@ -157,6 +157,12 @@ TEST(ScenarioLoader, ImproveRoundsDefaultsToOneAndParses) {
   EXPECT_EQ(off.planner.improve_rounds, 0);
 }
 
+TEST(ScenarioLoader, SplitIntervalDefaultsToTenAndParses) {
+  EXPECT_EQ(parse(kBase).planner.split_interval, 10);
+  const Scenario arms = parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  split_interval: 40\n"));
+  EXPECT_EQ(arms.planner.split_interval, 40);
+}
+
 TEST(ScenarioLoader, EveryBundledExampleLoads) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
@@ -465,6 +471,15 @@ TEST(ScenarioErrors, NegativeImproveRounds) {
   const std::string text = edit(kBase, "  seed: 5\n", "  seed: 5\n  improve_rounds: -1\n");
   expect_error(text, "planner.improve_rounds", "must be at least 0",
                line_of(text, "improve_rounds"));
+}
+
+TEST(ScenarioErrors, SplitIntervalOutOfRange) {
+  const std::string zero = edit(kBase, "  seed: 5\n", "  seed: 5\n  split_interval: 0\n");
+  expect_error(zero, "planner.split_interval", "must be at least 1",
+               line_of(zero, "split_interval"));
+  const std::string huge = edit(kBase, "  seed: 5\n", "  seed: 5\n  split_interval: 3000000000\n");
+  expect_error(huge, "planner.split_interval", "must be at most 100000 steps",
+               line_of(huge, "split_interval"));
 }
 
 TEST(ScenarioErrors, NotANumber) {

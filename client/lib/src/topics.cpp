@@ -168,6 +168,7 @@ TeamRequest from_msg(const mrmp_msg_TeamRequest& m) {
   r.options.suboptimality = o.suboptimality;
   r.options.low_level_suboptimality = o.low_level_suboptimality;
   r.options.improve_rounds = o.improve_rounds;
+  r.options.split_interval = o.split_interval;
   return r;
 }
 
@@ -339,6 +340,7 @@ Message<mrmp_msg_TeamRequest> to_msg(const TeamRequest& v) {
   m.options.suboptimality = o.suboptimality;
   m.options.low_level_suboptimality = o.low_level_suboptimality;
   m.options.improve_rounds = o.improve_rounds;
+  m.options.split_interval = o.split_interval;
   return out;
 }
 
@@ -471,6 +473,7 @@ TeamRequest team_request_for(const Scenario& sc) {
   req.options.low_level_suboptimality = sc.planner.low_level_suboptimality;
   // On the wire 0 means the workspace's default, so no rounds travel as -1.
   req.options.improve_rounds = sc.planner.improve_rounds == 0 ? -1 : sc.planner.improve_rounds;
+  req.options.split_interval = sc.planner.split_interval;
   return req;
 }
 

@@ -15,9 +15,6 @@ namespace mrmp {
 namespace {
 
 constexpr int kSubsteps = 10;
-// Focal mode: the most time steps a conflict's constraints extend past the
-// step that holds it, while the two robots keep colliding (see first_conflict).
-constexpr int kIntervalSteps = 10;
 constexpr size_t kChunk = 8;  // steps per chunk box of a path (see PathData)
 
 using Clock = std::chrono::steady_clock;
@@ -469,7 +466,7 @@ class RoadmapEnvironment {
   // The earliest conflict. For the two-way split, also both agents'
   // configurations at every sub-step of the time step holding it or, in
   // focal mode, at the whole steps from it on while the two keep colliding
-  // (up to kIntervalSteps more) and at the conflict's sub-step: robots that
+  // (up to planner.split_interval more) and at the conflict's sub-step: robots that
   // cross collide for several steps, and a constraint on one step only moves
   // the collision to the next, one tree level per step (Scenario I, N = 64:
   // 1 of 3 seeds solved within 60 s with one step, 3 of 3 with the
@@ -804,7 +801,7 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
   // Focal mode's two-way split constrains the pair's whole collision
   // interval (see first_conflict); the exact mode's search keeps the paper's
   // one step, and the complete split one sub-step.
-  const int interval = !complete && suboptimality > 1.0 ? kIntervalSteps : 0;
+  const int interval = !complete && suboptimality > 1.0 ? team.options().split_interval : 0;
   RoadmapEnvironment env(team, stop, stats, complete, low_level, interval);
   Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality, max_bytes);
   auto r = cbs.search();
@@ -976,8 +973,7 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     lower_bound = 0;
     for (const TeamAgent& ta : team.agents()) {
       const long alone = ta.prm->steps_to(ta.goal)->steps[static_cast<size_t>(ta.start)];
-      lower_bound = o.objective == Objective::kSumOfCosts ? lower_bound + alone
-                                                          : std::max(lower_bound, alone);
+      lower_bound = add_to_team_cost(o.objective, lower_bound, alone);
     }
     lower_bound = std::min(lower_bound, found.cost);
   } else if (o.certify_limit > 0 && !stop.stop()) {
@@ -998,8 +994,7 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     improve_plan(team, stop, o.improve_rounds, paths, found.paths, stats);
     cost = 0;
     for (const std::vector<TimedState>& p : paths) {
-      cost = o.objective == Objective::kSumOfCosts ? cost + p.back().step
-                                                   : std::max<long>(cost, p.back().step);
+      cost = add_to_team_cost<long>(o.objective, cost, p.back().step);
     }
     if (Progress* p = stop.progress()) {
       p->best_cost.store(static_cast<double>(cost) * o.time_step, std::memory_order_relaxed);

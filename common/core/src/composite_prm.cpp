@@ -215,15 +215,13 @@ Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
     plan.agents.push_back(std::move(ap));
   }
   for (const AgentPath& ap : plan.agents) {
-    plan.cost = o.objective == Objective::kSumOfCosts ? plan.cost + ap.arrival_time()
-                                                      : std::max(plan.cost, ap.arrival_time());
+    plan.cost = add_to_team_cost(o.objective, plan.cost, ap.arrival_time());
   }
   // Each agent's shortest time on its own bounds any team plan from below.
   for (const TeamAgent& a : team.agents()) {
     const double t = a.robot->model().motion_time(a.agent->start, a.agent->goal);
     const double lb = std::ceil(t / o.time_step - 1e-9) * o.time_step;
-    plan.lower_bound = o.objective == Objective::kSumOfCosts ? plan.lower_bound + lb
-                                                             : std::max(plan.lower_bound, lb);
+    plan.lower_bound = add_to_team_cost(o.objective, plan.lower_bound, lb);
   }
   plan.stats.roadmap_vertices["joint"] = jr.num_vertices();
   return finish(plan);

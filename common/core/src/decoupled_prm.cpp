@@ -33,13 +33,8 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
         moving.add(ta.robot, sample_path(prm, r.path, sub));
         plan.agents.push_back(to_agent_path(ta.agent->id, prm, r.path, o.time_step));
         max_arrival = std::max(max_arrival, r.path.back().step);
-        plan.lower_bound +=
-            (o.objective == Objective::kSumOfCosts ? h[static_cast<size_t>(ta.start)] : 0) *
-            o.time_step;
-        if (o.objective == Objective::kMakespan) {
-          plan.lower_bound =
-              std::max(plan.lower_bound, h[static_cast<size_t>(ta.start)] * o.time_step);
-        }
+        plan.lower_bound = add_to_team_cost(o.objective, plan.lower_bound,
+                                            h[static_cast<size_t>(ta.start)] * o.time_step);
         break;
       }
       if (r.stopped && stop.stop()) continue;  // reported at the top of the loop
@@ -53,11 +48,7 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
     }
   }
   for (const AgentPath& ap : plan.agents) {
-    if (o.objective == Objective::kSumOfCosts) {
-      plan.cost += ap.arrival_time();
-    } else {
-      plan.cost = std::max(plan.cost, ap.arrival_time());
-    }
+    plan.cost = add_to_team_cost(o.objective, plan.cost, ap.arrival_time());
   }
   plan.stats.roadmap_vertices = team.roadmap_sizes();
   return plan;

@@ -57,6 +57,11 @@ uint64_t request_fingerprint(const Team& team) {
   h.f64(o.low_level_suboptimality);
   h.u64(static_cast<uint64_t>(o.certify_limit));
   h.u64(static_cast<uint64_t>(o.improve_rounds));
+  // Hashed only when it is not the default, so that memos kept before the
+  // option existed (their plans were made with the default) stay valid.
+  if (o.split_interval != PlannerOptions{}.split_interval) {
+    h.u64(static_cast<uint64_t>(o.split_interval));
+  }
   h.u64(obstacles_signature(sc.workspace));
   h.u64(team.agents().size());
   for (const TeamAgent& ta : team.agents()) {

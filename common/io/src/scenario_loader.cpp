@@ -327,15 +327,19 @@ Agent read_agent(const Reader& r, const YAML::Node& n, size_t i,
   return a;
 }
 
+// Longer than any collision between two robots lasts at a sensible time step.
+constexpr long kMaxSplitInterval = 100000;
+
 PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   PlannerOptions o;
   if (!n.IsDefined() || n.IsNull()) return o;
   const std::string p = "planner";
-  r.only_keys(n,
-              {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit",
-               "allow_wait", "seed", "roadmap_samples", "growth_samples", "neighbors",
-               "certify_limit", "suboptimality", "low_level_suboptimality", "improve_rounds"},
-              p);
+  r.only_keys(
+      n,
+      {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit", "allow_wait",
+       "seed", "roadmap_samples", "growth_samples", "neighbors", "certify_limit", "suboptimality",
+       "low_level_suboptimality", "improve_rounds", "split_interval"},
+      p);
   if (n["algorithm"]) {
     const std::string a = r.text(n["algorithm"], "planner.algorithm");
     bool found = false;
@@ -391,6 +395,13 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   if (n["improve_rounds"])
     o.improve_rounds =
         static_cast<int>(r.integer(n["improve_rounds"], "planner.improve_rounds", 0));
+  if (n["split_interval"]) {
+    const long steps = r.integer(n["split_interval"], "planner.split_interval", 1);
+    if (steps > kMaxSplitInterval)
+      r.fail(n["split_interval"], "planner.split_interval",
+             "must be at most " + std::to_string(kMaxSplitInterval) + " steps");
+    o.split_interval = static_cast<int>(steps);
+  }
   return o;
 }
 

@@ -107,6 +107,7 @@ struct RequestOptions {
   double suboptimality = 0.0;            // 0: default (1, plain CBS)
   double low_level_suboptimality = 0.0;  // 0: default (1, exact A*)
   int improve_rounds = 0;                // 0: default (1); -1: none (0 rounds)
+  int split_interval = 0;                // 0: default (10 steps); else >= 1
 };
 
 struct TeamRequest {

@@ -2,6 +2,7 @@
 // agents and planner options (per request). Parsing lives in mrmp_io.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -35,6 +36,13 @@ const char* to_string(Objective o);
 std::optional<Algorithm> algorithm_from_string(const std::string& s);
 std::optional<Objective> objective_from_string(const std::string& s);
 
+// The team's cost (or bound) `team` with one more agent's `agent` added: their
+// sum, or the largest. Start from 0.
+template <class T>
+T add_to_team_cost(Objective o, T team, T agent) {
+  return o == Objective::kSumOfCosts ? team + agent : std::max(team, agent);
+}
+
 // Per-request options, in the spirit of rmf_traffic's Planner::Options.
 struct PlannerOptions {
   Algorithm algorithm = Algorithm::kCbsMp;
@@ -55,6 +63,11 @@ struct PlannerOptions {
   int certify_limit = 256;  // CBS-MP: conflict-tree nodes spent proving optimality (0: none)
   // CBS-MP focal mode: rounds of the improvement phase after the search (0: none)
   int improve_rounds = 1;
+  // CBS-MP focal mode: how many steps past a conflict's own a split's
+  // constraints may reach while the two robots keep colliding (>= 1). Arms
+  // that pass one another collide for longer than robots that cross (see
+  // docs/benchmarks.md, Scenario II).
+  int split_interval = 10;
 };
 
 struct Scenario {
