@@ -84,10 +84,14 @@ RobotModel::RobotModel(std::string name, RobotKind kind, std::vector<Shape> geom
     }
   }
   for (const Joint& j : joints_) {
-    origin_tf_.push_back(j.origin.transform());
+    const Transform tf = j.origin.transform();
+    origin_rt_.push_back({tf.linear(), tf.translation()});
     unit_axis_.push_back(j.axis.normalized());
   }
-  for (const AttachedShape& a : shapes_) shape_tf_.push_back(a.shape.pose.transform());
+  for (const AttachedShape& a : shapes_) {
+    shape_tf_.push_back(a.shape.pose.transform());
+    shape_rt_.push_back({shape_tf_.back().linear(), shape_tf_.back().translation()});
+  }
 }
 
 void RobotModel::cspace_bounds(const Aabb& ws, Config* lower, Config* upper) const {
@@ -162,6 +166,26 @@ Config RobotModel::normalize(const Config& q) const {
   return r;
 }
 
+namespace {
+
+// a b and a v, written out: Eigen leaves its 3x3 product loops as calls at
+// -O2. Each entry sums its three products in Eigen's order (k = 0, 1, 2).
+Eigen::Matrix3d mul(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  Eigen::Matrix3d m;
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) m(i, j) = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
+  }
+  return m;
+}
+
+Vec3 mul(const Eigen::Matrix3d& a, const Vec3& v) {
+  return Vec3(a(0, 0) * v[0] + a(0, 1) * v[1] + a(0, 2) * v[2],
+              a(1, 0) * v[0] + a(1, 1) * v[1] + a(1, 2) * v[2],
+              a(2, 0) * v[0] + a(2, 1) * v[1] + a(2, 2) * v[2]);
+}
+
+}  // namespace
+
 void RobotModel::shape_transforms(const Config& q, const Transform& base,
                                   std::vector<Transform>* out) const {
   out->resize(shapes_.size());
@@ -194,18 +218,32 @@ void RobotModel::shape_transforms(const Config& q, const Transform& base,
     for (size_t i = 0; i < shapes_.size(); ++i) (*out)[i] = frame * shape_tf_[i];
     return;
   }
-  // Serial chain: frames[j] is joint j's frame after its rotation.
-  thread_local std::vector<Transform> frames;
+  // Serial chain: frames[j] is joint j's frame after its rotation. The
+  // products are written with fixed-size 3x3 matrices: Eigen's Isometry3d
+  // product works on blocks of the 4x4 matrices, which GCC compiles to calls
+  // (forward kinematics was half of building an arm's roadmap). The same
+  // sums in the same order, so the same transforms.
+  thread_local std::vector<Rigid> frames;
   frames.resize(joints_.size());
-  Transform t = base;
+  const Rigid root{base.linear(), base.translation()};
+  Rigid t = root;
   for (size_t j = 0; j < joints_.size(); ++j) {
-    t = t * origin_tf_[j];
-    t.rotate(Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], unit_axis_[j]));
+    const Rigid& o = origin_rt_[j];
+    t.p = mul(t.r, o.p) + t.p;
+    const Eigen::Matrix3d r1 = mul(t.r, o.r);
+    const Eigen::Matrix3d rj =
+        Eigen::AngleAxisd(q[static_cast<Eigen::Index>(j)], unit_axis_[j]).toRotationMatrix();
+    t.r = mul(r1, rj);
     frames[j] = t;
   }
   for (size_t i = 0; i < shapes_.size(); ++i) {
     const int f = shapes_[i].frame;
-    (*out)[i] = (f < 0 ? base : frames[static_cast<size_t>(f)]) * shape_tf_[i];
+    const Rigid& frame = f < 0 ? root : frames[static_cast<size_t>(f)];
+    const Rigid& s = shape_rt_[i];
+    Transform& tf = (*out)[i];
+    tf.matrix().row(3) << 0.0, 0.0, 0.0, 1.0;
+    tf.linear() = mul(frame.r, s.r);
+    tf.translation() = mul(frame.r, s.p) + frame.p;
   }
 }
 

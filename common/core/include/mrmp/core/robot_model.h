@@ -92,9 +92,16 @@ class RobotModel {
   // Pose::transform costs three sine-cosine pairs, and forward kinematics
   // ran it for every joint and shape at every call (profiled: Scenario II's
   // low level spent over half its time in shape_transforms).
-  std::vector<Transform> origin_tf_;
   std::vector<Vec3> unit_axis_;
   std::vector<Transform> shape_tf_;
+  // The serial chain's products use these, the same transforms as a 3x3
+  // rotation and a translation (see shape_transforms).
+  struct Rigid {
+    Eigen::Matrix3d r;
+    Vec3 p;
+  };
+  std::vector<Rigid> origin_rt_;
+  std::vector<Rigid> shape_rt_;
 };
 
 }  // namespace mrmp
