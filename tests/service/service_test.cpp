@@ -47,6 +47,14 @@ TEST_F(Service, TeamRequestIsAnsweredWithValidPlans) {
   EXPECT_TRUE(roadmaps) << "server_status never listed the demo's roadmaps";
 }
 
+// A bundled example in ECBS mode, both focal bounds at w.
+Scenario with_focal_bounds(const std::string& file, double w) {
+  Scenario sc = io::load_scenario(example(file));
+  sc.planner.suboptimality = w;
+  sc.planner.low_level_suboptimality = w;
+  return sc;
+}
+
 // The focal bounds travel with the request: the daemon plans crossing-8 in
 // ECBS mode and answers the plan that in-process planning with the same
 // options and seed gives. So does improve_rounds: with the improvement phase
@@ -56,9 +64,7 @@ TEST_F(Service, FocalBoundsReachThePlanner) {
   auto daemon = start_daemon();
   client::TeamClient team;
   ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
-  Scenario sc = io::load_scenario(example("crossing-8.yaml"));
-  sc.planner.suboptimality = 1.1;
-  sc.planner.low_level_suboptimality = 1.1;
+  Scenario sc = with_focal_bounds("crossing-8.yaml", 1.1);
   const std::string id = team.submit(request_from(sc));
   auto status = team.wait(id, 90s);
   ASSERT_TRUE(status) << daemon->log();
@@ -98,9 +104,7 @@ TEST_F(Service, SplitIntervalReachesThePlanner) {
   auto daemon = start_daemon();
   client::TeamClient team;
   ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
-  Scenario sc = io::load_scenario(example("crossing-16.yaml"));
-  sc.planner.suboptimality = 1.02;
-  sc.planner.low_level_suboptimality = 1.02;
+  Scenario sc = with_focal_bounds("crossing-16.yaml", 1.02);
   const Plan local_default = plan_team(sc);
   ASSERT_EQ(local_default.status, Status::kSolved);
   sc.planner.split_interval = 1;
