@@ -467,19 +467,26 @@ TEST(ScenarioErrors, UnknownAlgorithm) {
   expect_error(text, "planner.algorithm", "unknown algorithm 'a-star'", line_of(text, "a-star"));
 }
 
+// A planner option `key: value` added to kBase is refused, at its line.
+void expect_planner_error(const std::string& key, const std::string& value,
+                          const std::string& problem) {
+  const std::string text = edit(kBase, "  seed: 5\n", "  seed: 5\n  " + key + ": " + value + "\n");
+  expect_error(text, "planner." + key, problem, line_of(text, key + ": "));
+}
+
 TEST(ScenarioErrors, NegativeImproveRounds) {
-  const std::string text = edit(kBase, "  seed: 5\n", "  seed: 5\n  improve_rounds: -1\n");
-  expect_error(text, "planner.improve_rounds", "must be at least 0",
-               line_of(text, "improve_rounds"));
+  expect_planner_error("improve_rounds", "-1", "must be at least 0");
 }
 
 TEST(ScenarioErrors, SplitIntervalOutOfRange) {
-  const std::string zero = edit(kBase, "  seed: 5\n", "  seed: 5\n  split_interval: 0\n");
-  expect_error(zero, "planner.split_interval", "must be at least 1",
-               line_of(zero, "split_interval"));
-  const std::string huge = edit(kBase, "  seed: 5\n", "  seed: 5\n  split_interval: 3000000000\n");
-  expect_error(huge, "planner.split_interval", "must be at most 100000 steps",
-               line_of(huge, "split_interval"));
+  expect_planner_error("split_interval", "0", "must be at least 1");
+  expect_planner_error("split_interval", "3000000000", "must be at most 100000 steps");
+}
+
+TEST(ScenarioErrors, CountsPastIntMaxAreRefusedNotWrapped) {
+  // 5e9 cast to int is 705032704: a huge roadmap instead of an error.
+  expect_planner_error("roadmap_samples", "5000000000", "must be at most 2147483647");
+  expect_planner_error("conflict_tree_limit", "3000000000", "must be at most 2147483647");
 }
 
 TEST(ScenarioErrors, NotANumber) {

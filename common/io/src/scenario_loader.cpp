@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -93,6 +94,14 @@ class Reader {
     }
     if (v < min) fail(n, path, "must be at least " + std::to_string(min));
     return v;
+  }
+
+  // A whole number for an int option: past INT_MAX it would wrap.
+  int count(const YAML::Node& n, const std::string& path, long min) const {
+    const long v = integer(n, path, min);
+    constexpr long kMax = std::numeric_limits<int>::max();
+    if (v > kMax) fail(n, path, "must be at most " + std::to_string(kMax));
+    return static_cast<int>(v);
   }
 
   Eigen::VectorXd vector(const YAML::Node& n, const std::string& path, int expected = -1,
@@ -367,16 +376,13 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   if (n["time_step"]) o.time_step = r.positive(n["time_step"], "planner.time_step");
   if (n["time_limit"]) o.time_limit = r.positive(n["time_limit"], "planner.time_limit");
   if (n["conflict_tree_limit"])
-    o.conflict_tree_limit =
-        static_cast<int>(r.integer(n["conflict_tree_limit"], "planner.conflict_tree_limit", 1));
+    o.conflict_tree_limit = r.count(n["conflict_tree_limit"], "planner.conflict_tree_limit", 1);
   if (n["allow_wait"]) o.allow_wait = r.boolean(n["allow_wait"], "planner.allow_wait");
   if (n["seed"]) o.seed = static_cast<uint64_t>(r.integer(n["seed"], "planner.seed", 0));
   if (n["roadmap_samples"])
-    o.roadmap_samples =
-        static_cast<int>(r.integer(n["roadmap_samples"], "planner.roadmap_samples", 1));
+    o.roadmap_samples = r.count(n["roadmap_samples"], "planner.roadmap_samples", 1);
   if (n["growth_samples"])
-    o.growth_samples =
-        static_cast<int>(r.integer(n["growth_samples"], "planner.growth_samples", 1));
+    o.growth_samples = r.count(n["growth_samples"], "planner.growth_samples", 1);
   if (n["suboptimality"]) {
     o.suboptimality = r.number(n["suboptimality"], "planner.suboptimality");
     if (o.suboptimality < 1.0)
@@ -388,13 +394,10 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
     if (o.low_level_suboptimality < 1.0)
       r.fail(n["low_level_suboptimality"], "planner.low_level_suboptimality", "must be at least 1");
   }
-  if (n["certify_limit"])
-    o.certify_limit = static_cast<int>(r.integer(n["certify_limit"], "planner.certify_limit", 0));
-  if (n["neighbors"])
-    o.neighbors = static_cast<int>(r.integer(n["neighbors"], "planner.neighbors", 1));
+  if (n["certify_limit"]) o.certify_limit = r.count(n["certify_limit"], "planner.certify_limit", 0);
+  if (n["neighbors"]) o.neighbors = r.count(n["neighbors"], "planner.neighbors", 1);
   if (n["improve_rounds"])
-    o.improve_rounds =
-        static_cast<int>(r.integer(n["improve_rounds"], "planner.improve_rounds", 0));
+    o.improve_rounds = r.count(n["improve_rounds"], "planner.improve_rounds", 0);
   if (n["split_interval"]) {
     const long steps = r.integer(n["split_interval"], "planner.split_interval", 1);
     if (steps > kMaxSplitInterval)
