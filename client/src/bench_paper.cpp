@@ -929,7 +929,7 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
                   "CBS-MP focal mode: steps a split's constraints may reach past the conflict "
                   "while the two robots keep colliding")
       ->capture_default_str()
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, kMaxSplitInterval));
   cmd->add_flag("--no-skip", args->no_skip,
                 "keep running an algorithm at larger sizes after it solved no seed at a size");
   cmd->callback([args, exit_code] { *exit_code = run_paper(*args); });

@@ -275,6 +275,8 @@ TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
       [](auto& r) { r.options.improve_rounds = -2; });
   add("negative split interval", "invalid_option", "",
       [](auto& r) { r.options.split_interval = -1; });
+  add("split interval over the bound", "invalid_option", "",
+      [](auto& r) { r.options.split_interval = kMaxSplitInterval + 1; });
   add("unknown algorithm", "unknown_algorithm", "", [](auto& r) { r.options.algorithm = "rrt"; });
   add("unknown objective", "unknown_objective", "", [](auto& r) { r.options.objective = "speed"; });
   add("unknown team", "unknown_team", "", [](auto& r) {

@@ -146,6 +146,10 @@ TEST(DecoupledPrm, RequestsOverLimitsAreRejected) {
   ASSERT_TRUE(err.has_value());
   EXPECT_EQ(err->code, "invalid_option");
   EXPECT_NE(err->message.find("split_interval"), std::string::npos) << err->message;
+  sc.planner.split_interval = kMaxSplitInterval + 1;  // the DDS request has no loader in front
+  err = Team::check_request(sc);
+  ASSERT_TRUE(err.has_value());
+  EXPECT_EQ(err->code, "invalid_option");
 }
 
 TEST(DecoupledPrm, CancelledBeforeStart) {

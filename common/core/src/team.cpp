@@ -95,8 +95,9 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
                    "planner.suboptimality and low_level_suboptimality must be at least 1, and "
                    "certify_limit and improve_rounds not negative");
   }
-  if (o.split_interval < 1) {
-    return invalid("invalid_option", "planner.split_interval must be at least 1 step, got " +
+  if (o.split_interval < 1 || o.split_interval > kMaxSplitInterval) {
+    return invalid("invalid_option", "planner.split_interval must be 1 to " +
+                                         std::to_string(kMaxSplitInterval) + " steps, got " +
                                          std::to_string(o.split_interval));
   }
   const Workspace& ws = sc.workspace;

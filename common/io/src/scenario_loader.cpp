@@ -336,9 +336,6 @@ Agent read_agent(const Reader& r, const YAML::Node& n, size_t i,
   return a;
 }
 
-// Longer than any collision between two robots lasts at a sensible time step.
-constexpr long kMaxSplitInterval = 100000;
-
 PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   PlannerOptions o;
   if (!n.IsDefined() || n.IsNull()) return o;

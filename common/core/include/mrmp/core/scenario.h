@@ -43,6 +43,10 @@ T add_to_team_cost(Objective o, T team, T agent) {
   return o == Objective::kSumOfCosts ? team + agent : std::max(team, agent);
 }
 
+// The largest planner.split_interval: longer than any collision between two
+// robots lasts at a sensible time step.
+constexpr int kMaxSplitInterval = 100000;
+
 // Per-request options, in the spirit of rmf_traffic's Planner::Options.
 struct PlannerOptions {
   Algorithm algorithm = Algorithm::kCbsMp;
@@ -64,7 +68,8 @@ struct PlannerOptions {
   // CBS-MP focal mode: rounds of the improvement phase after the search (0: none)
   int improve_rounds = 1;
   // CBS-MP focal mode: how many steps past a conflict's own a split's
-  // constraints may reach while the two robots keep colliding (>= 1). Arms
+  // constraints may reach while the two robots keep colliding (1 to
+  // kMaxSplitInterval). Arms
   // that pass one another collide for longer than robots that cross (see
   // docs/benchmarks.md, Scenario II).
   int split_interval = 10;
