@@ -72,6 +72,7 @@ struct PaperArgs {
   double low_level_suboptimality = 1.0;  // CBS-MP's low level: exact A* (ECBS above 1)
   int improve_rounds = PlannerOptions{}.improve_rounds;  // CBS-MP focal mode's improvement phase
   int split_interval = PlannerOptions{}.split_interval;  // CBS-MP focal mode's split
+  bool lazy_edges = false;                               // Lazy PRM roadmaps (scenarios I-III)
   bool no_skip = false;
 };
 
@@ -285,6 +286,7 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
         sc.planner.low_level_suboptimality = a.low_level_suboptimality;
         sc.planner.improve_rounds = a.improve_rounds;
         sc.planner.split_interval = a.split_interval;
+        sc.planner.lazy_edges = a.lazy_edges;
         const auto t0 = Clock::now();
         const double c0 = cpu_seconds();
         const Plan plan = plan_team(sc);
@@ -549,6 +551,7 @@ std::string command_line(const PaperArgs& a) {
     s << " --improve-rounds " << a.improve_rounds;
   if (a.split_interval != PlannerOptions{}.split_interval)
     s << " --split-interval " << a.split_interval;
+  if (a.lazy_edges) s << " --lazy-edges";
   if (a.no_skip) s << " --no-skip";
   s << " --out " << a.out;
   if (a.plots) s << " --plots";
@@ -601,7 +604,8 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
     << fmt(a.time_limit, 0) << " s per " << (iv ? "query" : "request") << "; CBS-MP suboptimality "
     << fmt(a.suboptimality, 2) << ", low level " << fmt(a.low_level_suboptimality, 2)
     << ", improvement rounds " << a.improve_rounds << ", split interval " << a.split_interval
-    << " steps\n";
+    << " steps"
+    << (a.lazy_edges && !iv ? "; lazy roadmap edges (checked when a path uses them)" : "") << "\n";
   long solved = 0, validated = 0, rejected = 0;
   for (const Run& r : runs) {
     solved += r.solved;
@@ -739,6 +743,7 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
     f << "low_level_suboptimality = " << a.low_level_suboptimality << "\n";
     f << "improve_rounds = " << a.improve_rounds << "\n";
     f << "split_interval = " << a.split_interval << "\n";
+    f << "lazy_edges = " << (a.lazy_edges && !iv ? 1 : 0) << "\n";
     f << "time_step = 0.1\n";
     f << "growth = " << (iv ? "none (fixed roadmaps)" : "200 samples per round") << "\n";
     f << props.size() << " properties for each run\n";
@@ -930,6 +935,9 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
                   "while the two robots keep colliding")
       ->capture_default_str()
       ->check(CLI::Range(1, kMaxSplitInterval));
+  cmd->add_flag("--lazy-edges", args->lazy_edges,
+                "Scenarios I-III: Lazy PRM roadmaps, an edge's motion checked when a path first "
+                "uses it (IV builds its fixed roadmaps checked, the same for both methods)");
   cmd->add_flag("--no-skip", args->no_skip,
                 "keep running an algorithm at larger sizes after it solved no seed at a size");
   cmd->callback([args, exit_code] { *exit_code = run_paper(*args); });

@@ -533,6 +533,7 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
                         ""};
   }
   if (o.split_interval != 0) sc.planner.split_interval = o.split_interval;
+  sc.planner.lazy_edges = o.lazy_edges;
   return job;
 }
 

@@ -4,6 +4,7 @@
 #include <random>
 #include <regex>
 
+#include "mrmp/core/team.h"
 #include "service_util.h"
 
 namespace mrmp {
@@ -295,6 +296,67 @@ TEST_F(Persistence, ObstacleAddedKeepsMostVerticesAndPlansAvoidIt) {
     EXPECT_LT(k, n + 1);
   }
   EXPECT_EQ(lines, static_cast<int>(before.size())) << log;
+}
+
+// A lazy request (planner.lazy_edges) leaves unchecked edges in the
+// workspace's roadmaps. They are stored unknown, so that the next daemon
+// checks them when it loads the roadmaps: the edges that fail are dropped, and
+// the same request then plans on checked roadmaps only.
+TEST_F(Persistence, LazyEdgesAreStoredUncheckedAndCheckedOnLoad) {
+  Scenario sc = io::load_scenario(example("demo.yaml"));
+  sc.planner.lazy_edges = true;
+  std::map<std::string, std::pair<long, long>> before;
+  {
+    auto daemon = start_daemon();
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    const msg::TeamRequest r = request_from(sc, 60);
+    ASSERT_TRUE(r.options.lazy_edges);
+    auto status = team.wait(team.submit(r), 90s);
+    ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
+    expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
+    for (int i = 0; i < 50 && before.empty(); ++i) {
+      before = sizes(team, sc.workspace.name);
+      std::this_thread::sleep_for(100ms);
+    }
+    daemon->signal(SIGTERM);
+    ASSERT_EQ(daemon->wait_for(10s), 0) << daemon->log();
+  }
+  ASSERT_FALSE(before.empty());
+  // The same roadmaps built eagerly in process: the checked edges a lazy
+  // roadmap keeps are among them, and the candidates that fail are not.
+  Scenario eager_sc = sc;
+  eager_sc.planner.lazy_edges = false;
+  long eager_edges = 0, lazy_edges = 0;
+  {
+    Team eager(eager_sc);
+    Termination stop(60, nullptr, nullptr);
+    ASSERT_FALSE(eager.prepare(stop).has_value());
+    std::set<const Prm*> seen;
+    for (const TeamAgent& ta : eager.agents()) {
+      if (seen.insert(ta.prm).second) eager_edges += ta.prm->roadmap().num_edges();
+    }
+  }
+  for (const auto& [key, size] : before) lazy_edges += size.second;
+  EXPECT_GT(lazy_edges, eager_edges) << "the lazy roadmaps hold no unchecked candidates";
+  sc.planner.lazy_edges = false;
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  const std::string log = daemon->log();
+  EXPECT_NE(log.find("unchecked edges (a lazy roadmap)"), std::string::npos) << log;
+  long loaded_edges = 0;
+  const auto after = sizes(team, sc.workspace.name);
+  ASSERT_EQ(after.size(), before.size()) << log;
+  for (const auto& [key, size] : after) {
+    EXPECT_EQ(size.first, before.at(key).first) << key;  // every vertex was checked
+    EXPECT_LE(size.second, before.at(key).second) << key;
+    loaded_edges += size.second;
+  }
+  EXPECT_LT(loaded_edges, lazy_edges) << "no unchecked edge failed its check on load";
+  auto status = team.wait(team.submit(request_from(sc, 60)), 90s);
+  ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
+  expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
 }
 
 }  // namespace

@@ -52,6 +52,51 @@ INSTANTIATE_TEST_SUITE_P(Examples, CbsMpExamples,
                            return test::example_test_name(param_info.param);
                          });
 
+// Lazy roadmaps (planner.lazy_edges): each walk a search finds has its
+// unchecked edges checked before it is used. The plans validate, and in exact
+// mode they cost what the eager roadmaps' plans cost: both are optimal on the
+// same checked roadmap. Among obstacles some walks fail their checks and are
+// found again.
+class LazyEdgesExamples : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LazyEdgesExamples, ValidAndInExactModeAsCheapAsEager) {
+  Scenario sc = io::load_scenario(example(GetParam()));
+  CbsMpStats eager_stats, lazy_stats;
+  const Plan eager = plan_cbs_mp(sc, nullptr, &eager_stats);
+  sc.planner.lazy_edges = true;
+  const Plan lazy = plan_cbs_mp(sc, nullptr, &lazy_stats);
+  expect_valid(sc, lazy);
+  ASSERT_EQ(eager.status, Status::kSolved);
+  EXPECT_EQ(eager_stats.lazy_replans, 0);
+  if (sc.planner.suboptimality == 1.0) {
+    EXPECT_NEAR(lazy.cost, eager.cost, 1e-9);
+    EXPECT_NEAR(lazy.lower_bound, eager.lower_bound, 1e-9);
+  }
+  // The same request again: the same plan (the walks' checks are deterministic).
+  test::expect_same_paths(lazy, plan_cbs_mp(sc));
+  if (GetParam() == "demo.yaml" || GetParam() == "heterogeneous.yaml") {
+    EXPECT_GT(lazy_stats.lazy_replans, 0) << "no walk failed a check among the obstacles";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, LazyEdgesExamples,
+                         ::testing::Values("demo.yaml", "crossing-8.yaml", "four-arms.yaml",
+                                           "heterogeneous.yaml", "two-arms.yaml"),
+                         [](const auto& param_info) {
+                           return test::example_test_name(param_info.param);
+                         });
+
+// DecoupledPRM and CompositePRM take the option too: DecoupledPRM's walks
+// are checked the same way; CompositePRM builds its own joint roadmap.
+TEST(LazyEdges, BaselinesOnLazyRoadmapsValidate) {
+  Scenario sc = io::load_scenario(example("demo.yaml"));
+  sc.planner.lazy_edges = true;
+  for (Algorithm alg : {Algorithm::kDecoupledPrm, Algorithm::kCompositePrm}) {
+    sc.planner.algorithm = alg;
+    expect_valid(sc, plan_team(sc));
+  }
+}
+
 TEST(CbsMp, SameSeedSamePlan) {
   const Scenario sc = io::load_scenario(example("crossing-8.yaml"));
   const Plan a = plan_cbs_mp(sc);

@@ -83,6 +83,10 @@ TEST(PlanMemo, AnyChangeOfRequestOrRoadmapMeansANewSearch) {
   other_split.planner.split_interval = 40;
   EXPECT_FALSE(plan_on(other_split, &set).stats.reused);
 
+  Scenario lazy = sc;
+  lazy.planner.lazy_edges = true;
+  EXPECT_FALSE(plan_on(lazy, &set).stats.reused);
+
   // A longer deadline is the same request.
   Scenario longer = sc;
   longer.planner.time_limit = sc.planner.time_limit * 2;

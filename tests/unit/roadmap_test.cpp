@@ -266,6 +266,42 @@ TEST(Roadmap, EdgesAndComponentsByHand) {
   EXPECT_EQ(r.nearest(cfg({3.9, 0}), 2), (std::vector<int>{4, 3}));
 }
 
+TEST(Roadmap, RemovedEdgesSplitComponentsAndKeepTheOtherEdgesOrder) {
+  RobotModel m("h", RobotKind::kHolonomic2d, {box(1, 1, 1)}, {}, cfg({1, 1}));
+  Roadmap r(m);
+  for (int i = 0; i < 4; ++i) r.add_vertex(cfg({static_cast<double>(i), 0}));
+  r.add_edge(0, 1, 10, 1.0);
+  r.add_edge(1, 2, 10, 1.0, false);
+  r.add_edge(1, 3, 10, 1.0, false);
+  r.add_edge(2, 3, 10, 1.0);
+  EXPECT_EQ(r.num_unchecked_edges(), 2);
+  EXPECT_EQ(r.num_components(), 1);
+  EXPECT_FALSE(r.edges(1)[1].checked);
+  r.mark_checked(3, 1);
+  EXPECT_EQ(r.num_unchecked_edges(), 1);
+  EXPECT_TRUE(r.edges(1)[2].checked);
+  EXPECT_TRUE(r.edges(3)[0].checked);
+  const uint64_t before = r.revision();
+  r.remove_edge(2, 1);
+  EXPECT_GT(r.revision(), before);
+  EXPECT_EQ(r.num_edges(), 3);
+  EXPECT_EQ(r.num_unchecked_edges(), 0);
+  EXPECT_FALSE(r.has_edge(1, 2));
+  EXPECT_FALSE(r.has_edge(2, 1));
+  ASSERT_EQ(r.edges(1).size(), 2u);
+  EXPECT_EQ(r.edges(1)[0].to, 0);  // order kept
+  EXPECT_EQ(r.edges(1)[1].to, 3);
+  EXPECT_EQ(r.num_components(), 1);  // still {0, 1, 3, 2} through 3
+  r.remove_edge(1, 3);
+  EXPECT_EQ(r.num_components(), 2);  // {0, 1}, {2, 3}
+  EXPECT_TRUE(r.same_component(0, 1));
+  EXPECT_TRUE(r.same_component(2, 3));
+  EXPECT_FALSE(r.same_component(1, 2));
+  r.add_edge(0, 3, 10, 1.0);  // and union-find goes on from the rebuilt components
+  EXPECT_EQ(r.num_components(), 1);
+  EXPECT_TRUE(r.same_component(1, 2));
+}
+
 // ------------------------------------------------------------ PRM
 
 TEST(Prm, GrowAddsVerticesAndCountsSamples) {
@@ -691,6 +727,82 @@ void expect_same_verdicts(std::shared_ptr<const RobotModel> model, const Pose& b
   // Both verdicts, often, or the comparison means little.
   EXPECT_GT(free, 50);
   EXPECT_GT(blocked, 50);
+}
+
+// Lazy PRM: the same samples and the same candidate edges, unchecked; once
+// every edge is checked, the roadmap is the eager one, edge for edge and in
+// the same adjacency order.
+TEST(LazyPrm, EveryEdgeCheckedIsTheEagerRoadmap) {
+  Planner eager = make(room(clutter()), agv(), 19);
+  Planner lazy = make(room(clutter()), agv(), 19);
+  lazy.prm->set_lazy_edges(true);
+  eager.prm->grow(150);
+  lazy.prm->grow(150);
+  const Roadmap& e = eager.prm->roadmap();
+  const Roadmap& l = lazy.prm->roadmap();
+  ASSERT_EQ(l.num_vertices(), e.num_vertices());
+  EXPECT_EQ(l.num_unchecked_edges(), l.num_edges());
+  ASSERT_GT(l.num_edges(), e.num_edges());  // the clutter blocks some candidates
+  const long candidates = l.num_edges();
+  const long removed = lazy.prm->check_all_edges();
+  EXPECT_EQ(removed, candidates - e.num_edges());
+  EXPECT_EQ(l.num_unchecked_edges(), 0);
+  expect_identical(e, l);
+  for (int v = 0; v < l.num_vertices(); ++v) {
+    for (const RoadmapEdge& x : l.edges(v)) EXPECT_TRUE(x.checked);
+  }
+}
+
+// A walk across the wall uses unchecked edges that fail: check_walk removes
+// them, and once no walk is left the components split as the eager roadmap's.
+TEST(LazyPrm, CheckWalkRemovesFailingEdgesUntilTheWallSplitsTheRoadmap) {
+  Planner p = make(room(full_wall()), shuttle(), 1);
+  p.prm->set_lazy_edges(true);
+  p.prm->grow(200);
+  const int start = *p.prm->connect(cfg({2, 5}));
+  const int goal = *p.prm->connect(cfg({8, 5}));
+  const Roadmap& r = p.prm->roadmap();
+  EXPECT_TRUE(r.same_component(start, goal));  // unchecked edges cross the wall
+  EXPECT_GE(p.prm->steps_to(goal)->steps[static_cast<size_t>(start)], 0);
+  int walks = 0;
+  for (;; ++walks) {
+    ASSERT_LT(walks, 10000);
+    // Breadth-first walk from start to goal over the current edges.
+    std::vector<int> parent(static_cast<size_t>(r.num_vertices()), -1);
+    std::queue<int> q;
+    parent[static_cast<size_t>(start)] = start;
+    q.push(start);
+    while (!q.empty()) {
+      const int v = q.front();
+      q.pop();
+      for (const RoadmapEdge& e : r.edges(v)) {
+        if (parent[static_cast<size_t>(e.to)] < 0) {
+          parent[static_cast<size_t>(e.to)] = v;
+          q.push(e.to);
+        }
+      }
+    }
+    if (parent[static_cast<size_t>(goal)] < 0) break;
+    std::vector<int> walk{goal};
+    while (walk.back() != start) walk.push_back(parent[static_cast<size_t>(walk.back())]);
+    std::reverse(walk.begin(), walk.end());
+    // Every walk from one side to the other crosses the wall somewhere.
+    ASSERT_FALSE(p.prm->check_walk(walk)) << "a walk through the wall passed its checks";
+  }
+  EXPECT_GT(walks, 0);
+  EXPECT_FALSE(r.same_component(start, goal));
+  EXPECT_LT(p.prm->steps_to(goal)->steps[static_cast<size_t>(start)], 0);
+  int count = 0;
+  bfs_components(r, &count);
+  EXPECT_EQ(r.num_components(), count);
+  // Every edge checked and kept is free; none crosses the wall.
+  for (int v = 0; v < r.num_vertices(); ++v) {
+    for (const RoadmapEdge& e : r.edges(v)) {
+      if (!e.checked) continue;
+      EXPECT_TRUE(p.motion->check_motion(r.vertex(v), r.vertex(e.to), e.steps));
+      EXPECT_EQ(r.vertex(v)[0] < 5.0, r.vertex(e.to)[0] < 5.0) << "edge " << v << "-" << e.to;
+    }
+  }
 }
 
 TEST(CheckEdge, SameVerdictAsCheckMotionOnRandomEdges) {

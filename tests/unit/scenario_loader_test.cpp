@@ -163,6 +163,12 @@ TEST(ScenarioLoader, SplitIntervalDefaultsToTenAndParses) {
   EXPECT_EQ(arms.planner.split_interval, 40);
 }
 
+TEST(ScenarioLoader, LazyEdgesDefaultsToOffAndParses) {
+  EXPECT_FALSE(parse(kBase).planner.lazy_edges);
+  const Scenario lazy = parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  lazy_edges: true\n"));
+  EXPECT_TRUE(lazy.planner.lazy_edges);
+}
+
 TEST(ScenarioLoader, EveryBundledExampleLoads) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
@@ -476,6 +482,10 @@ void expect_planner_error(const std::string& key, const std::string& value,
 
 TEST(ScenarioErrors, NegativeImproveRounds) {
   expect_planner_error("improve_rounds", "-1", "must be at least 0");
+}
+
+TEST(ScenarioErrors, LazyEdgesNotABoolean) {
+  expect_planner_error("lazy_edges", "often", "expected true or false");
 }
 
 TEST(ScenarioErrors, SplitIntervalOutOfRange) {

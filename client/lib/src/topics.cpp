@@ -169,6 +169,7 @@ TeamRequest from_msg(const mrmp_msg_TeamRequest& m) {
   r.options.low_level_suboptimality = o.low_level_suboptimality;
   r.options.improve_rounds = o.improve_rounds;
   r.options.split_interval = o.split_interval;
+  r.options.lazy_edges = o.lazy_edges;
   return r;
 }
 
@@ -341,6 +342,7 @@ Message<mrmp_msg_TeamRequest> to_msg(const TeamRequest& v) {
   m.options.low_level_suboptimality = o.low_level_suboptimality;
   m.options.improve_rounds = o.improve_rounds;
   m.options.split_interval = o.split_interval;
+  m.options.lazy_edges = o.lazy_edges;
   return out;
 }
 
@@ -474,6 +476,7 @@ TeamRequest team_request_for(const Scenario& sc) {
   // On the wire 0 means the workspace's default, so no rounds travel as -1.
   req.options.improve_rounds = sc.planner.improve_rounds == 0 ? -1 : sc.planner.improve_rounds;
   req.options.split_interval = sc.planner.split_interval;
+  req.options.lazy_edges = sc.planner.lazy_edges;
   return req;
 }
 

@@ -137,8 +137,27 @@ class RoadmapEnvironment {
                     sizeof(Transform));
   }
 
-  bool low_level(size_t agent, const std::vector<Constraint>& constraints_in,
+  // On a lazy roadmap, the walk found has its unchecked edges checked, and
+  // the search runs again without those that fail (each failure removes an
+  // edge, so this ends). The walk kept is the best on a roadmap that holds
+  // every valid edge, so it is the best on the checked one too.
+  bool low_level(size_t agent, const std::vector<Constraint>& constraints,
                  const std::vector<Path>& current, Path* path) {
+    const Path before = *path;
+    Prm& prm = *team_.agents()[agent].prm;
+    for (;;) {
+      if (!low_level_once(agent, constraints, current, path)) {
+        *path = before;
+        return false;
+      }
+      if (prm.roadmap().num_unchecked_edges() == 0 || prm.check_walk(walk_of((*path)->states)))
+        return true;
+      ++stats_.lazy_replans;
+    }
+  }
+
+  bool low_level_once(size_t agent, const std::vector<Constraint>& constraints_in,
+                      const std::vector<Path>& current, Path* path) {
     const auto t0 = Clock::now();
     const TeamAgent& ta = team_.agents()[agent];
     const Roadmap& rm = ta.prm->roadmap();

@@ -62,6 +62,8 @@ uint64_t request_fingerprint(const Team& team) {
   if (o.split_interval != PlannerOptions{}.split_interval) {
     h.u64(static_cast<uint64_t>(o.split_interval));
   }
+  // Likewise: a lazy search looks at edges an eager one never had.
+  if (o.lazy_edges) h.str("lazy_edges");
   h.u64(obstacles_signature(sc.workspace));
   h.u64(team.agents().size());
   for (const TeamAgent& ta : team.agents()) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <nanoflann.hpp>
+#include <numeric>
 #include <tuple>
 #include <utility>
 
@@ -107,11 +108,33 @@ int Roadmap::add_vertex(const Config& q) {
   adjacency_.emplace_back();
   parent_.push_back(static_cast<int>(parent_.size()));
   ++num_components_;
+  ++revision_;
   nn_.add(q);
   return num_vertices() - 1;
 }
 
+void Roadmap::rebuild_components() const {
+  components_stale_ = false;
+  std::iota(parent_.begin(), parent_.end(), 0);
+  num_components_ = num_vertices();
+  for (int a = 0; a < num_vertices(); ++a) {
+    for (const RoadmapEdge& e : edges(a)) {
+      const int ra = component(a), rb = component(e.to);
+      if (ra != rb) {
+        parent_[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+        --num_components_;
+      }
+    }
+  }
+}
+
+int Roadmap::num_components() const {
+  if (components_stale_) rebuild_components();
+  return num_components_;
+}
+
 int Roadmap::component(int v) const {
+  if (components_stale_) rebuild_components();
   int root = v;
   while (parent_[static_cast<size_t>(root)] != root) root = parent_[static_cast<size_t>(root)];
   while (parent_[static_cast<size_t>(v)] != root) {
@@ -129,16 +152,49 @@ bool Roadmap::has_edge(int a, int b) const {
   return false;
 }
 
-void Roadmap::add_edge(int a, int b, int steps, double time) {
-  adjacency_[static_cast<size_t>(a)].push_back({b, steps, time});
-  adjacency_[static_cast<size_t>(b)].push_back({a, steps, time});
+void Roadmap::add_edge(int a, int b, int steps, double time, bool checked) {
+  adjacency_[static_cast<size_t>(a)].push_back({b, steps, time, checked});
+  adjacency_[static_cast<size_t>(b)].push_back({a, steps, time, checked});
   ++num_edges_;
+  if (!checked) ++num_unchecked_;
+  ++revision_;
   const int ra = component(a), rb = component(b);
   if (ra != rb) {
     // Smaller id as root keeps component ids independent of merge order.
     parent_[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
     --num_components_;
   }
+}
+
+RoadmapEdge* Roadmap::find_edge(int a, int b) {
+  for (RoadmapEdge& e : adjacency_[static_cast<size_t>(a)]) {
+    if (e.to == b) return &e;
+  }
+  return nullptr;
+}
+
+void Roadmap::mark_checked(int a, int b) {
+  RoadmapEdge* ab = find_edge(a, b);
+  RoadmapEdge* ba = find_edge(b, a);
+  if (!ab || !ba || ab->checked) return;
+  ab->checked = ba->checked = true;
+  --num_unchecked_;
+}
+
+void Roadmap::remove_edge(int a, int b) {
+  const RoadmapEdge* ab = find_edge(a, b);
+  if (!ab) return;
+  if (!ab->checked) --num_unchecked_;
+  auto erase = [this](int from, int to) {
+    auto& adj = adjacency_[static_cast<size_t>(from)];
+    adj.erase(
+        std::find_if(adj.begin(), adj.end(), [to](const RoadmapEdge& e) { return e.to == to; }));
+  };
+  erase(a, b);
+  erase(b, a);
+  --num_edges_;
+  ++revision_;
+  components_stale_ = true;
 }
 
 namespace {
@@ -370,9 +426,53 @@ void Prm::link(int v) {
     if (u == v || roadmap_.has_edge(u, v)) continue;
     const Config& p = roadmap_.vertex(u);
     const int steps = steps_for(p, q);
-    if (check_edge(*motion_, p, q, steps, options_.clearance_certificates))
+    if (lazy_edges_) {
+      roadmap_.add_edge(u, v, steps, model().motion_time(p, q), false);
+    } else if (check_edge(*motion_, p, q, steps, options_.clearance_certificates)) {
       roadmap_.add_edge(u, v, steps, model().motion_time(p, q));
+    }
   }
+}
+
+bool Prm::check_walk(const std::vector<int>& walk) {
+  if (roadmap_.num_unchecked_edges() == 0) return true;
+  bool valid = true;
+  for (size_t i = 1; i < walk.size(); ++i) {
+    const int a = walk[i - 1], b = walk[i];
+    if (a == b) continue;
+    const RoadmapEdge* e = nullptr;
+    for (const RoadmapEdge& x : roadmap_.edges(a)) {
+      if (x.to == b) e = &x;
+    }
+    if (!e) {
+      valid = false;  // removed by an earlier step of this walk
+      continue;
+    }
+    if (e->checked) continue;
+    if (check_edge(*motion_, roadmap_.vertex(a), roadmap_.vertex(b), e->steps,
+                   options_.clearance_certificates)) {
+      roadmap_.mark_checked(a, b);
+    } else {
+      roadmap_.remove_edge(a, b);
+      valid = false;
+    }
+  }
+  return valid;
+}
+
+long Prm::check_all_edges(const StopFn& stop) {
+  long removed = 0;
+  for (int a = 0; a < roadmap_.num_vertices() && roadmap_.num_unchecked_edges() > 0; ++a) {
+    std::vector<int> unchecked;
+    for (const RoadmapEdge& e : roadmap_.edges(a)) {
+      if (!e.checked && e.to > a) unchecked.push_back(e.to);
+    }
+    for (int b : unchecked) {
+      if (stop && stop()) return removed;
+      if (!check_walk({a, b})) ++removed;
+    }
+  }
+  return removed;
 }
 
 int Prm::grow(int samples, const StopFn& stop) {
@@ -412,7 +512,7 @@ namespace mrmp {
 
 std::shared_ptr<const StepsToGoal> Prm::steps_to(int goal) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
-  const std::pair<int, long> version{roadmap_.num_vertices(), roadmap_.num_edges()};
+  const uint64_t version = roadmap_.revision();
   if (version != cache_version_) {
     cache_.clear();
     cache_version_ = version;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <unordered_map>
 
 #include "mrmp/core/hash.h"
 #include "mrmp/core/space_time_search.h"
@@ -216,6 +218,8 @@ Team::Team(const Scenario& scenario, RoadmapSet* roadmaps) : scenario_(scenario)
     ta.robot = robot;
     ta.prm = &roadmaps_->get(roadmap_key(a, robot->model(), scenario_.planner.time_step), robot,
                              scenario_.planner);
+    // A request's own setting: a shared roadmap may have been grown either way.
+    ta.prm->set_lazy_edges(scenario_.planner.lazy_edges);
     agents_.push_back(ta);
   }
 }
@@ -314,6 +318,10 @@ bool TimedObstacles::collides(const MountedRobot& robot, const Config& q, long k
   thread_local PlacedRobot me;
   me.robot = &robot;
   const Aabb box = robot_aabb(robot, q, &me.transforms);
+  return collides(me, box, k);
+}
+
+bool TimedObstacles::collides(const PlacedRobot& me, const Aabb& box, long k) const {
   for (const auto& t : tracks_) {
     const size_t idx = std::min(static_cast<size_t>(k), t->samples.size() - 1);
     if (boxes_overlap(box, t->boxes[idx]) && robots_collide(me, t->placed[idx])) return true;
@@ -364,8 +372,11 @@ std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& p
   return out;
 }
 
-SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
-                              int goal_hold_from, int max_step, const StopFn& stop) {
+namespace {
+
+SpaceTimeResult plan_avoiding_once(const TeamAgent& agent, const TimedObstacles& moving,
+                                   bool allow_wait, int goal_hold_from, int max_step,
+                                   const StopFn& stop) {
   const Prm& prm = *agent.prm;
   const Roadmap& rm = prm.roadmap();
   const MountedRobot& robot = *agent.robot;
@@ -380,18 +391,89 @@ SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& movi
   q.goal_hold_from = goal_hold_from;
   q.max_step = max_step;
   q.stop = stop;
+  // The robot placed at the sub-steps of a motion, each once per search and
+  // when first checked: the search meets a motion at many departure times,
+  // and placing the robot (forward kinematics and bounds) was most of CBS-MP's
+  // improvement phase on arms. Past kPlacements in all, motions are placed
+  // each time instead.
+  constexpr size_t kPlacements = size_t{1} << 18;
+  const size_t shapes = robot.model().shapes().size();
+  std::vector<Transform> pool;  // shapes per placement
+  std::vector<Aabb> pool_boxes;
+  std::unordered_map<uint64_t, std::vector<int>> placed;  // per sub-step: index in the pools, or -1
+  PlacedRobot me{&robot, {}};
   q.motion_ok = [&](int u, int v, int t0, int steps) {
     const Config& a = rm.vertex(u);
     const Config& b = rm.vertex(v);
     const long n = static_cast<long>(steps) * sub;
-    for (long k = 0; k <= n; ++k) {
-      const Config c =
-          prm.model().interpolate(a, b, static_cast<double>(k) / static_cast<double>(n));
-      if (moving.collides(robot, c, static_cast<long>(t0) * sub + k)) return false;
+    const long k0 = static_cast<long>(t0) * sub;
+    auto config_at = [&](long k) {
+      return prm.model().interpolate(a, b, static_cast<double>(k) / static_cast<double>(n));
+    };
+    std::vector<int>* slots = nullptr;
+    if (u < (1 << 24) && v < (1 << 24) && steps < (1 << 16)) {
+      const uint64_t key = (static_cast<uint64_t>(u) << 40) | (static_cast<uint64_t>(v) << 16) |
+                           static_cast<uint64_t>(steps);
+      auto it = placed.find(key);
+      if (it == placed.end() && pool_boxes.size() < kPlacements) {
+        it = placed.emplace(key, std::vector<int>(static_cast<size_t>(n) + 1, -1)).first;
+      }
+      if (it != placed.end()) slots = &it->second;
+    }
+    auto touches = [&](long k) {
+      int slot = slots ? (*slots)[static_cast<size_t>(k)] : -1;
+      if (slot < 0 && (!slots || pool_boxes.size() >= kPlacements)) {
+        return moving.collides(robot, config_at(k), k0 + k);
+      }
+      if (slot < 0) {
+        slot = static_cast<int>(pool_boxes.size());
+        pool_boxes.push_back(robot_aabb(robot, config_at(k), &me.transforms));
+        pool.insert(pool.end(), me.transforms.begin(), me.transforms.end());
+        (*slots)[static_cast<size_t>(k)] = slot;
+      } else {
+        const auto first = pool.begin() + static_cast<long>(static_cast<size_t>(slot) * shapes);
+        me.transforms.assign(first, first + static_cast<long>(shapes));
+      }
+      return moving.collides(me, pool_boxes[static_cast<size_t>(slot)], k0 + k);
+    };
+    // Whole steps first, then the sub-steps between: the same verdict, and
+    // most motions that fail do so for several sub-steps in a row (arms
+    // passing one another), so they fail sooner (Scenario II, 4 arms: 24
+    // sub-steps checked per failing motion, in order).
+    for (long k = 0; k <= n; k += sub) {
+      if (touches(k)) return false;
+    }
+    for (long k = 1; k < n; ++k) {
+      if (k % sub != 0 && touches(k)) return false;
     }
     return true;
   };
   return space_time_astar(q);
+}
+
+}  // namespace
+
+std::vector<int> walk_of(const std::vector<TimedState>& path) {
+  std::vector<int> walk;
+  walk.reserve(path.size());
+  for (const TimedState& s : path) walk.push_back(s.vertex);
+  return walk;
+}
+
+SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
+                              int goal_hold_from, int max_step, const StopFn& stop) {
+  // On a lazy roadmap, until the walk found is made of checked edges: each
+  // failed check removes an edge, so this ends.
+  long expansions = 0;
+  for (;;) {
+    SpaceTimeResult r =
+        plan_avoiding_once(agent, moving, allow_wait, goal_hold_from, max_step, stop);
+    expansions += r.expansions;
+    if (!r.found || agent.prm->check_walk(walk_of(r.path))) {
+      r.expansions = expansions;
+      return r;
+    }
+  }
 }
 
 AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<TimedState>& path,

@@ -110,10 +110,12 @@ std::unique_ptr<Prm> RoadmapPersistence::load(const std::string& key,
   if (r.status == LoadStatus::kObstaclesChanged || needs_revalidation(snap)) {
     const RevalidationReport rep = revalidate(&snap, *motion);
     ++counters_.revalidated;
-    spdlog::info(
-        "roadmap {}: obstacles changed; revalidated: kept {} of {} vertices, {} of {} edges", key,
-        rep.vertices_kept, rep.vertices_kept + rep.vertices_dropped, rep.edges_kept,
-        rep.edges_kept + rep.edges_dropped);
+    spdlog::info("roadmap {}: {}; revalidated: kept {} of {} vertices, {} of {} edges", key,
+                 r.status == LoadStatus::kObstaclesChanged
+                     ? "obstacles changed"
+                     : "unchecked edges (a lazy roadmap) or an interrupted revalidation",
+                 rep.vertices_kept, rep.vertices_kept + rep.vertices_dropped, rep.edges_kept,
+                 rep.edges_kept + rep.edges_dropped);
     snap.signatures = expected;
   }
   std::string error;

@@ -75,11 +75,15 @@ RoadmapSnapshot snapshot_of(const Prm& prm, const std::string& agent_id) {
   s.edges.reserve(static_cast<size_t>(rm.num_edges()));
   // An edge is added while its newer endpoint is linked, before any later
   // vertex exists; so the edges of v towards older vertices, in v's adjacency
-  // order, for v = 0, 1, ..., are the insertion order.
+  // order, for v = 0, 1, ..., are the insertion order. A lazy roadmap's
+  // unchecked edges are stored unknown, so that loading checks them.
   for (int v = 0; v < rm.num_vertices(); ++v) {
     s.vertices.push_back({rm.vertex(v), ElementState::kValid});
     for (const RoadmapEdge& e : rm.edges(v)) {
-      if (e.to < v) s.edges.push_back({e.to, v, e.steps, e.time, ElementState::kValid});
+      if (e.to < v) {
+        s.edges.push_back(
+            {e.to, v, e.steps, e.time, e.checked ? ElementState::kValid : ElementState::kUnknown});
+      }
     }
   }
   return s;

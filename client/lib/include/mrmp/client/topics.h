@@ -108,6 +108,7 @@ struct RequestOptions {
   double low_level_suboptimality = 0.0;  // 0: default (1, exact A*)
   int improve_rounds = 0;                // 0: default (1); -1: none (0 rounds)
   int split_interval = 0;                // 0: default (10 steps); else >= 1
+  bool lazy_edges = false;               // Lazy PRM roadmap growth (as allow_wait: always as given)
 };
 
 struct TeamRequest {

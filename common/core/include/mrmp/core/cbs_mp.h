@@ -49,6 +49,8 @@ struct CbsMpStats {
   long touch_calls = 0;      // low-level calls for the third (lazy) child
   long touch_expansions = 0;
   long touch_found = 0;
+  // Lazy roadmaps: low-level walks found again because an edge of theirs failed its check.
+  long lazy_replans = 0;
   long target_splits = 0;  // conflicts with a robot resting at its goal (see first_conflict)
   // Focal mode's improvement phase (see query_cbs_mp): replans tried, and
   // those that arrived earlier and were kept.

@@ -22,6 +22,9 @@ struct RoadmapEdge {
   int to = -1;
   int steps = 1;      // duration in time steps, at least 1
   double time = 0.0;  // full-speed motion time in seconds (<= steps * time_step)
+  // False for an edge a lazy PRM added without checking its motion (see
+  // Prm::set_lazy_edges); the first path that uses it checks it.
+  bool checked = true;
 };
 
 // k-nearest index over roadmap vertices (nanoflann), in a space where each
@@ -58,24 +61,40 @@ class Roadmap {
   explicit Roadmap(const RobotModel& model) : nn_(NearestNeighbors::dimensions_of(model)) {}
 
   int add_vertex(const Config& q);
-  void add_edge(int a, int b, int steps, double time);
+  void add_edge(int a, int b, int steps, double time, bool checked = true);
+  // A lazy edge's check: found valid, it is marked checked; found invalid,
+  // it is removed (the other edges keep their adjacency order).
+  void mark_checked(int a, int b);
+  void remove_edge(int a, int b);
 
   int num_vertices() const { return static_cast<int>(vertices_.size()); }
   long num_edges() const { return num_edges_; }
+  long num_unchecked_edges() const { return num_unchecked_; }
+  // Changes with every vertex or edge added or removed (not with a check that
+  // passes): what a cache of searches over the roadmap is valid for.
+  uint64_t revision() const { return revision_; }
   const Config& vertex(int v) const { return vertices_[static_cast<size_t>(v)]; }
   const std::vector<RoadmapEdge>& edges(int v) const { return adjacency_[static_cast<size_t>(v)]; }
   bool has_edge(int a, int b) const;
   int component(int v) const;
   bool same_component(int a, int b) const { return component(a) == component(b); }
-  int num_components() const { return num_components_; }
+  int num_components() const;
   std::vector<int> nearest(const Config& q, int k) const { return nn_.nearest(q, k); }
 
  private:
+  RoadmapEdge* find_edge(int a, int b);
+  void rebuild_components() const;
+
   std::vector<Config> vertices_;
   std::vector<std::vector<RoadmapEdge>> adjacency_;
   mutable std::vector<int> parent_;  // union-find
   long num_edges_ = 0;
-  int num_components_ = 0;
+  long num_unchecked_ = 0;
+  mutable int num_components_ = 0;
+  // A removed edge may split a component, which a union-find cannot undo:
+  // the components are rebuilt from the edges when next asked for.
+  mutable bool components_stale_ = false;
+  uint64_t revision_ = 0;
   NearestNeighbors nn_;
 };
 
@@ -128,6 +147,23 @@ class Prm {
   // vertex at q. std::nullopt if q is invalid.
   std::optional<int> connect(const Config& q);
 
+  // Lazy PRM (Bohlin and Kavraki): with lazy edges, grow() and connect() add
+  // an edge between valid neighbours without checking its motion, and a path
+  // a search finds is checked edge by edge (check_walk) before anyone uses
+  // it. A search over the lazy roadmap searches a superset of the checked
+  // one, so its costs are lower bounds there; a walk whose edges all pass is
+  // a walk of the checked roadmap. Off by default; a request sets it (see
+  // PlannerOptions::lazy_edges), and it does not change what a check decides.
+  void set_lazy_edges(bool lazy) { lazy_edges_ = lazy; }
+  bool lazy_edges() const { return lazy_edges_; }
+  // Checks every unchecked edge between consecutive vertices of `walk` (a
+  // vertex repeated is a wait): marks those that pass, removes those that
+  // fail. True if every edge of the walk is now checked and valid.
+  bool check_walk(const std::vector<int>& walk);
+  // Checks every unchecked edge of the roadmap (until stop()); returns how
+  // many were removed.
+  long check_all_edges(const StopFn& stop = nullptr);
+
   const Roadmap& roadmap() const { return roadmap_; }
   const MotionValidator& motion() const { return *motion_; }
   const RobotModel& model() const { return motion_->checker().robot().model(); }
@@ -146,8 +182,9 @@ class Prm {
   PrmOptions options_;
   Roadmap roadmap_;
   uint64_t samples_drawn_ = 0;
+  bool lazy_edges_ = false;
   mutable std::mutex cache_mutex_;
-  mutable std::pair<int, long> cache_version_{0, 0};  // (vertices, edges) the cache was built for
+  mutable uint64_t cache_version_ = 0;  // the roadmap's revision the cache was built for
   mutable std::map<int, std::shared_ptr<const StepsToGoal>> cache_;
 };
 

@@ -73,6 +73,10 @@ struct PlannerOptions {
   // that pass one another collide for longer than robots that cross (see
   // docs/benchmarks.md, Scenario II).
   int split_interval = 10;
+  // Lazy PRM: the request's roadmap growth adds edges unchecked, and each
+  // path a search finds has its unchecked edges checked before it is used
+  // (see Prm::set_lazy_edges). Every plan is still made of checked edges.
+  bool lazy_edges = false;
 };
 
 struct Scenario {

@@ -195,6 +195,8 @@ class TimedObstacles {
   void add(std::shared_ptr<const Track> track);
   // True if `robot` at q touches any obstacle robot at sub-step k.
   bool collides(const MountedRobot& robot, const Config& q, long substep) const;
+  // The same, for the robot already placed, with `box` its bounds there.
+  bool collides(const PlacedRobot& robot, const Aabb& box, long substep) const;
   // Last sub-step at which `robot` resting at q touches an obstacle robot, or -1.
   long last_collision(const MountedRobot& robot, const Config& q) const;
   // The first whole step from which `robot` may rest at q for good: after
@@ -215,9 +217,13 @@ std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& p
 // robot of `moving` at any sub-step and comes to rest at its goal no earlier
 // than `goal_hold_from` (moving.rest_step of the goal); no walk arriving after
 // `max_step` is returned. DecoupledPRM plans each agent this way, and CBS-MP's
-// improvement phase replans one.
+// improvement phase replans one. On a lazy roadmap the walk's edges are
+// checked, and the search runs again without those that fail.
 SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
                               int goal_hold_from, int max_step, const StopFn& stop);
+
+// The roadmap vertices a timed path visits, in order.
+std::vector<int> walk_of(const std::vector<TimedState>& path);
 
 // Converts a timed roadmap path into plan waypoints.
 AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<TimedState>& path,
