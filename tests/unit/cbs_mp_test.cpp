@@ -74,7 +74,9 @@ TEST_P(LazyEdgesExamples, ValidAndInExactModeAsCheapAsEager) {
   }
   // The same request again: the same plan (the walks' checks are deterministic).
   test::expect_same_paths(lazy, plan_cbs_mp(sc));
-  if (GetParam() == "demo.yaml" || GetParam() == "heterogeneous.yaml") {
+  // Team::prepare checks one walk from start to goal per agent; in the demo's
+  // warehouse the low level's walks still meet edges that fail.
+  if (GetParam() == "demo.yaml") {
     EXPECT_GT(lazy_stats.lazy_replans, 0) << "no walk failed a check among the obstacles";
   }
 }
@@ -172,6 +174,15 @@ TEST(CbsMp, GoalInClosedRoomIsInfeasibleNamingTheAgent) {
   ASSERT_TRUE(plan.error.has_value());
   EXPECT_EQ(plan.error->code, "infeasible");
   EXPECT_EQ(plan.error->agent, "boxed-out");
+  // The same with lazy roadmaps, whose unchecked edges cross the walls until
+  // the walks through them are checked.
+  Scenario lazy = sc;
+  lazy.planner.lazy_edges = true;
+  const Plan lazy_plan = plan_cbs_mp(lazy);
+  EXPECT_EQ(lazy_plan.status, Status::kInfeasible);
+  ASSERT_TRUE(lazy_plan.error.has_value());
+  EXPECT_EQ(lazy_plan.error->code, "infeasible");
+  EXPECT_EQ(lazy_plan.error->agent, "boxed-out");
 }
 
 TEST(CbsMp, RequestOverLimitsIsInvalid) {

@@ -7,6 +7,7 @@
 
 #include <atomic>
 
+#include "mrmp/core/paper_scenarios.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/space_time_search.h"
 #include "mrmp/core/team.h"
@@ -172,6 +173,44 @@ RobotModel point_model() {
   s.kind = ShapeKind::kSphere;
   s.radius = 0.1;
   return RobotModel("point", RobotKind::kHolonomic2d, {s}, {}, Eigen::Vector2d(1, 1));
+}
+
+// The improvement phase's screen (may_avoid) checks the moving robots at
+// whole steps only: it may let a walk through that plan_avoiding refuses, never
+// the reverse. Arms planned in turn, each against the earlier ones, over a
+// range of horizons from too short to long enough.
+TEST(PlanAvoiding, WholeStepScreenNeverRulesOutAWalk) {
+  int found = 0, screened_out = 0, let_through = 0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    Scenario sc = paper::arms(4);
+    sc.planner.seed = seed;
+    Team team(sc);
+    const Termination stop(60, nullptr, nullptr);
+    ASSERT_FALSE(team.prepare(stop).has_value());
+    TimedObstacles moving(10);
+    for (const TeamAgent& ta : team.agents()) {
+      const int hold = moving.rest_step(*ta.robot, ta.prm->roadmap().vertex(ta.goal));
+      const int alone = ta.prm->steps_to(ta.goal)->steps[static_cast<size_t>(ta.start)];
+      SpaceTimeResult last;
+      for (int max_step = alone; max_step <= alone + 30; ++max_step) {
+        const SpaceTimeResult full = plan_avoiding(ta, moving, false, hold, max_step, nullptr);
+        const bool screen = may_avoid(ta, moving, false, hold, max_step, nullptr);
+        if (full.found) {
+          ++found;
+          EXPECT_TRUE(screen) << "seed " << seed << " " << ta.agent->id << " by " << max_step;
+          last = full;
+        } else {
+          ++(screen ? let_through : screened_out);
+        }
+      }
+      ASSERT_TRUE(last.found) << "seed " << seed << " " << ta.agent->id;
+      moving.add(ta.robot, sample_path(*ta.prm, last.path, 10));
+    }
+  }
+  EXPECT_GT(found, 0);
+  EXPECT_GT(screened_out, 0);  // the screen does rule out horizons
+  RecordProperty("screened_out", screened_out);
+  RecordProperty("let_through", let_through);
 }
 
 TEST(SpaceTimeSearch, LaterArrivalAvoidsAConstraint) {

@@ -862,6 +862,13 @@ void improve_plan(Team& team, const Termination& stop, int rounds,
       }
       ++stats.improve_calls;
       const int hold = moving.rest_step(*ta.robot, ta.prm->roadmap().vertex(ta.goal));
+      // Most replans find nothing earlier (Scenario II, 4 arms: none of 3),
+      // and proving it checks every sub-step of every motion in reach: the
+      // whole-step screen proves most of them for a fraction of that.
+      if (!may_avoid(ta, moving, team.options().allow_wait, hold, arrival - 1, stop.fn())) {
+        ++stats.improve_screened;
+        continue;
+      }
       SpaceTimeResult r =
           plan_avoiding(ta, moving, team.options().allow_wait, hold, arrival - 1, stop.fn());
       stats.low_level_expansions += r.expansions;

@@ -460,6 +460,27 @@ bool Prm::check_walk(const std::vector<int>& walk) {
   return valid;
 }
 
+bool Prm::connected(int a, int b) {
+  while (roadmap_.same_component(a, b)) {
+    if (roadmap_.num_unchecked_edges() == 0) return true;
+    const std::shared_ptr<const StepsToGoal> to_b = steps_to(b);
+    const std::vector<int>& h = to_b->steps;
+    std::vector<int> walk{a};
+    while (walk.back() != b) {
+      const int v = walk.back();
+      for (const RoadmapEdge& e : roadmap_.edges(v)) {
+        if (h[static_cast<size_t>(e.to)] >= 0 &&
+            h[static_cast<size_t>(e.to)] + e.steps == h[static_cast<size_t>(v)]) {
+          walk.push_back(e.to);
+          break;
+        }
+      }
+    }
+    if (check_walk(walk)) return true;
+  }
+  return false;
+}
+
 long Prm::check_all_edges(const StopFn& stop) {
   long removed = 0;
   for (int a = 0; a < roadmap_.num_vertices() && roadmap_.num_unchecked_edges() > 0; ++a) {

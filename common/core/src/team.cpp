@@ -254,7 +254,7 @@ std::optional<PlanError> Team::prepare(const Termination& stop, int connect_roun
   }
   for (size_t i = 0; i < agents_.size(); ++i) {
     TeamAgent& ta = agents_[i];
-    for (int round = 0; !ta.prm->roadmap().same_component(ta.start, ta.goal); ++round) {
+    for (int round = 0; !ta.prm->connected(ta.start, ta.goal); ++round) {
       if (stop.stop())
         return invalid(to_string(stop.stop_status()), "stopped while connecting roadmaps",
                        ta.agent->id);
@@ -374,9 +374,10 @@ std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& p
 
 namespace {
 
+// With `whole_steps`, the moving robots are checked at whole steps only.
 SpaceTimeResult plan_avoiding_once(const TeamAgent& agent, const TimedObstacles& moving,
                                    bool allow_wait, int goal_hold_from, int max_step,
-                                   const StopFn& stop) {
+                                   const StopFn& stop, bool whole_steps = false) {
   const Prm& prm = *agent.prm;
   const Roadmap& rm = prm.roadmap();
   const MountedRobot& robot = *agent.robot;
@@ -443,6 +444,7 @@ SpaceTimeResult plan_avoiding_once(const TeamAgent& agent, const TimedObstacles&
     for (long k = 0; k <= n; k += sub) {
       if (touches(k)) return false;
     }
+    if (whole_steps) return true;
     for (long k = 1; k < n; ++k) {
       if (k % sub != 0 && touches(k)) return false;
     }
@@ -474,6 +476,13 @@ SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& movi
       return r;
     }
   }
+}
+
+bool may_avoid(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
+               int goal_hold_from, int max_step, const StopFn& stop) {
+  const SpaceTimeResult r =
+      plan_avoiding_once(agent, moving, allow_wait, goal_hold_from, max_step, stop, true);
+  return r.found || r.stopped;
 }
 
 AgentPath to_agent_path(const std::string& id, const Prm& prm, const std::vector<TimedState>& path,

@@ -56,6 +56,7 @@ struct CbsMpStats {
   // those that arrived earlier and were kept.
   long improve_calls = 0;
   long improved_paths = 0;
+  long improve_screened = 0;  // replans the whole-step screen proved needless
   double improve_s = 0;
 };
 

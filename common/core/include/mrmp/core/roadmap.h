@@ -160,6 +160,10 @@ class Prm {
   // vertex repeated is a wait): marks those that pass, removes those that
   // fail. True if every edge of the walk is now checked and valid.
   bool check_walk(const std::vector<int>& walk);
+  // Whether a walk of checked edges joins a and b. On a lazy roadmap the
+  // components may join them through edges that fail: the fewest-steps walk
+  // is checked, until one passes or the components part.
+  bool connected(int a, int b);
   // Checks every unchecked edge of the roadmap (until stop()); returns how
   // many were removed.
   long check_all_edges(const StopFn& stop = nullptr);

@@ -222,6 +222,13 @@ std::vector<Config> sample_path(const Prm& prm, const std::vector<TimedState>& p
 SpaceTimeResult plan_avoiding(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
                               int goal_hold_from, int max_step, const StopFn& stop);
 
+// A screen for plan_avoiding: the same search, with the moving robots checked
+// at whole steps only, on the roadmap as it is (unchecked edges too). Either
+// relaxation only lets more walks through, so false means plan_avoiding finds
+// no walk either; true (or stopped) means it may.
+bool may_avoid(const TeamAgent& agent, const TimedObstacles& moving, bool allow_wait,
+               int goal_hold_from, int max_step, const StopFn& stop);
+
 // The roadmap vertices a timed path visits, in order.
 std::vector<int> walk_of(const std::vector<TimedState>& path);
 
