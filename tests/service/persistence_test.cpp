@@ -35,6 +35,19 @@ class Persistence : public Service {
     }
     return out;
   }
+  // The sizes once the daemon lists the workspace's roadmaps; then stops it.
+  std::map<std::string, std::pair<long, long>> sizes_then_stop(client::TeamClient& team,
+                                                               Process& daemon,
+                                                               const std::string& workspace) {
+    std::map<std::string, std::pair<long, long>> out;
+    for (int i = 0; i < 50 && out.empty(); ++i) {
+      out = sizes(team, workspace);
+      if (out.empty()) std::this_thread::sleep_for(100ms);
+    }
+    daemon.signal(SIGTERM);
+    EXPECT_EQ(daemon.wait_for(10s), 0) << daemon.log();
+    return out;
+  }
   std::vector<fs::path> files(const std::string& suffix) {
     std::vector<fs::path> out;
     const fs::path d = dir_ / "state" / "roadmaps";
@@ -77,12 +90,7 @@ TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
     ASSERT_GE(status->roadmap_growths, 1);
     cold = msg::assemble_plan(team.plans(*status, 10s));
     expect_valid(sc, cold);
-    for (int i = 0; i < 50 && before.empty(); ++i) {
-      before = sizes(team, sc.workspace.name);
-      std::this_thread::sleep_for(100ms);
-    }
-    daemon->signal(SIGTERM);
-    ASSERT_EQ(daemon->wait_for(10s), 0) << daemon->log();
+    before = sizes_then_stop(team, *daemon, sc.workspace.name);
   }
   ASSERT_FALSE(before.empty());
   ASSERT_EQ(files(".roadmap").size(), before.size());
@@ -315,12 +323,7 @@ TEST_F(Persistence, LazyEdgesAreStoredUncheckedAndCheckedOnLoad) {
     auto status = team.wait(team.submit(r), 90s);
     ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
     expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
-    for (int i = 0; i < 50 && before.empty(); ++i) {
-      before = sizes(team, sc.workspace.name);
-      std::this_thread::sleep_for(100ms);
-    }
-    daemon->signal(SIGTERM);
-    ASSERT_EQ(daemon->wait_for(10s), 0) << daemon->log();
+    before = sizes_then_stop(team, *daemon, sc.workspace.name);
   }
   ASSERT_FALSE(before.empty());
   // The same roadmaps built eagerly in process: the checked edges a lazy

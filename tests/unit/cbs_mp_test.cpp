@@ -89,7 +89,9 @@ INSTANTIATE_TEST_SUITE_P(Examples, LazyEdgesExamples,
                          });
 
 // DecoupledPRM and CompositePRM take the option too: DecoupledPRM's walks
-// are checked the same way; CompositePRM builds its own joint roadmap.
+// are checked the same way, and CompositePRM's joint roadmap is lazy in turn
+// (the joint edges of its shortest path checked, and the path found again
+// without those that fail).
 TEST(LazyEdges, BaselinesOnLazyRoadmapsValidate) {
   Scenario sc = io::load_scenario(example("demo.yaml"));
   sc.planner.lazy_edges = true;

@@ -1,5 +1,6 @@
 #include "mrmp/core/composite_prm.h"
 
+#include <algorithm>
 #include <chrono>
 #include <queue>
 
@@ -63,7 +64,9 @@ class JointRoadmap {
     return true;
   }
 
-  int add(const JointConfig& q, int neighbors) {
+  // With `lazy`, the joint edges are added unchecked (Lazy PRM, as the agents'
+  // roadmaps with planner.lazy_edges): check_path checks those a path uses.
+  int add(const JointConfig& q, int neighbors, bool lazy) {
     const int v = num_vertices();
     vertices_.push_back(q);
     adjacency_.emplace_back();
@@ -72,12 +75,39 @@ class JointRoadmap {
     for (int u : nn_.nearest(flat, neighbors + 1)) {
       if (u == v) continue;
       const int s = steps(vertex(u), q);
-      if (motion_valid(vertex(u), q, s)) {
-        adjacency_[static_cast<size_t>(u)].push_back({v, s, 0.0});
-        adjacency_[static_cast<size_t>(v)].push_back({u, s, 0.0});
+      if (lazy || motion_valid(vertex(u), q, s)) {
+        adjacency_[static_cast<size_t>(u)].push_back({v, s, 0.0, !lazy});
+        adjacency_[static_cast<size_t>(v)].push_back({u, s, 0.0, !lazy});
       }
     }
     return v;
+  }
+
+  // Checks the unchecked edges of `path`: marks those that pass, removes
+  // those that fail. True if every edge of the path is valid.
+  bool check_path(const std::vector<std::pair<int, int>>& path) {
+    bool valid = true;
+    auto find = [this](int a, int b) -> RoadmapEdge* {
+      for (RoadmapEdge& e : adjacency_[static_cast<size_t>(a)])
+        if (e.to == b) return &e;
+      return nullptr;
+    };
+    for (size_t i = 1; i < path.size(); ++i) {
+      const int a = path[i - 1].first, b = path[i].first;
+      RoadmapEdge* ab = find(a, b);
+      if (!ab || ab->checked) continue;
+      if (motion_valid(vertex(a), vertex(b), ab->steps)) {
+        ab->checked = find(b, a)->checked = true;
+      } else {
+        for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+          auto& adj = adjacency_[static_cast<size_t>(from)];
+          adj.erase(std::find_if(adj.begin(), adj.end(),
+                                 [to = to](const RoadmapEdge& e) { return e.to == to; }));
+        }
+        valid = false;
+      }
+    }
+    return valid;
   }
 
   JointConfig sample(uint64_t seed, uint64_t index) const {
@@ -178,11 +208,19 @@ Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
     start.push_back(a.robot->model().normalize(a.agent->start));
     goal.push_back(a.robot->model().normalize(a.agent->goal));
   }
-  const int s = jr.add(start, o.neighbors);
-  const int g = jr.add(goal, o.neighbors);
+  const bool lazy = o.lazy_edges;
+  const int s = jr.add(start, o.neighbors, lazy);
+  const int g = jr.add(goal, o.neighbors, lazy);
   uint64_t drawn = 0;
   int budget = o.roadmap_samples;
-  std::vector<std::pair<int, int>> path = jr.shortest(s, g, stop);
+  // The shortest path whose edges all pass their checks (lazy: found again
+  // without each edge that fails).
+  auto checked_shortest = [&] {
+    std::vector<std::pair<int, int>> p = jr.shortest(s, g, stop);
+    while (!p.empty() && !jr.check_path(p)) p = jr.shortest(s, g, stop);
+    return p;
+  };
+  std::vector<std::pair<int, int>> path = checked_shortest();
   while (path.empty()) {
     if (stop.stop()) {
       plan.status = stop.stop_status();
@@ -195,11 +233,11 @@ Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
     }
     for (int i = 0; i < budget && !stop.stop(); ++i) {
       const JointConfig q = jr.sample(o.seed, drawn++);
-      if (jr.valid(q)) jr.add(q, o.neighbors);
+      if (jr.valid(q)) jr.add(q, o.neighbors, lazy);
     }
     budget = o.growth_samples;
     ++plan.stats.roadmap_growths;
-    path = jr.shortest(s, g, stop);
+    path = checked_shortest();
   }
   plan.status = Status::kSolved;
   for (size_t i = 0; i < team.agents().size(); ++i) {

@@ -399,8 +399,14 @@ SpaceTimeResult plan_avoiding_once(const TeamAgent& agent, const TimedObstacles&
   // each time instead.
   constexpr size_t kPlacements = size_t{1} << 18;
   const size_t shapes = robot.model().shapes().size();
-  std::vector<Transform> pool;  // shapes per placement
-  std::vector<Aabb> pool_boxes;
+  // Kept per thread (up to kRetained placements) for the next search: memory
+  // fresh from the system faulted in page by page was a tenth of Scenario II's
+  // time with four arms.
+  constexpr size_t kRetained = size_t{1} << 14;
+  thread_local std::vector<Transform> pool;  // shapes per placement
+  thread_local std::vector<Aabb> pool_boxes;
+  pool.clear();
+  pool_boxes.clear();
   std::unordered_map<uint64_t, std::vector<int>> placed;  // per sub-step: index in the pools, or -1
   PlacedRobot me{&robot, {}};
   q.motion_ok = [&](int u, int v, int t0, int steps) {
@@ -450,7 +456,12 @@ SpaceTimeResult plan_avoiding_once(const TeamAgent& agent, const TimedObstacles&
     }
     return true;
   };
-  return space_time_astar(q);
+  SpaceTimeResult r = space_time_astar(q);
+  if (pool_boxes.capacity() > kRetained) {
+    std::vector<Transform>().swap(pool);
+    std::vector<Aabb>().swap(pool_boxes);
+  }
+  return r;
 }
 
 }  // namespace
