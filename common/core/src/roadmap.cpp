@@ -145,11 +145,11 @@ int Roadmap::component(int v) const {
   return root;
 }
 
-bool Roadmap::has_edge(int a, int b) const {
+const RoadmapEdge* Roadmap::edge(int a, int b) const {
   for (const RoadmapEdge& e : edges(a)) {
-    if (e.to == b) return true;
+    if (e.to == b) return &e;
   }
-  return false;
+  return nullptr;
 }
 
 void Roadmap::add_edge(int a, int b, int steps, double time, bool checked) {
@@ -166,13 +166,6 @@ void Roadmap::add_edge(int a, int b, int steps, double time, bool checked) {
   }
 }
 
-RoadmapEdge* Roadmap::find_edge(int a, int b) {
-  for (RoadmapEdge& e : adjacency_[static_cast<size_t>(a)]) {
-    if (e.to == b) return &e;
-  }
-  return nullptr;
-}
-
 void Roadmap::mark_checked(int a, int b) {
   RoadmapEdge* ab = find_edge(a, b);
   RoadmapEdge* ba = find_edge(b, a);
@@ -182,7 +175,7 @@ void Roadmap::mark_checked(int a, int b) {
 }
 
 void Roadmap::remove_edge(int a, int b) {
-  const RoadmapEdge* ab = find_edge(a, b);
+  const RoadmapEdge* ab = edge(a, b);
   if (!ab) return;
   if (!ab->checked) --num_unchecked_;
   auto erase = [this](int from, int to) {
@@ -440,10 +433,7 @@ bool Prm::check_walk(const std::vector<int>& walk) {
   for (size_t i = 1; i < walk.size(); ++i) {
     const int a = walk[i - 1], b = walk[i];
     if (a == b) continue;
-    const RoadmapEdge* e = nullptr;
-    for (const RoadmapEdge& x : roadmap_.edges(a)) {
-      if (x.to == b) e = &x;
-    }
+    const RoadmapEdge* e = roadmap_.edge(a, b);
     if (!e) {
       valid = false;  // removed by an earlier step of this walk
       continue;

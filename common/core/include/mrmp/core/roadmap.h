@@ -75,14 +75,18 @@ class Roadmap {
   uint64_t revision() const { return revision_; }
   const Config& vertex(int v) const { return vertices_[static_cast<size_t>(v)]; }
   const std::vector<RoadmapEdge>& edges(int v) const { return adjacency_[static_cast<size_t>(v)]; }
-  bool has_edge(int a, int b) const;
+  bool has_edge(int a, int b) const { return edge(a, b) != nullptr; }
+  // The edge from a to b, or nullptr.
+  const RoadmapEdge* edge(int a, int b) const;
   int component(int v) const;
   bool same_component(int a, int b) const { return component(a) == component(b); }
   int num_components() const;
   std::vector<int> nearest(const Config& q, int k) const { return nn_.nearest(q, k); }
 
  private:
-  RoadmapEdge* find_edge(int a, int b);
+  RoadmapEdge* find_edge(int a, int b) {
+    return const_cast<RoadmapEdge*>(static_cast<const Roadmap*>(this)->edge(a, b));
+  }
   void rebuild_components() const;
 
   std::vector<Config> vertices_;
