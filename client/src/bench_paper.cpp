@@ -73,6 +73,7 @@ struct PaperArgs {
   int improve_rounds = PlannerOptions{}.improve_rounds;  // CBS-MP focal mode's improvement phase
   int split_interval = PlannerOptions{}.split_interval;  // CBS-MP focal mode's split
   bool lazy_edges = false;                               // Lazy PRM roadmaps (scenarios I-III)
+  int threads = 1;                                       // CBS-MP: planner.threads
   bool no_skip = false;
 };
 
@@ -287,6 +288,7 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
         sc.planner.improve_rounds = a.improve_rounds;
         sc.planner.split_interval = a.split_interval;
         sc.planner.lazy_edges = a.lazy_edges;
+        sc.planner.threads = a.threads;
         const auto t0 = Clock::now();
         const double c0 = cpu_seconds();
         const Plan plan = plan_team(sc);
@@ -332,6 +334,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
     sc.planner.low_level_suboptimality = a.low_level_suboptimality;
     sc.planner.improve_rounds = a.improve_rounds;
     sc.planner.split_interval = a.split_interval;
+    sc.planner.threads = a.threads;
     sc.planner.roadmap_samples = sizes.front();
     sc.planner.conflict_tree_limit = a.fixed_ct_limit;
     if (auto err = Team::check_request(sc)) {
@@ -552,6 +555,7 @@ std::string command_line(const PaperArgs& a) {
   if (a.split_interval != PlannerOptions{}.split_interval)
     s << " --split-interval " << a.split_interval;
   if (a.lazy_edges) s << " --lazy-edges";
+  if (a.threads != 1) s << " --threads " << a.threads;
   if (a.no_skip) s << " --no-skip";
   s << " --out " << a.out;
   if (a.plots) s << " --plots";
@@ -605,7 +609,11 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
     << fmt(a.suboptimality, 2) << ", low level " << fmt(a.low_level_suboptimality, 2)
     << ", improvement rounds " << a.improve_rounds << ", split interval " << a.split_interval
     << " steps"
-    << (a.lazy_edges && !iv ? "; lazy roadmap edges (checked when a path uses them)" : "") << "\n";
+    << (a.lazy_edges && !iv ? "; lazy roadmap edges (checked when a path uses them)" : "")
+    << (a.threads != 1 ? "; CBS-MP on " + std::to_string(a.threads) +
+                             " threads (the baselines on one: compare CPU times)"
+                       : "")
+    << "\n";
   long solved = 0, validated = 0, rejected = 0;
   for (const Run& r : runs) {
     solved += r.solved;
@@ -744,6 +752,7 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
     f << "improve_rounds = " << a.improve_rounds << "\n";
     f << "split_interval = " << a.split_interval << "\n";
     f << "lazy_edges = " << (a.lazy_edges && !iv ? 1 : 0) << "\n";
+    f << "threads = " << a.threads << "\n";
     f << "time_step = 0.1\n";
     f << "growth = " << (iv ? "none (fixed roadmaps)" : "200 samples per round") << "\n";
     f << props.size() << " properties for each run\n";
@@ -938,6 +947,10 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
   cmd->add_flag("--lazy-edges", args->lazy_edges,
                 "Scenarios I-III: Lazy PRM roadmaps, an edge's motion checked when a path first "
                 "uses it (IV builds its fixed roadmaps checked, the same for both methods)");
+  cmd->add_option("--threads", args->threads,
+                  "CBS-MP: threads per request (planner.threads; the baselines plan on one)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, kMaxPlannerThreads));
   cmd->add_flag("--no-skip", args->no_skip,
                 "keep running an algorithm at larger sizes after it solved no seed at a size");
   cmd->callback([args, exit_code] { *exit_code = run_paper(*args); });

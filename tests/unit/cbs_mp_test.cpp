@@ -101,6 +101,105 @@ TEST(LazyEdges, BaselinesOnLazyRoadmapsValidate) {
   }
 }
 
+// planner.threads: a split's two children planned side by side. The plan is
+// the one-thread plan, in the exact mode and in the focal mode Scenario II
+// is benchmarked with, on checked and on lazy roadmaps (a second child thrown
+// away puts back the edges it removed). Side-by-side children must have
+// happened, or the comparison proves nothing.
+void expect_threads_plan_alike(Scenario sc) {
+  CbsMpStats one_stats, two_stats;
+  const Plan one = plan_cbs_mp(sc, nullptr, &one_stats);
+  ASSERT_EQ(one.status, Status::kSolved);
+  sc.planner.threads = 2;
+  const Plan two = plan_cbs_mp(sc, nullptr, &two_stats);
+  expect_valid(sc, two);
+  test::expect_same_paths(one, two);
+  EXPECT_EQ(one_stats.ct_expanded, two_stats.ct_expanded);
+  EXPECT_EQ(one_stats.ct_generated, two_stats.ct_generated);
+  EXPECT_EQ(one_stats.side_by_side, 0);
+  EXPECT_GT(two_stats.side_by_side, 0) << "no split planned two children at once";
+  // A child planned beside a sibling that was then kept alone is one more call.
+  EXPECT_GE(two_stats.low_level_calls, one_stats.low_level_calls);
+
+  sc.planner.lazy_edges = true;
+  CbsMpStats lazy_stats;
+  const Plan lazy_two = plan_cbs_mp(sc, nullptr, &lazy_stats);
+  expect_valid(sc, lazy_two);
+  EXPECT_GT(lazy_stats.side_by_side, 0);
+  sc.planner.threads = 1;
+  const Plan lazy_one = plan_cbs_mp(sc);
+  test::expect_same_paths(lazy_one, lazy_two);
+}
+
+TEST(CbsMpThreads, ExactModeTwoArmsPlanAlike) {
+  expect_threads_plan_alike(io::load_scenario(example("two-arms.yaml")));
+}
+
+TEST(CbsMpThreads, FourArmsExamplePlansAlike) {
+  expect_threads_plan_alike(io::load_scenario(example("four-arms.yaml")));
+}
+
+TEST(CbsMpThreads, FocalModeScenarioIIPlansAlike) {
+  Scenario sc = paper::arms(4);
+  sc.planner.suboptimality = 20;
+  sc.planner.low_level_suboptimality = 10;
+  sc.planner.split_interval = 1000;
+  expect_threads_plan_alike(sc);
+}
+
+// The demo's warehouse on lazy roadmaps, in focal mode: a child planned
+// beside its sibling and thrown away had removed edges that fail; they are
+// put back, so the roadmaps end as the one-thread search leaves them (edge
+// for edge, in order), and the plan is the one-thread plan.
+TEST(CbsMpThreads, EdgesADiscardedChildRemovedArePutBack) {
+  Scenario sc = io::load_scenario(example("demo.yaml"));
+  sc.planner.lazy_edges = true;
+  sc.planner.suboptimality = 1.5;
+  sc.planner.low_level_suboptimality = 1.5;
+  auto edges_of = [](const RoadmapSet& set) {
+    std::vector<std::vector<std::pair<int, int>>> out;
+    for (const auto& [key, prm] : set.roadmaps()) {
+      for (int v = 0; v < prm->roadmap().num_vertices(); ++v) {
+        out.emplace_back();
+        for (const RoadmapEdge& e : prm->roadmap().edges(v)) out.back().emplace_back(e.to, e.steps);
+      }
+    }
+    return out;
+  };
+  long restored = 0;
+  for (uint64_t seed : {3, 5}) {
+    sc.planner.seed = seed;
+    RoadmapSet one_set(sc.workspace), two_set(sc.workspace);
+    PlanContext context;
+    context.reuse_plans = false;
+    sc.planner.threads = 1;
+    context.roadmaps = &one_set;
+    const Plan one = plan_cbs_mp(sc, context);
+    sc.planner.threads = 2;
+    context.roadmaps = &two_set;
+    CbsMpStats stats;
+    const Plan two = plan_cbs_mp(sc, context, &stats);
+    expect_valid(sc, two);
+    test::expect_same_paths(one, two);
+    EXPECT_EQ(edges_of(one_set), edges_of(two_set)) << "seed " << seed;
+    restored += stats.edges_restored;
+  }
+  EXPECT_GT(restored, 0) << "no discarded child removed an edge: nothing was put back";
+}
+
+// Agents sharing one roadmap (crossing-8's boxes) are never planned at once:
+// their low levels would check and cache the same roadmap.
+TEST(CbsMpThreads, AgentsSharingARoadmapPlanOneAtATime) {
+  Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  const Plan one = plan_cbs_mp(sc);
+  sc.planner.threads = 2;
+  CbsMpStats stats;
+  const Plan two = plan_cbs_mp(sc, nullptr, &stats);
+  expect_valid(sc, two);
+  test::expect_same_paths(one, two);
+  EXPECT_EQ(stats.side_by_side, 0);
+}
+
 TEST(CbsMp, SameSeedSamePlan) {
   const Scenario sc = io::load_scenario(example("crossing-8.yaml"));
   const Plan a = plan_cbs_mp(sc);

@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <limits>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -125,6 +129,76 @@ TEST(Cbs, ABypassIsNotADeadSplit) {
   EXPECT_EQ(env.asked, 0);
   EXPECT_EQ(r.cost, 3);
   EXPECT_EQ(env.low_level_calls, 3);  // the root's two agents, then the bypassing child
+}
+
+// The toy, letting its two agents' low levels run at once (see
+// Cbs::concurrent_low_level). Agent 1's call, when a child's, lasts until
+// it is abandoned or 200 ms have passed.
+class ConcurrentToy : public Toy {
+ public:
+  using Toy::Toy;
+  bool concurrent_low_level(size_t a, size_t b) const { return a != b; }
+  bool low_level(size_t agent, const std::vector<Constraint>& constraints,
+                 const std::vector<Path>& paths, Path* path) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      threads.emplace_back(agent, std::this_thread::get_id());
+      ++calls;
+    }
+    if (agent == 1 && !constraints.empty()) {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
+      while (!abandon && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+      if (abandon) {
+        saw_abandon = true;
+        return false;
+      }
+    }
+    Toy toy(1, feasible_at);
+    return toy.low_level(agent, constraints, paths, path);
+  }
+  void abandon_low_level(bool on) { abandon = on; }
+  void discard_low_level(size_t agent) { discarded.push_back(agent); }
+
+  int feasible_at = 1;
+  std::mutex mutex;
+  std::vector<std::pair<size_t, std::thread::id>> threads;  // per call: agent, thread
+  int calls = 0;
+  std::atomic<bool> abandon{false};
+  std::atomic<bool> saw_abandon{false};
+  std::vector<size_t> discarded;
+};
+
+// Without a bypass both children are planned, the second on the helper, and
+// the answer is the one-thread answer.
+TEST(CbsConcurrent, TheSecondChildIsPlannedOnTheHelper) {
+  ConcurrentToy env(1, 1);
+  const auto r = search(env);
+  ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
+  EXPECT_EQ(r.cost, 3);
+  EXPECT_EQ(r.generated, 3);
+  ASSERT_EQ(env.calls, 4);  // the root's two agents, then each child's
+  const std::thread::id caller = std::this_thread::get_id();
+  EXPECT_EQ(env.threads[0].second, caller);
+  EXPECT_EQ(env.threads[1].second, caller);
+  for (size_t k = 2; k < 4; ++k) {
+    EXPECT_EQ(env.threads[k].second == caller, env.threads[k].first == 0) << k;
+  }
+  EXPECT_TRUE(env.discarded.empty());
+  EXPECT_FALSE(env.saw_abandon);
+}
+
+// A first child that bypasses its parent: the second child's call, still
+// running on the helper, is abandoned and then discarded, and the answer is
+// the one-thread answer (see Cbs.ABypassIsNotADeadSplit).
+TEST(CbsConcurrent, ASiblingOfABypassIsAbandonedAndDiscarded) {
+  ConcurrentToy env(1, 1);
+  const auto r = search(env, 2.0);
+  ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
+  EXPECT_EQ(r.cost, 3);
+  EXPECT_EQ(env.calls, 4);  // one more than with one thread: the abandoned child
+  EXPECT_TRUE(env.saw_abandon);
+  EXPECT_EQ(env.discarded, std::vector<size_t>{1});
+  EXPECT_FALSE(env.abandon);  // cleared once the helper is idle
 }
 
 }  // namespace

@@ -151,6 +151,14 @@ TEST(DecoupledPrm, RequestsOverLimitsAreRejected) {
   err = Team::check_request(sc);
   ASSERT_TRUE(err.has_value());
   EXPECT_EQ(err->code, "invalid_option");
+  sc.planner.split_interval = PlannerOptions{}.split_interval;
+  for (int threads : {0, kMaxPlannerThreads + 1}) {
+    sc.planner.threads = threads;
+    err = Team::check_request(sc);
+    ASSERT_TRUE(err.has_value());
+    EXPECT_EQ(err->code, "invalid_option");
+    EXPECT_NE(err->message.find("planner.threads"), std::string::npos) << err->message;
+  }
 }
 
 TEST(DecoupledPrm, CancelledBeforeStart) {

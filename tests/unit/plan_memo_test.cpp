@@ -91,6 +91,10 @@ TEST(PlanMemo, AnyChangeOfRequestOrRoadmapMeansANewSearch) {
   Scenario longer = sc;
   longer.planner.time_limit = sc.planner.time_limit * 2;
   EXPECT_TRUE(plan_on(longer, &set).stats.reused);
+  // So is one on more threads: it plans the same (see CbsMpThreads).
+  Scenario threads = sc;
+  threads.planner.threads = 2;
+  EXPECT_TRUE(plan_on(threads, &set).stats.reused);
 
   // Grow a roadmap of the team: the stored plan no longer answers the request
   // (the search on the bigger roadmap may find a cheaper one).

@@ -12,6 +12,7 @@
 #include <queue>
 #include <random>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -300,6 +301,44 @@ TEST(Roadmap, RemovedEdgesSplitComponentsAndKeepTheOtherEdgesOrder) {
   r.add_edge(0, 3, 10, 1.0);  // and union-find goes on from the rebuilt components
   EXPECT_EQ(r.num_components(), 1);
   EXPECT_TRUE(r.same_component(1, 2));
+}
+
+// restore_edge undoes remove_edge, last removed first: the same adjacency
+// lists, edge for edge and in order, the same counts and components.
+TEST(Roadmap, RestoredEdgesAreBackWhereTheyWere) {
+  RobotModel m("h", RobotKind::kHolonomic2d, {box(1, 1, 1)}, {}, cfg({1, 1}));
+  Roadmap r(m);
+  for (int i = 0; i < 4; ++i) r.add_vertex(cfg({static_cast<double>(i), 0}));
+  r.add_edge(0, 1, 10, 1.0);
+  r.add_edge(1, 2, 11, 1.1, false);
+  r.add_edge(1, 3, 12, 1.2, false);
+  r.add_edge(2, 3, 13, 1.3);
+  auto lists = [&r] {
+    std::vector<std::vector<std::tuple<int, int, double, bool>>> out;
+    for (int v = 0; v < r.num_vertices(); ++v) {
+      out.emplace_back();
+      for (const RoadmapEdge& e : r.edges(v))
+        out.back().emplace_back(e.to, e.steps, e.time, e.checked);
+    }
+    return out;
+  };
+  const auto before = lists();
+  std::vector<RemovedEdge> removed{r.remove_edge(2, 1), r.remove_edge(1, 3), r.remove_edge(0, 3)};
+  EXPECT_EQ(removed[2].a, -1);  // no such edge
+  EXPECT_EQ(r.num_components(), 2);
+  const uint64_t revision = r.revision();
+  for (auto it = removed.rbegin(); it != removed.rend(); ++it) r.restore_edge(*it);
+  EXPECT_EQ(lists(), before);
+  EXPECT_EQ(r.num_edges(), 4);
+  EXPECT_EQ(r.num_unchecked_edges(), 2);
+  EXPECT_EQ(r.num_components(), 1);
+  EXPECT_GT(r.revision(), revision);  // a cache of searches must not outlive it
+  // Restored into components that were still whole (no removal since the rebuild).
+  removed = {r.remove_edge(0, 1)};
+  EXPECT_EQ(r.num_components(), 2);
+  r.restore_edge(removed[0]);
+  EXPECT_EQ(r.num_components(), 1);
+  EXPECT_EQ(lists(), before);
 }
 
 // ------------------------------------------------------------ PRM

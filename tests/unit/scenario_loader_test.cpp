@@ -169,6 +169,11 @@ TEST(ScenarioLoader, LazyEdgesDefaultsToOffAndParses) {
   EXPECT_TRUE(lazy.planner.lazy_edges);
 }
 
+TEST(ScenarioLoader, ThreadsDefaultToOneAndParse) {
+  EXPECT_EQ(parse(kBase).planner.threads, 1);
+  EXPECT_EQ(parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  threads: 2\n")).planner.threads, 2);
+}
+
 TEST(ScenarioLoader, EveryBundledExampleLoads) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
@@ -486,6 +491,11 @@ TEST(ScenarioErrors, NegativeImproveRounds) {
 
 TEST(ScenarioErrors, LazyEdgesNotABoolean) {
   expect_planner_error("lazy_edges", "often", "expected true or false");
+}
+
+TEST(ScenarioErrors, ThreadsOutOfRange) {
+  expect_planner_error("threads", "0", "must be at least 1");
+  expect_planner_error("threads", "65", "must be at most 64");
 }
 
 TEST(ScenarioErrors, SplitIntervalOutOfRange) {

@@ -1,6 +1,7 @@
 #include "mrmp/core/cbs_mp.h"
 
 #include <chrono>
+#include <mutex>
 #include <optional>
 #include <queue>
 #include <set>
@@ -119,7 +120,8 @@ class RoadmapEnvironment {
         detector_(robots(team)),
         boxes_(team.agents().size()),
         placed_(team.agents().size()),
-        motion_placed_(team.agents().size()) {}
+        motion_placed_(team.agents().size()),
+        removed_(team.agents().size()) {}
 
   size_t num_agents() const { return team_.agents().size(); }
   bool stop() const { return stop_.stop(); }
@@ -141,23 +143,60 @@ class RoadmapEnvironment {
   // the search runs again without those that fail (each failure removes an
   // edge, so this ends). The walk kept is the best on a roadmap that holds
   // every valid edge, so it is the best on the checked one too.
+  //
+  // Two calls may run at once for agents on different roadmaps (see
+  // concurrent_low_level): a call touches its agent's roadmap and caches, the
+  // shared budgets are atomic, and its counts are added under a lock.
   bool low_level(size_t agent, const std::vector<Constraint>& constraints,
                  const std::vector<Path>& current, Path* path) {
     const Path before = *path;
     Prm& prm = *team_.agents()[agent].prm;
+    std::vector<RemovedEdge>& removed = removed_[agent];
+    removed.clear();
+    CbsMpStats ls;
+    bool found = false;
     for (;;) {
-      if (!low_level_once(agent, constraints, current, path)) {
+      if (!low_level_once(agent, constraints, current, path, ls)) {
         *path = before;
-        return false;
+        break;
       }
-      if (prm.roadmap().num_unchecked_edges() == 0 || prm.check_walk(walk_of((*path)->states)))
-        return true;
-      ++stats_.lazy_replans;
+      if (prm.roadmap().num_unchecked_edges() == 0 ||
+          prm.check_walk(walk_of((*path)->states), &removed)) {
+        found = true;
+        break;
+      }
+      ++ls.lazy_replans;
     }
+    std::lock_guard<std::mutex> lock(stats_mutex_);
+    stats_.low_level_s += ls.low_level_s;
+    stats_.low_level_calls += ls.low_level_calls;
+    stats_.low_level_expansions += ls.low_level_expansions;
+    stats_.touch_calls += ls.touch_calls;
+    stats_.touch_expansions += ls.touch_expansions;
+    stats_.touch_found += ls.touch_found;
+    stats_.lazy_replans += ls.lazy_replans;
+    return found;
+  }
+
+  // See Cbs: agents with roadmaps of their own, when the request allows threads.
+  bool concurrent_low_level(size_t a, size_t b) const {
+    const auto& agents = team_.agents();
+    return team_.options().threads > 1 && a != b && agents[a].prm != agents[b].prm;
+  }
+  void abandon_low_level(bool abandon) { abandon_.store(abandon, std::memory_order_relaxed); }
+  // The edges the call removed go back, so that later searches see the
+  // roadmap they would have seen without it: the plan is the one-thread
+  // plan on lazy roadmaps too. (Its checks that passed stay marked, which
+  // saves work and changes no search.)
+  void discard_low_level(size_t agent) {
+    ++stats_.side_by_side_discarded;
+    stats_.edges_restored += static_cast<long>(removed_[agent].size());
+    team_.agents()[agent].prm->restore_edges(removed_[agent]);
+    removed_[agent].clear();
   }
 
   bool low_level_once(size_t agent, const std::vector<Constraint>& constraints_in,
-                      const std::vector<Path>& current, Path* path) {
+                      const std::vector<Path>& current, Path* path, CbsMpStats& ls) {
     const auto t0 = Clock::now();
     const TeamAgent& ta = team_.agents()[agent];
     const Roadmap& rm = ta.prm->roadmap();
@@ -201,8 +240,8 @@ class RoadmapEnvironment {
     // Resting at the goal lasts for ever, and so does a kAvoidFrom constraint.
     for (const Constraint* c : from_cs) {
       if (violates(*c, goal)) {
-        stats_.low_level_s += seconds_since(t0);
-        ++stats_.low_level_calls;
+        ls.low_level_s += seconds_since(t0);
+        ++ls.low_level_calls;
         return false;
       }
     }
@@ -228,7 +267,7 @@ class RoadmapEnvironment {
     // constraints is not complete anyway, see first_conflict.)
     q.max_step = std::max(q.goal_hold_from, last_constraint_step) +
                  (from_cs.empty() ? 1 : 2) * h->max_steps + 1;
-    q.stop = [this] { return stop_.stop(); };
+    q.stop = [this] { return stop_.stop() || abandon_.load(std::memory_order_relaxed); };
     q.suboptimality = suboptimality_;
     // A kTouch constraint pins the agent near another robot at one instant.
     // Find the roadmap traversals that are there then; none means no path,
@@ -242,8 +281,8 @@ class RoadmapEnvironment {
             latest_departure(rm, touch_departures(ta, *c, q.allow_wait, &tf)));
       }
       if (*std::max_element(c->latest->begin(), c->latest->end()) < 0) {
-        stats_.low_level_s += seconds_since(t0);
-        ++stats_.low_level_calls;
+        ls.low_level_s += seconds_since(t0);
+        ++ls.low_level_calls;
         return false;
       }
       latest.push_back(c->latest.get());
@@ -445,12 +484,12 @@ class RoadmapEnvironment {
     };
     const SpaceTimeResult r = space_time_astar(q);
     if (!latest.empty()) {
-      stats_.touch_calls++;
-      stats_.touch_expansions += r.expansions;
-      stats_.touch_found += r.found ? 1 : 0;
+      ls.touch_calls++;
+      ls.touch_expansions += r.expansions;
+      ls.touch_found += r.found ? 1 : 0;
     }
-    stats_.low_level_expansions += r.expansions;
-    ++stats_.low_level_calls;
+    ls.low_level_expansions += r.expansions;
+    ++ls.low_level_calls;
     if (r.found) {
       auto d = std::make_shared<PathData>();
       d->states = r.path;
@@ -478,7 +517,7 @@ class RoadmapEnvironment {
       }
       path->data = std::move(d);
     }
-    stats_.low_level_s += seconds_since(t0);
+    ls.low_level_s += seconds_since(t0);
     return r.found;
   }
 
@@ -674,8 +713,9 @@ class RoadmapEnvironment {
                                                             static_cast<double>(k) / steps));
     };
     if (u >= (1 << 24) || v >= (1 << 24) || k >= (1 << 16) || placed_entries_ >= kPlacedBudget) {
-      placed_scratch_ = make();
-      return placed_scratch_;
+      thread_local PlacedRobot scratch;
+      scratch = make();
+      return scratch;
     }
     const uint64_t key = (static_cast<uint64_t>(u) << 40) | (static_cast<uint64_t>(v) << 16) |
                          static_cast<uint64_t>(k);
@@ -792,15 +832,18 @@ class RoadmapEnvironment {
   // too coarse for an arm, whose box spans its reach. With any other robot in
   // the team, overlapping boxes are narrow-phase checked.
   bool exact_counts_;
-  size_t verdict_entries_ = 0;  // in every constraint's verdicts (see Constraint)
+  std::atomic<size_t> verdict_entries_{0};  // in every constraint's verdicts (see Constraint)
+  std::atomic<bool> abandon_{false};        // see abandon_low_level
+  std::mutex stats_mutex_;                  // see low_level
   ConflictDetector detector_;
   std::vector<std::vector<Aabb>> boxes_;
   std::vector<std::vector<std::optional<PlacedRobot>>> placed_;  // see vertex_placed
   // See motion_placed. A placement of a two-link arm is about 0.5 kB.
   static constexpr size_t kPlacedBudget = size_t{1} << 18;
   std::vector<std::unordered_map<uint64_t, PlacedRobot>> motion_placed_;
-  size_t placed_entries_ = 0;
-  PlacedRobot placed_scratch_;
+  std::atomic<size_t> placed_entries_{0};
+  // Per agent, the edges its latest low-level call removed (see discard_low_level).
+  std::vector<std::vector<RemovedEdge>> removed_;
 };
 
 }  // namespace
@@ -824,6 +867,7 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
   RoadmapEnvironment env(team, stop, stats, complete, low_level, interval);
   Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality, max_bytes);
   auto r = cbs.search();
+  stats.side_by_side += cbs.side_by_side();
   ++stats.queries;
   stats.ct_expanded += r.expanded;
   stats.ct_generated += r.generated;

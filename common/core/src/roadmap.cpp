@@ -174,20 +174,46 @@ void Roadmap::mark_checked(int a, int b) {
   --num_unchecked_;
 }
 
-void Roadmap::remove_edge(int a, int b) {
+RemovedEdge Roadmap::remove_edge(int a, int b) {
+  RemovedEdge removed;
   const RoadmapEdge* ab = edge(a, b);
-  if (!ab) return;
+  if (!ab) return removed;
   if (!ab->checked) --num_unchecked_;
-  auto erase = [this](int from, int to) {
+  auto erase = [this](int from, int to, RoadmapEdge* out) {
     auto& adj = adjacency_[static_cast<size_t>(from)];
-    adj.erase(
-        std::find_if(adj.begin(), adj.end(), [to](const RoadmapEdge& e) { return e.to == to; }));
+    auto it =
+        std::find_if(adj.begin(), adj.end(), [to](const RoadmapEdge& e) { return e.to == to; });
+    *out = *it;
+    const size_t at = static_cast<size_t>(it - adj.begin());
+    adj.erase(it);
+    return at;
   };
-  erase(a, b);
-  erase(b, a);
+  removed.a = a;
+  removed.b = b;
+  removed.at_a = erase(a, b, &removed.ab);
+  removed.at_b = erase(b, a, &removed.ba);
   --num_edges_;
   ++revision_;
   components_stale_ = true;
+  return removed;
+}
+
+void Roadmap::restore_edge(const RemovedEdge& r) {
+  if (r.a < 0) return;
+  auto& adj_a = adjacency_[static_cast<size_t>(r.a)];
+  auto& adj_b = adjacency_[static_cast<size_t>(r.b)];
+  adj_a.insert(adj_a.begin() + static_cast<std::ptrdiff_t>(r.at_a), r.ab);
+  adj_b.insert(adj_b.begin() + static_cast<std::ptrdiff_t>(r.at_b), r.ba);
+  ++num_edges_;
+  if (!r.ab.checked) ++num_unchecked_;
+  ++revision_;
+  if (!components_stale_) {
+    const int ra = component(r.a), rb = component(r.b);
+    if (ra != rb) {
+      parent_[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+      --num_components_;
+    }
+  }
 }
 
 namespace {
@@ -427,7 +453,7 @@ void Prm::link(int v) {
   }
 }
 
-bool Prm::check_walk(const std::vector<int>& walk) {
+bool Prm::check_walk(const std::vector<int>& walk, std::vector<RemovedEdge>* removed) {
   if (roadmap_.num_unchecked_edges() == 0) return true;
   bool valid = true;
   for (size_t i = 1; i < walk.size(); ++i) {
@@ -443,11 +469,16 @@ bool Prm::check_walk(const std::vector<int>& walk) {
                    options_.clearance_certificates)) {
       roadmap_.mark_checked(a, b);
     } else {
-      roadmap_.remove_edge(a, b);
+      const RemovedEdge r = roadmap_.remove_edge(a, b);
+      if (removed) removed->push_back(r);
       valid = false;
     }
   }
   return valid;
+}
+
+void Prm::restore_edges(const std::vector<RemovedEdge>& removed) {
+  for (auto it = removed.rbegin(); it != removed.rend(); ++it) roadmap_.restore_edge(*it);
 }
 
 bool Prm::connected(int a, int b) {

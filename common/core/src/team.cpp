@@ -101,6 +101,11 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
                                          std::to_string(kMaxSplitInterval) + " steps, got " +
                                          std::to_string(o.split_interval));
   }
+  if (o.threads < 1 || o.threads > kMaxPlannerThreads) {
+    return invalid("invalid_option", "planner.threads must be 1 to " +
+                                         std::to_string(kMaxPlannerThreads) + ", got " +
+                                         std::to_string(o.threads));
+  }
   const Workspace& ws = sc.workspace;
   if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() ||
       !(ws.bounds.min.array() < ws.bounds.max.array()).all()) {

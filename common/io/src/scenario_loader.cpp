@@ -344,7 +344,7 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
       n,
       {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit", "allow_wait",
        "seed", "roadmap_samples", "growth_samples", "neighbors", "certify_limit", "suboptimality",
-       "low_level_suboptimality", "improve_rounds", "split_interval", "lazy_edges"},
+       "low_level_suboptimality", "improve_rounds", "split_interval", "lazy_edges", "threads"},
       p);
   if (n["algorithm"]) {
     const std::string a = r.text(n["algorithm"], "planner.algorithm");
@@ -403,6 +403,13 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
     o.split_interval = static_cast<int>(steps);
   }
   if (n["lazy_edges"]) o.lazy_edges = r.boolean(n["lazy_edges"], "planner.lazy_edges");
+  if (n["threads"]) {
+    const long threads = r.integer(n["threads"], "planner.threads", 1);
+    if (threads > kMaxPlannerThreads)
+      r.fail(n["threads"], "planner.threads",
+             "must be at most " + std::to_string(kMaxPlannerThreads));
+    o.threads = static_cast<int>(threads);
+  }
   return o;
 }
 

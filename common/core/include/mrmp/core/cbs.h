@@ -60,6 +60,24 @@
 //   // largest) of these bounds, and focal search compares costs with it.
 //   long path_lower_bound(const Path& path) const;
 //
+//   // Whether low_level may run for agents a and b at the same time, on two
+//   // threads. When it does, a split whose first two planned children each
+//   // replan one agent, a and b, plans the second on a helper thread beside
+//   // the first. Everything else stays on the calling thread, and the
+//   // children are taken in their order as before, so the search is the same
+//   // (the second child's call is abandoned and discarded when the first is
+//   // bypassed, see below).
+//   bool concurrent_low_level(size_t a, size_t b) const;
+//   // With concurrent_low_level: while set, the call on the helper may give
+//   // up and return false, as its path is no longer wanted (the first child
+//   // replaced its parent). It is set only while the calling thread waits.
+//   void abandon_low_level(bool abandon);
+//   // With concurrent_low_level: the call just made on the helper for
+//   // `agent` is thrown away. An environment whose low_level has effects
+//   // beyond the path (a lazy roadmap's edge checks) undoes them here, so
+//   // that the search stays the one-thread search.
+//   void discard_low_level(size_t agent);
+//
 // With choose_conflict, nodes are ordered by cost + h (a child's key is at least its
 // parent's, as its subtree is part of the parent's), `cutoff` and
 // `lower_bound` apply to that key, and a bypassed node is evaluated again
@@ -80,12 +98,17 @@
 #pragma once
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstddef>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <queue>
 #include <set>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -109,6 +132,12 @@ template <class E>
 struct HasWeakerConflict<E, std::void_t<decltype(std::declval<const E&>().weaker_conflict(
                                 std::declval<const typename E::Conflict&>()))>> : std::true_type {};
 template <class E, class = void>
+struct HasConcurrentLowLevel : std::false_type {};
+template <class E>
+struct HasConcurrentLowLevel<
+    E, std::void_t<decltype(std::declval<const E&>().concurrent_low_level(size_t{0}, size_t{0}))>>
+    : std::true_type {};
+template <class E, class = void>
 struct HasChooseConflict : std::false_type {};
 template <class E>
 struct HasChooseConflict<
@@ -116,6 +145,67 @@ struct HasChooseConflict<
            std::declval<const std::vector<typename E::Path>&>(),
            std::declval<const std::vector<std::vector<typename E::Constraint>>&>(),
            std::declval<long*>(), std::declval<long*>()))>> : std::true_type {};
+
+// One helper thread, running one task at a time (see concurrent_low_level).
+class Helper {
+ public:
+  Helper() : thread_([this] { loop(); }) {}
+  ~Helper() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  Helper(const Helper&) = delete;
+  Helper& operator=(const Helper&) = delete;
+
+  void start(std::function<void()> task) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      task_ = std::move(task);
+      busy_ = true;
+    }
+    wake_.notify_all();
+  }
+  // Waits for the task; rethrows what it threw.
+  void wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return !busy_; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return quit_ || task_; });
+      if (!task_) return;
+      std::function<void()> task = std::move(task_);
+      task_ = nullptr;
+      lock.unlock();
+      std::exception_ptr error;
+      try {
+        task();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      error_ = error;
+      busy_ = false;
+      done_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::function<void()> task_;
+  bool busy_ = false;
+  bool quit_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;  // last: it starts once the rest is built
+};
 }  // namespace cbs_detail
 
 enum class CbsCost { kSumOfCosts, kMakespan };
@@ -174,6 +264,9 @@ class Cbs {
         cutoff_(cutoff),
         suboptimality_(suboptimality),
         memory_budget_(memory_budget) {}
+
+  // Children planned on the helper so far (see concurrent_low_level).
+  long side_by_side() const { return side_by_side_; }
 
   CbsResult<Path> search() {
     CbsResult<Path> result;
@@ -247,6 +340,7 @@ class Cbs {
       // The children of `specs` that have a path (or are lazy), into
       // `children`; a bypass ends it early and sets `bypassed`.
       auto split = [&](std::vector<CbsChild<Constraint>> specs) {
+        std::vector<std::shared_ptr<Node>> made;
         for (auto& spec : specs) {
           auto child = std::make_shared<Node>(*node);
           child->replan.clear();
@@ -261,10 +355,16 @@ class Cbs {
             child->planned = false;
             child->num_conflicts =
                 std::numeric_limits<long>::max();  // after planned nodes of equal cost
+          }
+          made.push_back(std::move(child));
+        }
+        Ahead ahead(*this, made);
+        for (std::shared_ptr<Node>& child : made) {
+          if (!child->planned) {
             children.push_back(std::move(child));
             continue;
           }
-          if (!plan_child(*child)) {
+          if (!(child == ahead.node ? ahead.finish() : plan_child(*child))) {
             if (env_.stop()) return;
             continue;  // this branch has no solution
           }
@@ -403,22 +503,96 @@ class Cbs {
 
   // Replans the agents a child constrained; false if one has no path.
   bool plan_child(Node& child) {
+    count_node(child);
+    if (!plan_paths(child)) return false;
+    finish_child(child);
+    return true;
+  }
+  void count_node(const Node& child) {
     bytes_ += sizeof(Node) + child.paths.size() * sizeof(Path);
     for (const auto& cs : child.constraints) bytes_ += cs.size() * sizeof(Constraint);
+  }
+  // The low level of plan_child: touches the child and env_.low_level only,
+  // so that it may run on the helper (see Ahead).
+  bool plan_paths(Node& child) {
     for (size_t agent : child.replan) {
       if (!env_.low_level(agent, child.constraints[agent], child.paths, &child.paths[agent]))
         return false;
       child.costs[agent] = env_.path_cost(child.paths[agent]);
       child.bounds[agent] = path_lower_bound(child.paths[agent], child.costs[agent]);
-      if constexpr (cbs_detail::HasPathBytes<Environment>::value) {
-        bytes_ += env_.path_bytes(child.paths[agent]);
-      }
+    }
+    return true;
+  }
+  void finish_child(Node& child) {
+    if constexpr (cbs_detail::HasPathBytes<Environment>::value) {
+      for (size_t agent : child.replan) bytes_ += env_.path_bytes(child.paths[agent]);
     }
     child.cost = team_cost(child.costs);
     child.bound = team_cost(child.bounds);
     evaluate(child);
-    return true;
   }
+
+  // A split's second planned child, planned on the helper while the calling
+  // thread plans the first, when each replans one agent and the environment
+  // lets the two run at once (see concurrent_low_level). `node` is that
+  // child, or null; finish() takes its outcome as plan_child's. Leaving the
+  // split early (a bypass, stop()) waits for the helper, which holds the child.
+  class Ahead {
+   public:
+    Ahead(Cbs& cbs, const std::vector<std::shared_ptr<Node>>& made) : cbs_(cbs) {
+      if constexpr (cbs_detail::HasConcurrentLowLevel<Environment>::value) {
+        const Node* first = nullptr;
+        for (const std::shared_ptr<Node>& child : made) {
+          if (!child->planned) continue;
+          if (!first) {
+            first = child.get();
+            continue;
+          }
+          if (first->replan.size() == 1 && child->replan.size() == 1 &&
+              cbs.env_.concurrent_low_level(first->replan.front(), child->replan.front())) {
+            node = child;
+          }
+          break;
+        }
+        if (!node) return;
+        if (!cbs.helper_) cbs.helper_ = std::make_unique<cbs_detail::Helper>();
+        cbs.count_node(*node);
+        ++cbs.side_by_side_;
+        Node* target = node.get();
+        cbs.helper_->start([this, target] { ok_ = cbs_.plan_paths(*target); });
+        running_ = true;
+      }
+    }
+    ~Ahead() {
+      if constexpr (cbs_detail::HasConcurrentLowLevel<Environment>::value) {
+        if (!running_) return;
+        // The split ended early (a bypass, stop()): the child is not wanted.
+        cbs_.env_.abandon_low_level(true);
+        try {
+          cbs_.helper_->wait();
+        } catch (...) {  // nor is its error
+        }
+        cbs_.env_.abandon_low_level(false);
+        cbs_.env_.discard_low_level(node->replan.front());
+      }
+    }
+    Ahead(const Ahead&) = delete;
+    Ahead& operator=(const Ahead&) = delete;
+
+    bool finish() {
+      running_ = false;
+      cbs_.helper_->wait();
+      if (ok_) cbs_.finish_child(*node);
+      return ok_;
+    }
+
+    std::shared_ptr<Node> node;
+
+   private:
+    Cbs& cbs_;
+    bool ok_ = false;
+    bool running_ = false;
+  };
 
   long path_lower_bound(const Path& path, long cost) const {
     if constexpr (cbs_detail::HasPathLowerBound<Environment>::value) {
@@ -441,6 +615,8 @@ class Cbs {
   double suboptimality_;
   size_t memory_budget_;
   size_t bytes_ = 0;  // what the generated nodes hold (an upper estimate)
+  long side_by_side_ = 0;
+  std::unique_ptr<cbs_detail::Helper> helper_;  // see Ahead; last, so it stops first
 };
 
 }  // namespace mrmp

@@ -56,7 +56,10 @@ struct CbsMpStats {
   // those that arrived earlier and were kept.
   long improve_calls = 0;
   long improved_paths = 0;
-  long improve_screened = 0;  // replans the whole-step screen proved needless
+  long improve_screened = 0;        // replans the whole-step screen proved needless
+  long side_by_side = 0;            // children planned beside their sibling (planner.threads)
+  long side_by_side_discarded = 0;  // those thrown away (their sibling was kept alone)
+  long edges_restored = 0;          // lazy edges the discarded ones had removed, put back
   double improve_s = 0;
 };
 

@@ -56,6 +56,13 @@ class NearestNeighbors {
   std::unique_ptr<Index> index_;
 };
 
+// An edge remove_edge took out, and where: restore_edge puts it back.
+struct RemovedEdge {
+  int a = -1, b = -1;  // a == -1: there was no such edge
+  RoadmapEdge ab, ba;
+  size_t at_a = 0, at_b = 0;  // its places in a's and b's adjacency lists
+};
+
 class Roadmap {
  public:
   explicit Roadmap(const RobotModel& model) : nn_(NearestNeighbors::dimensions_of(model)) {}
@@ -65,7 +72,11 @@ class Roadmap {
   // A lazy edge's check: found valid, it is marked checked; found invalid,
   // it is removed (the other edges keep their adjacency order).
   void mark_checked(int a, int b);
-  void remove_edge(int a, int b);
+  RemovedEdge remove_edge(int a, int b);
+  // Undoes remove_edge: the edge is back in both adjacency lists where it
+  // was, so the roadmap is the one before (edges removed since must be
+  // restored first, last removed first).
+  void restore_edge(const RemovedEdge& removed);
 
   int num_vertices() const { return static_cast<int>(vertices_.size()); }
   long num_edges() const { return num_edges_; }
@@ -163,7 +174,12 @@ class Prm {
   // Checks every unchecked edge between consecutive vertices of `walk` (a
   // vertex repeated is a wait): marks those that pass, removes those that
   // fail. True if every edge of the walk is now checked and valid.
-  bool check_walk(const std::vector<int>& walk);
+  // With `removed`, the edges removed are appended to it (see restore_edges).
+  bool check_walk(const std::vector<int>& walk, std::vector<RemovedEdge>* removed = nullptr);
+  // Puts back edges check_walk removed, last removed first: for a search
+  // whose answer is thrown away and must leave the roadmap as it found it
+  // (see Cbs::concurrent_low_level). The checks that passed stay marked.
+  void restore_edges(const std::vector<RemovedEdge>& removed);
   // Whether a walk of checked edges joins a and b. On a lazy roadmap the
   // components may join them through edges that fail: the fewest-steps walk
   // is checked, until one passes or the components part.

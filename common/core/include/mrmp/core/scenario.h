@@ -47,6 +47,9 @@ T add_to_team_cost(Objective o, T team, T agent) {
 // robots lasts at a sensible time step.
 constexpr int kMaxSplitInterval = 100000;
 
+// The most threads a request may plan on (planner.threads).
+constexpr int kMaxPlannerThreads = 64;
+
 // Per-request options, in the spirit of rmf_traffic's Planner::Options.
 struct PlannerOptions {
   Algorithm algorithm = Algorithm::kCbsMp;
@@ -77,6 +80,12 @@ struct PlannerOptions {
   // path a search finds has its unchecked edges checked before it is used
   // (see Prm::set_lazy_edges). Every plan is still made of checked edges.
   bool lazy_edges = false;
+  // CBS-MP: threads a request plans on (1 to kMaxPlannerThreads). With 2 or
+  // more, a split's two children are planned side by side when their agents
+  // have roadmaps of their own (see Cbs::concurrent_low_level); the plan is
+  // the one-thread plan. Not on the DDS request: the daemon plans with its
+  // workspace's setting, and runs its workers' requests side by side.
+  int threads = 1;
 };
 
 struct Scenario {
