@@ -12,6 +12,7 @@ endif()
 
 option(MRMP_WERROR "Treat warnings as errors" OFF)
 option(MRMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MRMP_TSAN "Build with ThreadSanitizer (not with MRMP_SANITIZE)" OFF)
 option(MRMP_BUILD_TESTS "Build unit tests" ON)
 option(MRMP_BUILD_BENCH "Build Google Benchmarks" ON)
 
@@ -28,6 +29,15 @@ if(MRMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-address-use-after-scope
                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(MRMP_TSAN)
+  if(MRMP_SANITIZE)
+    message(FATAL_ERROR "MRMP_TSAN and MRMP_SANITIZE cannot be combined")
+  endif()
+  # For planner.threads (cbs.h's helper thread); the libraries (FCL, ...) are
+  # not instrumented, so only races in mrmp's own code are reported.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

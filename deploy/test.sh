@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command (README.md): builds (Release) with warnings as errors and
 # runs every test, then builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs
-# the unit tests again under them. Assumes deploy/install-deps.sh has run.
+# the unit tests again under them, then the two-thread tests under ThreadSanitizer.
+# Assumes deploy/install-deps.sh has run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${MRMP_JOBS:-2}"
@@ -28,4 +29,9 @@ if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   cmake --build build-asan -j"$jobs" --target mrmp_unit_tests mrmp_store_tests
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$asan_exclude"
+  # ThreadSanitizer on the tests that plan on two threads (planner.threads).
+  cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_TSAN=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
+  cmake --build build-tsan -j"$jobs" --target mrmp_unit_tests
+  TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
+    -R '^(CbsMpThreads|CbsConcurrent)\.'
 fi
