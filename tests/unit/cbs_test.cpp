@@ -171,12 +171,15 @@ class ConcurrentToy : public Toy {
 // Without a bypass both children are planned, the second on the helper, and
 // the answer is the one-thread answer.
 TEST(CbsConcurrent, TheSecondChildIsPlannedOnTheHelper) {
+  Toy alone(1, 1);
+  const auto one = search(alone);
   ConcurrentToy env(1, 1);
   const auto r = search(env);
-  ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
-  EXPECT_EQ(r.cost, 3);
-  EXPECT_EQ(r.generated, 3);
-  ASSERT_EQ(env.calls, 4);  // the root's two agents, then each child's
+  ASSERT_EQ(r.outcome, one.outcome);
+  EXPECT_EQ(r.cost, one.cost);
+  EXPECT_EQ(r.paths, one.paths);
+  EXPECT_EQ(r.generated, one.generated);
+  ASSERT_EQ(env.calls, alone.low_level_calls);  // the root's two agents, then each child's
   const std::thread::id caller = std::this_thread::get_id();
   EXPECT_EQ(env.threads[0].second, caller);
   EXPECT_EQ(env.threads[1].second, caller);
@@ -191,11 +194,14 @@ TEST(CbsConcurrent, TheSecondChildIsPlannedOnTheHelper) {
 // running on the helper, is abandoned and then discarded, and the answer is
 // the one-thread answer (see Cbs.ABypassIsNotADeadSplit).
 TEST(CbsConcurrent, ASiblingOfABypassIsAbandonedAndDiscarded) {
+  Toy alone(1, 1);
+  const auto one = search(alone, 2.0);
   ConcurrentToy env(1, 1);
   const auto r = search(env, 2.0);
-  ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
-  EXPECT_EQ(r.cost, 3);
-  EXPECT_EQ(env.calls, 4);  // one more than with one thread: the abandoned child
+  ASSERT_EQ(r.outcome, one.outcome);
+  EXPECT_EQ(r.cost, one.cost);
+  EXPECT_EQ(r.paths, one.paths);
+  EXPECT_EQ(env.calls, alone.low_level_calls + 1);  // and the abandoned child
   EXPECT_TRUE(env.saw_abandon);
   EXPECT_EQ(env.discarded, std::vector<size_t>{1});
   EXPECT_FALSE(env.abandon);  // cleared once the helper is idle
