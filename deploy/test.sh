@@ -33,5 +33,5 @@ if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_TSAN=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
   cmake --build build-tsan -j"$jobs" --target mrmp_unit_tests
   TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
-    -R '^(CbsMpThreads|CbsConcurrent)\.'
+    -R '^(CbsMpThreads|CbsConcurrent|TeamThreads)\.'
 fi

@@ -6,6 +6,7 @@
 #include <rapidcheck.h>
 
 #include <atomic>
+#include <numeric>
 
 #include "mrmp/core/composite_prm.h"
 #include "mrmp/core/decoupled_prm.h"
@@ -147,6 +148,42 @@ TEST(CbsMpThreads, FocalModeScenarioIIPlansAlike) {
   expect_threads_plan_alike(sc);
 }
 
+// Every roadmap of the set, vertex by vertex: each vertex's configuration
+// and its edges (target, steps) in adjacency order.
+std::vector<std::pair<Config, std::vector<std::pair<int, int>>>> edges_of(const RoadmapSet& set) {
+  std::vector<std::pair<Config, std::vector<std::pair<int, int>>>> out;
+  for (const auto& [key, prm] : set.roadmaps()) {
+    for (int v = 0; v < prm->roadmap().num_vertices(); ++v) {
+      out.emplace_back(prm->roadmap().vertex(v), std::vector<std::pair<int, int>>{});
+      for (const RoadmapEdge& e : prm->roadmap().edges(v))
+        out.back().second.emplace_back(e.to, e.steps);
+    }
+  }
+  return out;
+}
+
+// Roadmaps built and grown up to planner.threads at a time are the
+// one-thread roadmaps, vertex for vertex and edge for edge.
+TEST(TeamThreads, RoadmapsBuiltAndGrownSideBySideAreTheOneThreadOnes) {
+  Scenario sc = io::load_scenario(example("four-arms.yaml"));
+  std::vector<size_t> all(sc.agents.size());
+  std::iota(all.begin(), all.end(), size_t{0});
+  auto build = [&](int threads, RoadmapSet* set) {
+    sc.planner.threads = threads;
+    Team team(sc, set);
+    const Termination stop(60.0, nullptr);
+    ASSERT_FALSE(team.prepare(stop).has_value());
+    team.grow_agents(all, stop);
+  };
+  RoadmapSet one(sc.workspace), two(sc.workspace);
+  build(1, &one);
+  build(2, &two);
+  ASSERT_EQ(one.roadmaps().size(), sc.agents.size());  // four roadmaps: something ran side by side
+  EXPECT_EQ(edges_of(one), edges_of(two));
+  EXPECT_GT(one.total_vertices(),
+            static_cast<long>(sc.agents.size()) * sc.planner.roadmap_samples / 2);
+}
+
 // The demo's warehouse on lazy roadmaps, in focal mode: a child planned
 // beside its sibling and thrown away had removed edges that fail; they are
 // put back, so the roadmaps end as the one-thread search leaves them (edge
@@ -156,16 +193,6 @@ TEST(CbsMpThreads, EdgesADiscardedChildRemovedArePutBack) {
   sc.planner.lazy_edges = true;
   sc.planner.suboptimality = 1.5;
   sc.planner.low_level_suboptimality = 1.5;
-  auto edges_of = [](const RoadmapSet& set) {
-    std::vector<std::vector<std::pair<int, int>>> out;
-    for (const auto& [key, prm] : set.roadmaps()) {
-      for (int v = 0; v < prm->roadmap().num_vertices(); ++v) {
-        out.emplace_back();
-        for (const RoadmapEdge& e : prm->roadmap().edges(v)) out.back().emplace_back(e.to, e.steps);
-      }
-    }
-    return out;
-  };
   long restored = 0;
   for (uint64_t seed : {3, 5}) {
     sc.planner.seed = seed;

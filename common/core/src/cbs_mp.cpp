@@ -1022,11 +1022,11 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     // The tree overflowed (or had no solution on these roadmaps): grow the
     // roadmaps of the agents in conflict (all of them if none was) and query again.
     const auto g0 = Clock::now();
-    std::set<Prm*> grown;
+    std::vector<size_t> to_grow;
     for (size_t a = 0; a < team.agents().size(); ++a) {
-      if (!found.involved.empty() && !found.involved.count(a)) continue;
-      if (grown.insert(team.agents()[a].prm).second) team.grow(a, stop);
+      if (found.involved.empty() || found.involved.count(a)) to_grow.push_back(a);
     }
+    team.grow_agents(to_grow, stop);
     ++stats.roadmap_growths;
     stats.roadmap_growth_s += seconds_since(g0);
   }

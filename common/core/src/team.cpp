@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <sstream>
+#include <thread>
 #include <unordered_map>
 
 #include "mrmp/core/hash.h"
@@ -241,14 +243,47 @@ void Team::report_progress(const Termination& stop) const {
   }
 }
 
+namespace {
+
+// Runs grow on each roadmap, up to `threads` at a time (strided, so the
+// split does not depend on timing). Distinct roadmaps share only what is
+// thread-safe: the collision world and the validity checkers.
+void grow_each(const std::vector<Prm*>& prms, int threads, int samples, const StopFn& stop) {
+  const size_t n = std::min(prms.size(), static_cast<size_t>(std::max(threads, 1)));
+  if (n <= 1) {
+    for (Prm* prm : prms) prm->grow(samples, stop);
+    return;
+  }
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> errors(n);
+  for (size_t w = 0; w < n; ++w) {
+    workers.emplace_back([&, w] {
+      try {
+        for (size_t k = w; k < prms.size(); k += n) prms[k]->grow(samples, stop);
+      } catch (...) {
+        errors[w] = std::current_exception();
+      }
+    });
+  }
+  for (std::thread& t : workers) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+}  // namespace
+
 std::optional<PlanError> Team::prepare(const Termination& stop, int connect_rounds) {
   const StopFn fn = stop.fn();
+  std::vector<Prm*> empty;
   for (TeamAgent& ta : agents_) {
-    if (ta.prm->roadmap().num_vertices() == 0) {
-      ta.prm->grow(scenario_.planner.roadmap_samples, fn);
-      roadmaps_->grew(*ta.prm);
+    if (ta.prm->roadmap().num_vertices() == 0 &&
+        std::find(empty.begin(), empty.end(), ta.prm) == empty.end()) {
+      empty.push_back(ta.prm);
     }
   }
+  grow_each(empty, scenario_.planner.threads, scenario_.planner.roadmap_samples, fn);
+  for (Prm* prm : empty) roadmaps_->grew(*prm);
   for (TeamAgent& ta : agents_) {
     ta.start = ta.prm->connect(ta.agent->start).value_or(-1);
     ta.goal = ta.prm->connect(ta.agent->goal).value_or(-1);
@@ -279,6 +314,21 @@ void Team::grow(size_t i, const Termination& stop) {
   agents_[i].prm->grow(scenario_.planner.growth_samples, stop.fn());
   roadmaps_->grew(*agents_[i].prm);
   if (Progress* p = stop.progress()) p->roadmap_growths.fetch_add(1, std::memory_order_relaxed);
+  report_progress(stop);
+}
+
+void Team::grow_agents(const std::vector<size_t>& agents, const Termination& stop) {
+  std::vector<Prm*> prms;
+  for (size_t i : agents) {
+    if (std::find(prms.begin(), prms.end(), agents_[i].prm) == prms.end()) {
+      prms.push_back(agents_[i].prm);
+    }
+  }
+  grow_each(prms, scenario_.planner.threads, scenario_.planner.growth_samples, stop.fn());
+  for (Prm* prm : prms) {
+    roadmaps_->grew(*prm);
+    if (Progress* p = stop.progress()) p->roadmap_growths.fetch_add(1, std::memory_order_relaxed);
+  }
   report_progress(stop);
 }
 

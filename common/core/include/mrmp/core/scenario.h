@@ -83,7 +83,8 @@ struct PlannerOptions {
   // CBS-MP: threads a request plans on (1 to kMaxPlannerThreads). With 2 or
   // more, a split's two children are planned side by side when their agents
   // have roadmaps of their own (see Cbs::concurrent_low_level); the plan is
-  // the one-thread plan. Not on the DDS request: the daemon plans with its
+  // the one-thread plan. Roadmaps are built and grown that many at a time
+  // (see Team::grow_agents). Not on the DDS request: the daemon plans with its
   // workspace's setting, and runs its workers' requests side by side.
   int threads = 1;
 };

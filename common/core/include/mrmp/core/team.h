@@ -157,6 +157,11 @@ class Team {
 
   // Grows the roadmap of agent i by the scenario's growth_samples.
   void grow(size_t i, const Termination& stop);
+  // Grows the roadmaps of these agents once each (agents sharing one grow it
+  // once), up to planner.threads at a time: each roadmap's growth depends on
+  // that roadmap alone, so the roadmaps are the one-thread ones. The set's
+  // growth observer is called in the agents' order, on this thread.
+  void grow_agents(const std::vector<size_t>& agents, const Termination& stop);
 
   const Scenario& scenario() const { return scenario_; }
   const PlannerOptions& options() const { return scenario_.planner; }
