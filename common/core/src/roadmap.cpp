@@ -113,18 +113,21 @@ int Roadmap::add_vertex(const Config& q) {
   return num_vertices() - 1;
 }
 
+void Roadmap::join(int a, int b) const {
+  const int ra = component(a), rb = component(b);
+  if (ra != rb) {
+    // Smaller id as root keeps component ids independent of merge order.
+    parent_[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    --num_components_;
+  }
+}
+
 void Roadmap::rebuild_components() const {
   components_stale_ = false;
   std::iota(parent_.begin(), parent_.end(), 0);
   num_components_ = num_vertices();
   for (int a = 0; a < num_vertices(); ++a) {
-    for (const RoadmapEdge& e : edges(a)) {
-      const int ra = component(a), rb = component(e.to);
-      if (ra != rb) {
-        parent_[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
-        --num_components_;
-      }
-    }
+    for (const RoadmapEdge& e : edges(a)) join(a, e.to);
   }
 }
 
@@ -158,12 +161,7 @@ void Roadmap::add_edge(int a, int b, int steps, double time, bool checked) {
   ++num_edges_;
   if (!checked) ++num_unchecked_;
   ++revision_;
-  const int ra = component(a), rb = component(b);
-  if (ra != rb) {
-    // Smaller id as root keeps component ids independent of merge order.
-    parent_[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
-    --num_components_;
-  }
+  join(a, b);
 }
 
 void Roadmap::mark_checked(int a, int b) {
@@ -207,13 +205,7 @@ void Roadmap::restore_edge(const RemovedEdge& r) {
   ++num_edges_;
   if (!r.ab.checked) ++num_unchecked_;
   ++revision_;
-  if (!components_stale_) {
-    const int ra = component(r.a), rb = component(r.b);
-    if (ra != rb) {
-      parent_[static_cast<size_t>(std::max(ra, rb))] = std::min(ra, rb);
-      --num_components_;
-    }
-  }
+  if (!components_stale_) join(r.a, r.b);
 }
 
 namespace {

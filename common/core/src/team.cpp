@@ -311,10 +311,7 @@ std::optional<PlanError> Team::prepare(const Termination& stop, int connect_roun
 }
 
 void Team::grow(size_t i, const Termination& stop) {
-  agents_[i].prm->grow(scenario_.planner.growth_samples, stop.fn());
-  roadmaps_->grew(*agents_[i].prm);
-  if (Progress* p = stop.progress()) p->roadmap_growths.fetch_add(1, std::memory_order_relaxed);
-  report_progress(stop);
+  grow_agents({i}, stop);
 }
 
 void Team::grow_agents(const std::vector<size_t>& agents, const Termination& stop) {

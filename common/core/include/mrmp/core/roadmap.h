@@ -98,6 +98,8 @@ class Roadmap {
   RoadmapEdge* find_edge(int a, int b) {
     return const_cast<RoadmapEdge*>(static_cast<const Roadmap*>(this)->edge(a, b));
   }
+  // Union-find: merges a's and b's components.
+  void join(int a, int b) const;
   void rebuild_components() const;
 
   std::vector<Config> vertices_;
