@@ -16,8 +16,9 @@ packages=(
   libprotobuf-dev protobuf-compiler cyclonedds-dev cyclonedds-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
-  # benchmark baselines and plots: OMPL's PRM, matplotlib
-  libompl-dev python3-matplotlib
+  # benchmark baselines and plots: OMPL's PRM, matplotlib, and OMPL's
+  # ompl_benchmark_statistics, which the tests run on `mrmp bench paper`'s logs
+  libompl-dev python3-matplotlib ompl-demos
 )
 
 SUDO=""

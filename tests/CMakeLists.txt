@@ -39,8 +39,11 @@ add_test(NAME cli.bad_input
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
 
 # `mrmp bench paper` end to end on the smallest size (CI smoke, seconds).
+# OMPL's own reader of benchmark logs (Debian ompl-demos, in deploy/install-deps.sh).
+find_program(MRMP_OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
 add_test(NAME cli.bench_paper_smoke
   COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-paper-smoke
+          -DOMPL_STATS=${MRMP_OMPL_BENCHMARK_STATISTICS}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_paper_smoke.cmake)
 set_tests_properties(cli.bench_paper_smoke PROPERTIES TIMEOUT 120)
 

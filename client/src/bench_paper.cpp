@@ -74,6 +74,7 @@ struct PaperArgs {
   int split_interval = PlannerOptions{}.split_interval;  // CBS-MP focal mode's split
   bool lazy_edges = false;                               // Lazy PRM roadmaps (scenarios I-III)
   int threads = 1;                                       // CBS-MP: planner.threads
+  bool allow_wait = false;  // the paper's rule is no waits (planner.allow_wait)
   bool no_skip = false;
 };
 
@@ -289,6 +290,7 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
         sc.planner.split_interval = a.split_interval;
         sc.planner.lazy_edges = a.lazy_edges;
         sc.planner.threads = a.threads;
+        sc.planner.allow_wait = a.allow_wait;
         const auto t0 = Clock::now();
         const double c0 = cpu_seconds();
         const Plan plan = plan_team(sc);
@@ -335,6 +337,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
     sc.planner.improve_rounds = a.improve_rounds;
     sc.planner.split_interval = a.split_interval;
     sc.planner.threads = a.threads;
+    sc.planner.allow_wait = a.allow_wait;
     sc.planner.roadmap_samples = sizes.front();
     sc.planner.conflict_tree_limit = a.fixed_ct_limit;
     if (auto err = Team::check_request(sc)) {
@@ -556,6 +559,7 @@ std::string command_line(const PaperArgs& a) {
     s << " --split-interval " << a.split_interval;
   if (a.lazy_edges) s << " --lazy-edges";
   if (a.threads != 1) s << " --threads " << a.threads;
+  if (a.allow_wait) s << " --allow-wait";
   if (a.no_skip) s << " --no-skip";
   s << " --out " << a.out;
   if (a.plots) s << " --plots";
@@ -613,7 +617,7 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
     << (a.threads != 1 ? "; CBS-MP on " + std::to_string(a.threads) +
                              " threads (the baselines on one: compare CPU times)"
                        : "")
-    << "\n";
+    << (a.allow_wait ? "; waits allowed (the paper allows none)" : "") << "\n";
   long solved = 0, validated = 0, rejected = 0;
   for (const Run& r : runs) {
     solved += r.solved;
@@ -744,17 +748,22 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
                                           "validation time REAL"};
   for (const std::string& alg : planners) {
     f << paper_name(alg) << "\n";
-    f << "7 common properties\n";
-    f << "allow_wait = 0\n";
-    f << "conflict_tree_limit = " << (iv ? a.fixed_ct_limit : (a.scenario == 2 ? 16 : 64)) << "\n";
-    f << "suboptimality = " << a.suboptimality << "\n";
-    f << "low_level_suboptimality = " << a.low_level_suboptimality << "\n";
-    f << "improve_rounds = " << a.improve_rounds << "\n";
-    f << "split_interval = " << a.split_interval << "\n";
-    f << "lazy_edges = " << (a.lazy_edges && !iv ? 1 : 0) << "\n";
-    f << "threads = " << a.threads << "\n";
-    f << "time_step = 0.1\n";
-    f << "growth = " << (iv ? "none (fixed roadmaps)" : "200 samples per round") << "\n";
+    // The planner's settings, counted as written: ompl_benchmark_statistics
+    // reads exactly that many lines before the per-run property names.
+    std::ostringstream common;
+    common << "allow_wait = " << (a.allow_wait ? 1 : 0) << "\n";
+    common << "conflict_tree_limit = " << (iv ? a.fixed_ct_limit : (a.scenario == 2 ? 16 : 64))
+           << "\n";
+    common << "suboptimality = " << a.suboptimality << "\n";
+    common << "low_level_suboptimality = " << a.low_level_suboptimality << "\n";
+    common << "improve_rounds = " << a.improve_rounds << "\n";
+    common << "split_interval = " << a.split_interval << "\n";
+    common << "lazy_edges = " << (a.lazy_edges && !iv ? 1 : 0) << "\n";
+    common << "threads = " << a.threads << "\n";
+    common << "time_step = 0.1\n";
+    common << "growth = " << (iv ? "none (fixed roadmaps)" : "200 samples per round") << "\n";
+    const std::string settings = common.str();
+    f << std::count(settings.begin(), settings.end(), '\n') << " common properties\n" << settings;
     f << props.size() << " properties for each run\n";
     for (const std::string& p : props) f << p << "\n";
     std::vector<const Run*> mine;
@@ -951,6 +960,10 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
                   "CBS-MP: threads per request (planner.threads; the baselines plan on one)")
       ->capture_default_str()
       ->check(CLI::Range(1, kMaxPlannerThreads));
+  cmd->add_flag(
+      "--allow-wait", args->allow_wait,
+      "let robots wait in place (planner.allow_wait; the paper's experiments allow no "
+      "waits; CompositePRM is unchanged, as its joint edges already let a robot move slower)");
   cmd->add_flag("--no-skip", args->no_skip,
                 "keep running an algorithm at larger sizes after it solved no seed at a size");
   cmd->callback([args, exit_code] { *exit_code = run_paper(*args); });

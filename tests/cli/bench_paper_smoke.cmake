@@ -49,3 +49,24 @@ foreach(expected "\nExperiment mrmp-paper-scenario1-robots2\n" "\n2 experiment p
     message(FATAL_ERROR "OMPL log lacks '${expected}'")
   endif()
 endforeach()
+
+# OMPL's ompl_benchmark_statistics reads the log into its database: every
+# planner and all three runs (it stops at the first line it cannot parse).
+if(OMPL_STATS)
+  file(REMOVE ${OUT}/ompl.db)
+  execute_process(COMMAND ${OMPL_STATS} ${OUT}/ompl/scenario1-2.log -d ${OUT}/ompl.db
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ompl_benchmark_statistics could not read the log (${rc}):\n${out}${err}")
+  endif()
+  execute_process(COMMAND python3 -c
+                          "import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); print(c.execute('select count(*) from runs').fetchone()[0], c.execute('select count(*) from plannerConfigs').fetchone()[0])"
+                          ${OUT}/ompl.db
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE counts ERROR_VARIABLE err)
+  string(STRIP "${counts}" counts)
+  if(NOT rc EQUAL 0 OR NOT counts STREQUAL "3 3")
+    message(FATAL_ERROR "OMPL database: runs and planners '${counts}', expected '3 3' ${err}")
+  endif()
+else()
+  message(WARNING "ompl_benchmark_statistics not found (Debian ompl-demos): the OMPL log is checked by its header only")
+endif()
