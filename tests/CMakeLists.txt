@@ -44,6 +44,7 @@ find_program(MRMP_OMPL_BENCHMARK_STATISTICS ompl_benchmark_statistics)
 add_test(NAME cli.bench_paper_smoke
   COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-paper-smoke
           -DOMPL_STATS=${MRMP_OMPL_BENCHMARK_STATISTICS}
+          -DVALIDATE_PLANS=${CMAKE_CURRENT_SOURCE_DIR}/bench/validate_plans.sh
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_paper_smoke.cmake)
 set_tests_properties(cli.bench_paper_smoke PROPERTIES TIMEOUT 120)
 

@@ -35,6 +35,7 @@
 #include "mrmp/core/planner.h"
 #include "mrmp/core/team.h"
 #include "mrmp/io/plan_json.h"
+#include "mrmp/io/scenario_writer.h"
 
 namespace mrmp::cli {
 
@@ -75,6 +76,7 @@ struct PaperArgs {
   bool lazy_edges = false;                               // Lazy PRM roadmaps (scenarios I-III)
   int threads = 1;                                       // CBS-MP: planner.threads
   bool allow_wait = false;  // the paper's rule is no waits (planner.allow_wait)
+  bool save_plans = false;  // every solved run's scenario and plan under out/plans
   bool no_skip = false;
 };
 
@@ -232,6 +234,19 @@ void validate(Run& r, const Scenario& sc, const Plan& plan, const fs::path& out)
   }
 }
 
+// The run's scenario (with its planner settings and seed) and plan, as files
+// `mrmp validate` and `mrmp plan` read: plans/<algorithm>-<size>-<seed>.
+void save_run(const PaperArgs& a, const Run& r, const Scenario& sc, const Plan& plan,
+              const fs::path& out) {
+  if (!a.save_plans || !r.solved) return;
+  const fs::path dir = out / "plans";
+  fs::create_directories(dir);
+  const std::string stem =
+      r.algorithm + "-" + std::to_string(r.size) + "-" + std::to_string(r.seed);
+  io::save_scenario(sc, (dir / (stem + ".scenario.yaml")).string());
+  io::save_plan(plan, (dir / (stem + ".plan.json")).string());
+}
+
 void print_run(int scenario, const Run& r) {
   std::printf("S%s %s=%d %-13s seed %-3llu %-8s", roman(scenario).c_str(),
               scenario == 4 ? "samples" : "N", r.size, r.algorithm.c_str(),
@@ -311,6 +326,7 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
           }
         }
         validate(r, sc, plan, out);
+        save_run(a, r, sc, plan, out);
         if (r.success()) ++successes;
         print_run(a.scenario, r);
         runs.push_back(r);
@@ -398,6 +414,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
         fill_stats(r, plan, sc);
         r.late = r.solved && r.wall_s > a.time_limit;
         validate(r, sc, plan, out);
+        save_run(a, r, sc, plan, out);
         print_run(4, r);
         runs.push_back(r);
       }
@@ -560,6 +577,7 @@ std::string command_line(const PaperArgs& a) {
   if (a.lazy_edges) s << " --lazy-edges";
   if (a.threads != 1) s << " --threads " << a.threads;
   if (a.allow_wait) s << " --allow-wait";
+  if (a.save_plans) s << " --save-plans";
   if (a.no_skip) s << " --no-skip";
   s << " --out " << a.out;
   if (a.plots) s << " --plots";
@@ -626,7 +644,12 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
   }
   f << "- solved plans: " << solved
     << "; validated by `validate_plan` at a tenth of the time step: " << validated << " passed, "
-    << rejected << " rejected\n\n";
+    << rejected << " rejected\n";
+  if (a.save_plans) {
+    f << "- every solved plan and its scenario are in `plans/`; `tests/bench/validate_plans.sh "
+      << a.out << "/plans` runs `mrmp validate` on each\n";
+  }
+  f << "\n";
   f << "Success = solved and validated, out of the runs made. Times, costs and roadmap sizes are "
        "medians over the successful seeds (time: wall clock; CPU: this process's CPU time, "
        "the fair measure on a shared machine); \"time, all\" is the median wall time over every "
@@ -964,6 +987,9 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
       "--allow-wait", args->allow_wait,
       "let robots wait in place (planner.allow_wait; the paper's experiments allow no "
       "waits; CompositePRM is unchanged, as its joint edges already let a robot move slower)");
+  cmd->add_flag("--save-plans", args->save_plans,
+                "write every solved run's scenario and plan under OUT/plans, for `mrmp validate` "
+                "(tests/bench/validate_plans.sh checks them all)");
   cmd->add_flag("--no-skip", args->no_skip,
                 "keep running an algorithm at larger sizes after it solved no seed at a size");
   cmd->callback([args, exit_code] { *exit_code = run_paper(*args); });

@@ -1,7 +1,7 @@
 # `mrmp bench paper` end to end on the smallest Scenario I: one seed of each
 # algorithm for two robots, then the files it promises. -DMRMP=... -DOUT=dir
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${MRMP} bench paper --scenario 1 --sizes 2 --seeds 1 --time-limit 10 --out ${OUT}
+execute_process(COMMAND ${MRMP} bench paper --scenario 1 --sizes 2 --seeds 1 --time-limit 10 --save-plans --out ${OUT}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 0)
@@ -69,4 +69,18 @@ if(OMPL_STATS)
   endif()
 else()
   message(WARNING "ompl_benchmark_statistics not found (Debian ompl-demos): the OMPL log is checked by its header only")
+endif()
+
+# --save-plans: each solved run's scenario and plan, which `mrmp validate`
+# (through tests/bench/validate_plans.sh) passes, one by one.
+file(GLOB plans ${OUT}/plans/*.plan.json)
+list(LENGTH plans n)
+if(NOT n EQUAL 3)
+  message(FATAL_ERROR "--save-plans wrote ${n} plans, expected 3: ${plans}")
+endif()
+execute_process(COMMAND bash ${VALIDATE_PLANS} ${OUT}/plans ${MRMP}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "mrmp validate: 3 passed, 0 failed, of 3 plans")
+  message(FATAL_ERROR "validate_plans.sh (${rc}): ${out}${err}")
 endif()

@@ -218,6 +218,42 @@ TEST(CbsMpThreads, EdgesADiscardedChildRemovedArePutBack) {
   }
 }
 
+// The same, with every thrown-away child run to its end (the query's test
+// switch), so that the put-back is exercised on every run rather than when
+// timing lets a child reach its edge checks before it is stopped: edges are
+// put back, and the roadmaps still end edge for edge as the one-thread run
+// leaves them.
+TEST(CbsMpThreads, EdgesAChildRunToItsEndRemovedArePutBack) {
+  Scenario sc = io::load_scenario(example("demo.yaml"));
+  sc.planner.lazy_edges = true;
+  sc.planner.suboptimality = 1.5;
+  sc.planner.low_level_suboptimality = 1.5;
+  long restored = 0, discarded = 0;
+  for (uint64_t seed : {1, 2, 3, 4, 5, 6}) {
+    sc.planner.seed = seed;
+    Termination stop(60, nullptr);
+    RoadmapSet one_set(sc.workspace), two_set(sc.workspace);
+    sc.planner.threads = 1;
+    Team one_team(sc, &one_set);
+    ASSERT_FALSE(one_team.prepare(stop).has_value());
+    const Plan one = query_cbs_mp(one_team, stop, true, nullptr);
+    sc.planner.threads = 2;
+    Team two_team(sc, &two_set);
+    ASSERT_FALSE(two_team.prepare(stop).has_value());
+    CbsMpQueryOptions finish_all;
+    finish_all.finish_discarded_children = true;
+    CbsMpStats stats;
+    const Plan two = query_cbs_mp(two_team, stop, true, &stats, finish_all);
+    expect_valid(sc, two);
+    test::expect_same_paths(one, two);
+    EXPECT_EQ(edges_of(one_set), edges_of(two_set)) << "seed " << seed;
+    restored += stats.edges_restored;
+    discarded += stats.side_by_side_discarded;
+  }
+  EXPECT_GT(discarded, 0);
+  EXPECT_GT(restored, 0);
+}
+
 // Agents sharing one roadmap (crossing-8's boxes) are never planned at once:
 // their low levels would check and cache the same roadmap.
 TEST(CbsMpThreads, AgentsSharingARoadmapPlanOneAtATime) {

@@ -108,7 +108,7 @@ class RoadmapEnvironment {
   // `suboptimality` w > 1: the low level is a focal search (ECBS), returning
   // a path at most w times the cheapest, with fewer conflicts.
   RoadmapEnvironment(Team& team, const Termination& stop, CbsMpStats& stats, bool complete,
-                     double suboptimality, int interval_steps)
+                     double suboptimality, int interval_steps, bool finish_discarded = false)
       : team_(team),
         stop_(stop),
         stats_(stats),
@@ -121,7 +121,8 @@ class RoadmapEnvironment {
         boxes_(team.agents().size()),
         placed_(team.agents().size()),
         motion_placed_(team.agents().size()),
-        removed_(team.agents().size()) {}
+        removed_(team.agents().size()),
+        finish_discarded_(finish_discarded) {}
 
   size_t num_agents() const { return team_.agents().size(); }
   bool stop() const { return stop_.stop(); }
@@ -183,7 +184,9 @@ class RoadmapEnvironment {
     const auto& agents = team_.agents();
     return team_.options().threads > 1 && a != b && agents[a].prm != agents[b].prm;
   }
-  void abandon_low_level(bool abandon) { abandon_.store(abandon, std::memory_order_relaxed); }
+  void abandon_low_level(bool abandon) {
+    abandon_.store(abandon && !finish_discarded_, std::memory_order_relaxed);
+  }
   // The edges the call removed go back, so that later searches see the
   // roadmap they would have seen without it: the plan is the one-thread
   // plan on lazy roadmaps too. (Its checks that passed stay marked, which
@@ -844,6 +847,7 @@ class RoadmapEnvironment {
   std::atomic<size_t> placed_entries_{0};
   // Per agent, the edges its latest low-level call removed (see discard_low_level).
   std::vector<std::vector<RemovedEdge>> removed_;
+  bool finish_discarded_;  // CbsMpQueryOptions::finish_discarded_children
 };
 
 }  // namespace
@@ -852,7 +856,7 @@ namespace {
 
 CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& stop,
                                               CbsMpStats& stats, bool complete, long limit,
-                                              long cutoff, size_t max_bytes,
+                                              long cutoff, const CbsMpQueryOptions& q,
                                               double suboptimality = 1.0) {
   const CbsCost cost = team.options().objective == Objective::kSumOfCosts ? CbsCost::kSumOfCosts
                                                                           : CbsCost::kMakespan;
@@ -864,8 +868,9 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
   // interval (see first_conflict); the exact mode's search keeps the paper's
   // one step, and the complete split one sub-step.
   const int interval = !complete && suboptimality > 1.0 ? team.options().split_interval : 0;
-  RoadmapEnvironment env(team, stop, stats, complete, low_level, interval);
-  Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality, max_bytes);
+  RoadmapEnvironment env(team, stop, stats, complete, low_level, interval,
+                         q.finish_discarded_children);
+  Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality, q.max_tree_bytes);
   auto r = cbs.search();
   stats.side_by_side += cbs.side_by_side();
   ++stats.queries;
@@ -938,7 +943,8 @@ void improve_plan(Team& team, const Termination& stop, int rounds,
 // In focal mode (suboptimality > 1) there is no certificate, and lower_bound
 // is the sum (or largest) of the agents' shortest arrivals alone.
 Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats_out,
-                  size_t max_tree_bytes) {
+                  const CbsMpQueryOptions& query) {
+  const size_t max_tree_bytes = query.max_tree_bytes;
   CbsMpStats local;
   CbsMpStats& stats = stats_out ? *stats_out : local;
   const PlannerOptions& o = team.options();
@@ -994,8 +1000,8 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
                               1L << 24);
   CbsResult<RoadmapEnvironment::Path> found;
   for (;; limit = std::min<long>(limit * 2, 1L << 24)) {
-    found = run_query(team, stop, stats, false, limit, std::numeric_limits<long>::max(),
-                      max_tree_bytes, o.suboptimality);
+    found = run_query(team, stop, stats, false, limit, std::numeric_limits<long>::max(), query,
+                      o.suboptimality);
     if (Progress* p = stop.progress()) {
       p->conflict_tree_nodes.store(stats.ct_expanded, std::memory_order_relaxed);
     }
@@ -1006,7 +1012,7 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
       // Without growth the two-way split's failure proves nothing: let the
       // complete split search the same roadmaps.
       found = run_query(team, stop, stats, true, o.conflict_tree_limit,
-                        std::numeric_limits<long>::max(), max_tree_bytes);
+                        std::numeric_limits<long>::max(), query);
       if (found.outcome == CbsOutcome::kSolved) break;
       if (found.outcome == CbsOutcome::kStopped || stop.stop()) return stopped();
       if (found.outcome == CbsOutcome::kMemoryLimit) return out_of_memory(found.lower_bound);
@@ -1047,7 +1053,7 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     }
     lower_bound = std::min(lower_bound, found.cost);
   } else if (o.certify_limit > 0 && !stop.stop()) {
-    auto better = run_query(team, stop, stats, true, o.certify_limit, found.cost, max_tree_bytes);
+    auto better = run_query(team, stop, stats, true, o.certify_limit, found.cost, query);
     if (better.outcome == CbsOutcome::kSolved) {
       found = std::move(better);
       lower_bound = found.cost;
@@ -1124,9 +1130,9 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     reused->stats.roadmap_vertices = team.roadmap_sizes();
     return finish(*std::move(reused));
   }
-  Plan plan =
-      finish(query_cbs_mp(team, stop, true, &stats,
-                          static_cast<size_t>(context.limits.max_tree_memory_mb * 1048576.0)));
+  CbsMpQueryOptions query;
+  query.max_tree_bytes = static_cast<size_t>(context.limits.max_tree_memory_mb * 1048576.0);
+  Plan plan = finish(query_cbs_mp(team, stop, true, &stats, query));
   remember_plan(team, context, plan);
   return plan;
 }

@@ -249,10 +249,18 @@ std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string&
       return std::make_shared<const RobotModel>(name, kind, std::move(geometry),
                                                 std::vector<Joint>{}, v);
     }
-    r.only_keys(n, {"kind", "joints", "urdf", "base_link", "tip_link", "max_velocity"}, p);
+    r.only_keys(n, {"kind", "joints", "urdf", "base_link", "tip_link", "max_velocity", "geometry"},
+                p);
     std::vector<Joint> joints;
     std::vector<Shape> base_shapes;
     if (n["urdf"] && n["joints"]) r.fail(n, p, "give either joints or urdf, not both");
+    // Optional beyond FORMATS.md: a chain's fixed base shapes (a pedestal),
+    // which a URDF gives as its base link's collision shapes.
+    if (n["geometry"]) {
+      if (n["urdf"])
+        r.fail(n["geometry"], p + ".geometry", "a URDF chain takes its base link's shapes");
+      base_shapes = r.shapes(n["geometry"], p + ".geometry");
+    }
     if (n["urdf"]) {
       const std::string file = r.resolve(r.text(n["urdf"], p + ".urdf"));
       if (!std::filesystem::is_regular_file(file))

@@ -67,12 +67,21 @@ Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nul
                  CbsMpStats* stats = nullptr);
 Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStats* stats = nullptr);
 
-// The query on prepared roadmaps; grows them on conflict-tree overflow when
-// `grow` is set, else returns the single query's outcome. Each conflict tree
-// holds at most `max_tree_bytes` (see Cbs); past it the plan fails with
-// `memory_limit`.
 constexpr size_t kDefaultTreeBytes = size_t{2048} << 20;
+struct CbsMpQueryOptions {
+  // Each conflict tree holds at most this much (see Cbs); past it the plan
+  // fails with `memory_limit`.
+  size_t max_tree_bytes = kDefaultTreeBytes;
+  // For tests: a child planned beside its sibling (planner.threads) and then
+  // thrown away runs to its end instead of being stopped, so that what it
+  // did to lazy roadmaps, and the undoing of it, does not depend on timing.
+  // The plan is the same either way; only the time spent differs.
+  bool finish_discarded_children = false;
+};
+
+// The query on prepared roadmaps; grows them on conflict-tree overflow when
+// `grow` is set, else returns the single query's outcome.
 Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* stats,
-                  size_t max_tree_bytes = kDefaultTreeBytes);
+                  const CbsMpQueryOptions& options = {});
 
 }  // namespace mrmp
