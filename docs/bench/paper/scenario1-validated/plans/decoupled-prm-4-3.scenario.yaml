@@ -1,0 +1,34 @@
+workspace:
+  name: crossing-4
+  bounds: {min: [0, 0, 0], max: [7.0710678118654755, 7.0710678118654755, 1]}
+  obstacles:
+    []
+robot_models:
+  box:
+    kind: holonomic_2d
+    geometry:
+      - {shape: box, size: [0.5, 0.5, 0.5], pose: {xyz: [0, 0, 0.25], rpy: [0, 0, 0]}}
+    max_velocity: [1, 1]
+agents:
+  - {id: lr-0, model: box, start: [0.5, 1.5], goal: [6.5710678118654755, 1.5]}
+  - {id: lr-1, model: box, start: [0.5, 4.5710678118654755], goal: [6.5710678118654755, 4.5710678118654755]}
+  - {id: bt-0, model: box, start: [1.5, 0.5], goal: [1.5, 6.5710678118654755]}
+  - {id: bt-1, model: box, start: [4.5710678118654755, 0.5], goal: [4.5710678118654755, 6.5710678118654755]}
+planner:
+  algorithm: decoupled-prm
+  objective: sum_of_costs
+  time_step: 0.1
+  conflict_tree_limit: 64
+  time_limit: 60
+  allow_wait: false
+  seed: 3
+  roadmap_samples: 200
+  growth_samples: 200
+  neighbors: 10
+  suboptimality: 1.1
+  low_level_suboptimality: 1.1
+  certify_limit: 256
+  improve_rounds: 1
+  split_interval: 10
+  lazy_edges: false
+  threads: 1
