@@ -240,11 +240,17 @@ void save_run(const PaperArgs& a, const Run& r, const Scenario& sc, const Plan& 
               const fs::path& out) {
   if (!a.save_plans || !r.solved) return;
   const fs::path dir = out / "plans";
-  fs::create_directories(dir);
   const std::string stem =
       r.algorithm + "-" + std::to_string(r.size) + "-" + std::to_string(r.seed);
-  io::save_scenario(sc, (dir / (stem + ".scenario.yaml")).string());
-  io::save_plan(plan, (dir / (stem + ".plan.json")).string());
+  // A file that cannot be written loses that run's files, not the benchmark:
+  // validate_plans.sh then counts fewer plans than the page's solved runs.
+  try {
+    fs::create_directories(dir);
+    io::save_scenario(sc, (dir / (stem + ".scenario.yaml")).string());
+    io::save_plan(plan, (dir / (stem + ".plan.json")).string());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "--save-plans: %s: %s\n", stem.c_str(), e.what());
+  }
 }
 
 void print_run(int scenario, const Run& r) {
