@@ -234,6 +234,18 @@ void validate(Run& r, const Scenario& sc, const Plan& plan, const fs::path& out)
   }
 }
 
+// The command line's planner settings that every scenario's requests share.
+void set_planner(const PaperArgs& a, uint64_t seed, PlannerOptions* o) {
+  o->seed = seed;
+  o->time_limit = a.time_limit;
+  o->suboptimality = a.suboptimality;
+  o->low_level_suboptimality = a.low_level_suboptimality;
+  o->improve_rounds = a.improve_rounds;
+  o->split_interval = a.split_interval;
+  o->threads = a.threads;
+  o->allow_wait = a.allow_wait;
+}
+
 // The run's scenario (with its planner settings and seed) and plan, as files
 // `mrmp validate` and `mrmp plan` read: plans/<algorithm>-<size>-<seed>.
 void save_run(const PaperArgs& a, const Run& r, const Scenario& sc, const Plan& plan,
@@ -302,16 +314,9 @@ std::vector<Run> run_requests(const PaperArgs& a, const fs::path& out) {
           runs.push_back(r);
           continue;
         }
+        set_planner(a, r.seed, &sc.planner);
         sc.planner.algorithm = *parse_algorithm(alg);
-        sc.planner.seed = r.seed;
-        sc.planner.time_limit = a.time_limit;
-        sc.planner.suboptimality = a.suboptimality;
-        sc.planner.low_level_suboptimality = a.low_level_suboptimality;
-        sc.planner.improve_rounds = a.improve_rounds;
-        sc.planner.split_interval = a.split_interval;
         sc.planner.lazy_edges = a.lazy_edges;
-        sc.planner.threads = a.threads;
-        sc.planner.allow_wait = a.allow_wait;
         const auto t0 = Clock::now();
         const double c0 = cpu_seconds();
         const Plan plan = plan_team(sc);
@@ -352,14 +357,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
   for (int s = 0; s < a.seeds; ++s) {
     const uint64_t seed = static_cast<uint64_t>(a.first_seed + s);
     Scenario sc = paper::crossing(a.team, layout_of(a));
-    sc.planner.seed = seed;
-    sc.planner.time_limit = a.time_limit;
-    sc.planner.suboptimality = a.suboptimality;
-    sc.planner.low_level_suboptimality = a.low_level_suboptimality;
-    sc.planner.improve_rounds = a.improve_rounds;
-    sc.planner.split_interval = a.split_interval;
-    sc.planner.threads = a.threads;
-    sc.planner.allow_wait = a.allow_wait;
+    set_planner(a, seed, &sc.planner);
     sc.planner.roadmap_samples = sizes.front();
     sc.planner.conflict_tree_limit = a.fixed_ct_limit;
     if (auto err = Team::check_request(sc)) {

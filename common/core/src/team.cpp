@@ -271,17 +271,25 @@ void grow_each(const std::vector<Prm*>& prms, int threads, int samples, const St
   }
 }
 
+// The roadmaps of these agents, each once (agents may share one), in order.
+std::vector<Prm*> distinct_roadmaps(const std::vector<TeamAgent>& team,
+                                    const std::vector<size_t>& agents) {
+  std::vector<Prm*> prms;
+  for (size_t i : agents) {
+    if (std::find(prms.begin(), prms.end(), team[i].prm) == prms.end()) prms.push_back(team[i].prm);
+  }
+  return prms;
+}
+
 }  // namespace
 
 std::optional<PlanError> Team::prepare(const Termination& stop, int connect_rounds) {
   const StopFn fn = stop.fn();
-  std::vector<Prm*> empty;
-  for (TeamAgent& ta : agents_) {
-    if (ta.prm->roadmap().num_vertices() == 0 &&
-        std::find(empty.begin(), empty.end(), ta.prm) == empty.end()) {
-      empty.push_back(ta.prm);
-    }
+  std::vector<size_t> unbuilt;
+  for (size_t i = 0; i < agents_.size(); ++i) {
+    if (agents_[i].prm->roadmap().num_vertices() == 0) unbuilt.push_back(i);
   }
+  const std::vector<Prm*> empty = distinct_roadmaps(agents_, unbuilt);
   grow_each(empty, scenario_.planner.threads, scenario_.planner.roadmap_samples, fn);
   for (Prm* prm : empty) roadmaps_->grew(*prm);
   for (TeamAgent& ta : agents_) {
@@ -315,12 +323,7 @@ void Team::grow(size_t i, const Termination& stop) {
 }
 
 void Team::grow_agents(const std::vector<size_t>& agents, const Termination& stop) {
-  std::vector<Prm*> prms;
-  for (size_t i : agents) {
-    if (std::find(prms.begin(), prms.end(), agents_[i].prm) == prms.end()) {
-      prms.push_back(agents_[i].prm);
-    }
-  }
+  const std::vector<Prm*> prms = distinct_roadmaps(agents_, agents);
   grow_each(prms, scenario_.planner.threads, scenario_.planner.growth_samples, stop.fn());
   for (Prm* prm : prms) {
     roadmaps_->grew(*prm);
