@@ -29,9 +29,9 @@ if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   cmake --build build-asan -j"$jobs" --target mrmp_unit_tests mrmp_store_tests
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$asan_exclude"
-  # ThreadSanitizer on the tests that plan on two threads (planner.threads).
+  # ThreadSanitizer on the tests that plan on two threads (planner.threads and planner.portfolio).
   cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_TSAN=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
   cmake --build build-tsan -j"$jobs" --target mrmp_unit_tests
   TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
-    -R '^(CbsMpThreads|CbsConcurrent|TeamThreads)\.'
+    -R '^(CbsMpThreads|CbsConcurrent|TeamThreads|PortfolioGate|CbsMpPortfolio)\.'
 fi

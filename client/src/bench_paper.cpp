@@ -75,6 +75,7 @@ struct PaperArgs {
   int split_interval = PlannerOptions{}.split_interval;  // CBS-MP focal mode's split
   bool lazy_edges = false;                               // Lazy PRM roadmaps (scenarios I-III)
   int threads = 1;                                       // CBS-MP: planner.threads
+  int portfolio = 1;                                     // CBS-MP: planner.portfolio
   bool allow_wait = false;  // the paper's rule is no waits (planner.allow_wait)
   bool save_plans = false;  // every solved run's scenario and plan under out/plans
   bool no_skip = false;
@@ -243,6 +244,7 @@ void set_planner(const PaperArgs& a, uint64_t seed, PlannerOptions* o) {
   o->improve_rounds = a.improve_rounds;
   o->split_interval = a.split_interval;
   o->threads = a.threads;
+  o->portfolio = a.portfolio;
   o->allow_wait = a.allow_wait;
 }
 
@@ -358,6 +360,7 @@ std::vector<Run> run_fixed_roadmaps(const PaperArgs& a, const fs::path& out) {
     const uint64_t seed = static_cast<uint64_t>(a.first_seed + s);
     Scenario sc = paper::crossing(a.team, layout_of(a));
     set_planner(a, seed, &sc.planner);
+    sc.planner.portfolio = 1;  // the same fixed roadmaps for both methods
     sc.planner.roadmap_samples = sizes.front();
     sc.planner.conflict_tree_limit = a.fixed_ct_limit;
     if (auto err = Team::check_request(sc)) {
@@ -580,6 +583,7 @@ std::string command_line(const PaperArgs& a) {
     s << " --split-interval " << a.split_interval;
   if (a.lazy_edges) s << " --lazy-edges";
   if (a.threads != 1) s << " --threads " << a.threads;
+  if (a.portfolio != 1) s << " --portfolio " << a.portfolio;
   if (a.allow_wait) s << " --allow-wait";
   if (a.save_plans) s << " --save-plans";
   if (a.no_skip) s << " --no-skip";
@@ -639,6 +643,11 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
     << (a.threads != 1 ? "; CBS-MP on " + std::to_string(a.threads) +
                              " threads (the baselines on one: compare CPU times)"
                        : "")
+    << (a.portfolio != 1 && !iv
+            ? "; CBS-MP a portfolio of " + std::to_string(a.portfolio) +
+                  " members on their own threads and roadmaps (the baselines on one thread: "
+                  "compare CPU times)"
+            : "")
     << (a.allow_wait ? "; waits allowed (the paper allows none)" : "") << "\n";
   long solved = 0, validated = 0, rejected = 0;
   for (const Run& r : runs) {
@@ -787,6 +796,7 @@ void write_ompl_log(const fs::path& file, const PaperArgs& a, int size,
     common << "split_interval = " << a.split_interval << "\n";
     common << "lazy_edges = " << (a.lazy_edges && !iv ? 1 : 0) << "\n";
     common << "threads = " << a.threads << "\n";
+    common << "portfolio = " << (iv ? 1 : a.portfolio) << "\n";
     common << "time_step = 0.1\n";
     common << "growth = " << (iv ? "none (fixed roadmaps)" : "200 samples per round") << "\n";
     const std::string settings = common.str();
@@ -985,6 +995,11 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
                 "uses it (IV builds its fixed roadmaps checked, the same for both methods)");
   cmd->add_option("--threads", args->threads,
                   "CBS-MP: threads per request (planner.threads; the baselines plan on one)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, kMaxPlannerThreads));
+  cmd->add_option("--portfolio", args->portfolio,
+                  "Scenarios I-III, CBS-MP: members of a portfolio per request, each on its own "
+                  "thread and roadmaps (planner.portfolio; IV queries its fixed roadmaps)")
       ->capture_default_str()
       ->check(CLI::Range(1, kMaxPlannerThreads));
   cmd->add_flag(

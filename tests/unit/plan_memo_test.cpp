@@ -95,6 +95,11 @@ TEST(PlanMemo, AnyChangeOfRequestOrRoadmapMeansANewSearch) {
   Scenario threads = sc;
   threads.planner.threads = 2;
   EXPECT_TRUE(plan_on(threads, &set).stats.reused);
+  // A portfolio's answer may be another member's plan: another request.
+  Scenario portfolio = sc;
+  portfolio.planner.portfolio = 2;
+  EXPECT_FALSE(plan_on(portfolio, &set).stats.reused);
+  EXPECT_TRUE(plan_on(portfolio, &set).stats.reused);
 
   // Grow a roadmap of the team: the stored plan no longer answers the request
   // (the search on the bigger roadmap may find a cheaper one).

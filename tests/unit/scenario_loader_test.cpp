@@ -172,6 +172,8 @@ TEST(ScenarioLoader, LazyEdgesDefaultsToOffAndParses) {
 TEST(ScenarioLoader, ThreadsDefaultToOneAndParse) {
   EXPECT_EQ(parse(kBase).planner.threads, 1);
   EXPECT_EQ(parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  threads: 2\n")).planner.threads, 2);
+  EXPECT_EQ(parse(kBase).planner.portfolio, 1);
+  EXPECT_EQ(parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  portfolio: 2\n")).planner.portfolio, 2);
 }
 
 TEST(ScenarioLoader, EveryBundledExampleLoads) {
@@ -496,6 +498,8 @@ TEST(ScenarioErrors, LazyEdgesNotABoolean) {
 TEST(ScenarioErrors, ThreadsOutOfRange) {
   expect_planner_error("threads", "0", "must be at least 1");
   expect_planner_error("threads", "65", "must be at most 64");
+  expect_planner_error("portfolio", "0", "must be at least 1");
+  expect_planner_error("portfolio", "65", "must be at most 64");
 }
 
 TEST(ScenarioErrors, SplitIntervalOutOfRange) {

@@ -36,6 +36,7 @@ void expect_same_options(const PlannerOptions& a, const PlannerOptions& b) {
   EXPECT_EQ(a.split_interval, b.split_interval);
   EXPECT_EQ(a.lazy_edges, b.lazy_edges);
   EXPECT_EQ(a.threads, b.threads);
+  EXPECT_EQ(a.portfolio, b.portfolio);
 }
 
 // Written, read back, and the same problem to the bit; written again, the
@@ -88,6 +89,7 @@ TEST(ScenarioWriter, EveryPaperScenarioReadsBackTheSame) {
     sc.planner.split_interval = 1000;
     sc.planner.lazy_edges = true;
     sc.planner.threads = 2;
+    sc.planner.portfolio = 3;
     sc.planner.allow_wait = true;
     sc.planner.seed = 12345678901234ULL;
     sc.planner.time_step = 0.1 / 3.0;

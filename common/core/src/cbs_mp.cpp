@@ -1,14 +1,17 @@
 #include "mrmp/core/cbs_mp.h"
 
 #include <chrono>
+#include <exception>
 #include <mutex>
 #include <optional>
 #include <queue>
 #include <set>
+#include <thread>
 #include <unordered_map>
 
 #include "mrmp/core/cbs.h"
 #include "mrmp/core/conflict_detection.h"
+#include "mrmp/core/portfolio.h"
 #include "mrmp/core/space_time_search.h"
 
 namespace mrmp {
@@ -854,10 +857,20 @@ class RoadmapEnvironment {
 
 namespace {
 
+// A portfolio member's work so far (see portfolio.h): its low-level
+// expansions and its conflict-tree expansions, with `in_query` of the running
+// query's; so the work a member does is counted in units that take about
+// the same time in every member. Deterministic, as the members plan on one
+// thread each.
+long portfolio_work(const CbsMpStats& stats, long in_query) {
+  return stats.low_level_expansions + stats.ct_expanded + in_query;
+}
+
+// `gated`: the search phase of a portfolio member waits at its gate.
 CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& stop,
                                               CbsMpStats& stats, bool complete, long limit,
                                               long cutoff, const CbsMpQueryOptions& q,
-                                              double suboptimality = 1.0) {
+                                              double suboptimality, bool gated) {
   const CbsCost cost = team.options().objective == Objective::kSumOfCosts ? CbsCost::kSumOfCosts
                                                                           : CbsCost::kMakespan;
   // The low level's focal bound: up to the search's own (a complete split,
@@ -871,6 +884,11 @@ CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& sto
   RoadmapEnvironment env(team, stop, stats, complete, low_level, interval,
                          q.finish_discarded_children);
   Cbs<RoadmapEnvironment> cbs(env, cost, limit, cutoff, suboptimality, q.max_tree_bytes);
+  if (gated && q.portfolio) {
+    cbs.set_expansion_gate([&q, &stop, &stats](long expanded) {
+      return q.portfolio->proceed(q.member, portfolio_work(stats, expanded), stop.fn());
+    });
+  }
   auto r = cbs.search();
   stats.side_by_side += cbs.side_by_side();
   ++stats.queries;
@@ -1001,7 +1019,7 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   CbsResult<RoadmapEnvironment::Path> found;
   for (;; limit = std::min<long>(limit * 2, 1L << 24)) {
     found = run_query(team, stop, stats, false, limit, std::numeric_limits<long>::max(), query,
-                      o.suboptimality);
+                      o.suboptimality, true);
     if (Progress* p = stop.progress()) {
       p->conflict_tree_nodes.store(stats.ct_expanded, std::memory_order_relaxed);
     }
@@ -1012,7 +1030,7 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
       // Without growth the two-way split's failure proves nothing: let the
       // complete split search the same roadmaps.
       found = run_query(team, stop, stats, true, o.conflict_tree_limit,
-                        std::numeric_limits<long>::max(), query);
+                        std::numeric_limits<long>::max(), query, 1.0, true);
       if (found.outcome == CbsOutcome::kSolved) break;
       if (found.outcome == CbsOutcome::kStopped || stop.stop()) return stopped();
       if (found.outcome == CbsOutcome::kMemoryLimit) return out_of_memory(found.lower_bound);
@@ -1026,7 +1044,11 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
       return plan;
     }
     // The tree overflowed (or had no solution on these roadmaps): grow the
-    // roadmaps of the agents in conflict (all of them if none was) and query again.
+    // roadmaps of the agents in conflict (all of them if none was) and query
+    // again; a portfolio member only while its plan could still be the answer.
+    if (query.portfolio &&
+        !query.portfolio->proceed(query.member, portfolio_work(stats, 0), stop.fn()))
+      return stopped();
     const auto g0 = Clock::now();
     std::vector<size_t> to_grow;
     for (size_t a = 0; a < team.agents().size(); ++a) {
@@ -1036,6 +1058,10 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     ++stats.roadmap_growths;
     stats.roadmap_growth_s += seconds_since(g0);
   }
+  // A portfolio member's plan goes on only as the portfolio's answer.
+  if (query.portfolio &&
+      !query.portfolio->solved(query.member, portfolio_work(stats, 0), stop.fn()))
+    return stopped();
   long lower_bound = found.cost;
   if (Progress* p = stop.progress()) {
     p->best_cost.store(static_cast<double>(found.cost) * o.time_step, std::memory_order_relaxed);
@@ -1053,7 +1079,8 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     }
     lower_bound = std::min(lower_bound, found.cost);
   } else if (o.certify_limit > 0 && !stop.stop()) {
-    auto better = run_query(team, stop, stats, true, o.certify_limit, found.cost, query);
+    auto better =
+        run_query(team, stop, stats, true, o.certify_limit, found.cost, query, 1.0, false);
     if (better.outcome == CbsOutcome::kSolved) {
       found = std::move(better);
       lower_bound = found.cost;
@@ -1086,6 +1113,85 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   fill_stats();
   return plan;
 }
+
+uint64_t portfolio_seed(uint64_t seed, int member) {
+  if (member == 0) return seed;
+  // splitmix64 of the seed offset by the member: nearby seeds and members
+  // give unrelated roadmaps.
+  uint64_t z = seed + static_cast<uint64_t>(member) * 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+// planner.portfolio > 1: the members of portfolio.h, member 0 on `team` (the
+// request's roadmaps, prepared) on this thread, the others on their own.
+Plan query_portfolio(const Scenario& scenario, Team& team, const Termination& stop,
+                     CbsMpStats* stats_out, const CbsMpQueryOptions& options) {
+  const int members = scenario.planner.portfolio;
+  PortfolioGate gate(members);
+  // Members past 0: the request with its own seed.
+  std::vector<Scenario> scenarios(static_cast<size_t>(members), scenario);
+  for (int m = 0; m < members; ++m) {
+    PlannerOptions& o = scenarios[static_cast<size_t>(m)].planner;
+    o.seed = portfolio_seed(scenario.planner.seed, m);
+    o.threads = 1;  // so that each member's work counts are its own, run after run
+    o.portfolio = 1;
+  }
+  std::vector<Plan> plans(static_cast<size_t>(members));
+  std::vector<CbsMpStats> stats(static_cast<size_t>(members));
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(members));
+  auto run = [&](int m) {
+    const auto k = static_cast<size_t>(m);
+    // Progress is member 0's until the answer is known.
+    Termination own(stop, gate.abort_flag(m), m == 0 ? stop.progress() : nullptr);
+    CbsMpQueryOptions q = options;
+    q.portfolio = &gate;
+    q.member = m;
+    try {
+      if (m == 0) {
+        plans[k] = query_cbs_mp(team, own, true, &stats[k], q);
+      } else {
+        Team private_team(scenarios[k]);
+        if (auto err = private_team.prepare(own)) {
+          plans[k] = failed_plan(status_for_error(err->code), *err);
+        } else {
+          plans[k] = query_cbs_mp(private_team, own, true, &stats[k], q);
+        }
+      }
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+    gate.ended(m);
+  };
+  std::vector<std::thread> threads;
+  for (int m = 1; m < members; ++m) threads.emplace_back(run, m);
+  run(0);
+  for (std::thread& t : threads) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  // No answer: member 0's outcome, on the request's own roadmaps.
+  const int w = std::max(gate.winner(), 0);
+  const auto k = static_cast<size_t>(w);
+  CbsMpStats& out = stats[k];
+  out.portfolio_member = w;
+  out.portfolio_wait_s = gate.waited_s(w);
+  if (stats_out) *stats_out = out;
+  if (w != 0) {
+    // The plan's figures are its member's search and roadmaps; the request's
+    // roadmaps are as member 0 left them.
+    if (Progress* p = stop.progress()) {
+      p->conflict_tree_nodes.store(out.ct_expanded, std::memory_order_relaxed);
+      p->best_cost.store(plans[k].cost, std::memory_order_relaxed);
+    }
+  }
+  return std::move(plans[k]);
+}
+
+}  // namespace
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel, CbsMpStats* stats_out) {
   PlanContext context;
@@ -1132,7 +1238,9 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
   }
   CbsMpQueryOptions query;
   query.max_tree_bytes = static_cast<size_t>(context.limits.max_tree_memory_mb * 1048576.0);
-  Plan plan = finish(query_cbs_mp(team, stop, true, &stats, query));
+  Plan plan =
+      finish(scenario.planner.portfolio > 1 ? query_portfolio(scenario, team, stop, &stats, query)
+                                            : query_cbs_mp(team, stop, true, &stats, query));
   remember_plan(team, context, plan);
   return plan;
 }

@@ -64,6 +64,11 @@ uint64_t request_fingerprint(const Team& team) {
   }
   // Likewise: a lazy search looks at edges an eager one never had.
   if (o.lazy_edges) h.str("lazy_edges");
+  // A portfolio's plan may be another member's (see planner.portfolio).
+  if (o.portfolio > 1) {
+    h.str("portfolio");
+    h.u64(static_cast<uint64_t>(o.portfolio));
+  }
   h.u64(obstacles_signature(sc.workspace));
   h.u64(team.agents().size());
   for (const TeamAgent& ta : team.agents()) {

@@ -108,6 +108,11 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
                                          std::to_string(kMaxPlannerThreads) + ", got " +
                                          std::to_string(o.threads));
   }
+  if (o.portfolio < 1 || o.portfolio > kMaxPlannerThreads) {
+    return invalid("invalid_option", "planner.portfolio must be 1 to " +
+                                         std::to_string(kMaxPlannerThreads) + ", got " +
+                                         std::to_string(o.portfolio));
+  }
   const Workspace& ws = sc.workspace;
   if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() ||
       !(ws.bounds.min.array() < ws.bounds.max.array()).all()) {

@@ -348,12 +348,12 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   PlannerOptions o;
   if (!n.IsDefined() || n.IsNull()) return o;
   const std::string p = "planner";
-  r.only_keys(
-      n,
-      {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit", "allow_wait",
-       "seed", "roadmap_samples", "growth_samples", "neighbors", "certify_limit", "suboptimality",
-       "low_level_suboptimality", "improve_rounds", "split_interval", "lazy_edges", "threads"},
-      p);
+  r.only_keys(n,
+              {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit",
+               "allow_wait", "seed", "roadmap_samples", "growth_samples", "neighbors",
+               "certify_limit", "suboptimality", "low_level_suboptimality", "improve_rounds",
+               "split_interval", "lazy_edges", "threads", "portfolio"},
+              p);
   if (n["algorithm"]) {
     const std::string a = r.text(n["algorithm"], "planner.algorithm");
     bool found = false;
@@ -417,6 +417,13 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
       r.fail(n["threads"], "planner.threads",
              "must be at most " + std::to_string(kMaxPlannerThreads));
     o.threads = static_cast<int>(threads);
+  }
+  if (n["portfolio"]) {
+    const long members = r.integer(n["portfolio"], "planner.portfolio", 1);
+    if (members > kMaxPlannerThreads)
+      r.fail(n["portfolio"], "planner.portfolio",
+             "must be at most " + std::to_string(kMaxPlannerThreads));
+    o.portfolio = static_cast<int>(members);
   }
   return o;
 }

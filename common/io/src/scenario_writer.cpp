@@ -126,6 +126,7 @@ void planner(YAML::Emitter& out, const PlannerOptions& o) {
   out << YAML::Key << "split_interval" << YAML::Value << o.split_interval;
   out << YAML::Key << "lazy_edges" << YAML::Value << o.lazy_edges;
   out << YAML::Key << "threads" << YAML::Value << o.threads;
+  out << YAML::Key << "portfolio" << YAML::Value << o.portfolio;
   out << YAML::EndMap;
 }
 

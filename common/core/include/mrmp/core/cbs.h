@@ -268,6 +268,10 @@ class Cbs {
   // Children planned on the helper so far (see concurrent_low_level).
   long side_by_side() const { return side_by_side_; }
 
+  // Called before each expansion with the nodes expanded so far: false ends
+  // the search as stopped (a portfolio's lockstep, see plan_cbs_mp).
+  void set_expansion_gate(std::function<bool(long)> gate) { gate_ = std::move(gate); }
+
   CbsResult<Path> search() {
     CbsResult<Path> result;
     const size_t n = env_.num_agents();
@@ -316,6 +320,10 @@ class Cbs {
           open.push(std::move(node));
         }
         continue;
+      }
+      if (gate_ && !gate_(result.expanded)) {
+        result.outcome = CbsOutcome::kStopped;
+        return result;
       }
       ++result.expanded;
       const auto& conflict = node->conflict;
@@ -616,6 +624,7 @@ class Cbs {
   size_t memory_budget_;
   size_t bytes_ = 0;  // what the generated nodes hold (an upper estimate)
   long side_by_side_ = 0;
+  std::function<bool(long)> gate_;
   std::unique_ptr<cbs_detail::Helper> helper_;  // see Ahead; last, so it stops first
 };
 

@@ -61,11 +61,21 @@ struct CbsMpStats {
   long side_by_side_discarded = 0;  // those thrown away (their sibling was kept alone)
   long edges_restored = 0;          // lazy edges the discarded ones had removed, put back
   double improve_s = 0;
+  // planner.portfolio: the member whose plan this is, and the seconds it
+  // waited for the others in the lockstep.
+  int portfolio_member = 0;
+  double portfolio_wait_s = 0;
 };
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr,
                  CbsMpStats* stats = nullptr);
 Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStats* stats = nullptr);
+
+class PortfolioGate;
+
+// The seed of a portfolio member's roadmaps (planner.portfolio): the
+// request's for member 0.
+uint64_t portfolio_seed(uint64_t seed, int member);
 
 constexpr size_t kDefaultTreeBytes = size_t{2048} << 20;
 struct CbsMpQueryOptions {
@@ -77,6 +87,11 @@ struct CbsMpQueryOptions {
   // did to lazy roadmaps, and the undoing of it, does not depend on timing.
   // The plan is the same either way; only the time spent differs.
   bool finish_discarded_children = false;
+  // A portfolio member's lockstep (see portfolio.h), and which member: the
+  // search phase waits at the gate before each expansion and growth, and a
+  // plan it finds is returned only when it is the portfolio's answer.
+  PortfolioGate* portfolio = nullptr;
+  int member = 0;
 };
 
 // The query on prepared roadmaps; grows them on conflict-tree overflow when

@@ -87,6 +87,15 @@ struct PlannerOptions {
   // (see Team::grow_agents). Not on the DDS request: the daemon plans with its
   // workspace's setting, and runs its workers' requests side by side.
   int threads = 1;
+  // CBS-MP: members of a portfolio (1 to kMaxPlannerThreads), each searching
+  // the request on one thread of its own and its own roadmaps: member 0 on
+  // the request's, member m > 0 on private ones sampled from a seed derived
+  // from `seed` and m. The members search in lockstep, counting work in
+  // low-level and conflict-tree expansions, and the plan is the one found
+  // with the least work (ties: the lowest member), so it is a function of
+  // the request, as with one member (see portfolio.h). `threads` is then
+  // unused. Not on the DDS request, as threads.
+  int portfolio = 1;
 };
 
 struct Scenario {

@@ -56,11 +56,16 @@ class Termination {
                       std::chrono::duration<double>(seconds))),
         cancel_(cancel),
         progress_(progress) {}
+  // The outer deadline and cancellation, and also `abort` (a portfolio
+  // member's: see plan_cbs_mp), reporting progress to `progress`.
+  Termination(const Termination& outer, const std::atomic<bool>* abort, Progress* progress)
+      : deadline_(outer.deadline_), cancel_(outer.cancel_), abort_(abort), progress_(progress) {}
   // Where planners report progress; null when nobody listens.
   Progress* progress() const { return progress_; }
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   bool expired() const { return std::chrono::steady_clock::now() >= deadline_; }
-  bool stop() const { return cancelled() || expired(); }
+  bool aborted() const { return abort_ && abort_->load(std::memory_order_relaxed); }
+  bool stop() const { return cancelled() || aborted() || expired(); }
   StopFn fn() const {
     return [this] { return stop(); };
   }
@@ -69,6 +74,7 @@ class Termination {
  private:
   std::chrono::steady_clock::time_point deadline_;
   const std::atomic<bool>* cancel_;
+  const std::atomic<bool>* abort_ = nullptr;
   Progress* progress_;
 };
 
