@@ -5,7 +5,9 @@
 // Every plan goes through the independent validator.
 #include <cmath>
 
+#include "mrmp/core/cbs_mp.h"
 #include "mrmp/core/planner.h"
+#include "mrmp/io/scenario_writer.h"
 #include "service_util.h"
 
 namespace mrmp {
@@ -115,6 +117,38 @@ TEST_F(Service, SplitIntervalReachesThePlanner) {
   const msg::TeamRequest request = request_from(sc);
   ASSERT_EQ(request.options.split_interval, 1);
   auto status = team.wait(team.submit(request), 90s);
+  ASSERT_TRUE(status) << daemon->log();
+  ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED) << status->error_code << ": " << status->message;
+  Plan plan = msg::assemble_plan(team.plans(*status, 10s));
+  expect_valid(sc, plan);
+  EXPECT_NEAR(plan.cost, local.cost, 1e-9);
+  expect_same_paths(local, plan);
+}
+
+// planner.portfolio is the workspace's setting, not the request's (as
+// threads): a daemon whose workspace asks for two members answers the plan
+// that in-process planning with two members gives, on this seed member 1's,
+// which differs from the one-member search's.
+TEST_F(Service, WorkspacePortfolioReachesThePlanner) {
+  Scenario sc = io::load_scenario(example("two-arms.yaml"));
+  sc.planner.suboptimality = 1.2;
+  sc.planner.seed = 2;
+  sc.planner.portfolio = 2;
+  CbsMpStats stats;
+  const Plan local = plan_cbs_mp(sc, nullptr, &stats);
+  ASSERT_EQ(local.status, Status::kSolved);
+  ASSERT_EQ(stats.portfolio_member, 1);
+  Scenario one = sc;
+  one.planner.portfolio = 1;
+  const Plan alone = plan_team(one);
+  ASSERT_EQ(alone.status, Status::kSolved);
+  ASSERT_GT(std::abs(alone.cost - local.cost), 1e-9);  // the two plans tell the setting apart
+  const std::string workspace = (dir_ / "two-arms-portfolio.yaml").string();
+  io::save_scenario(sc, workspace);
+  auto daemon = start_daemon({"--workspace", workspace}, false);
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
+  auto status = team.wait(team.submit(request_from(sc)), 90s);
   ASSERT_TRUE(status) << daemon->log();
   ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED) << status->error_code << ": " << status->message;
   Plan plan = msg::assemble_plan(team.plans(*status, 10s));

@@ -134,6 +134,8 @@ TEST(CbsMpPortfolio, ThePlanIsTheMemberWithTheLeastWorkSearchedAlone) {
       Scenario pf = sc;
       pf.planner.seed = seed;
       pf.planner.portfolio = members;
+      // Members plan on one thread each, whatever planner.threads says.
+      pf.planner.threads = members == 3 ? 2 : 1;
       CbsMpStats st;
       const Plan plan = plan_cbs_mp(pf, nullptr, &st);
       expect_valid(pf, plan);

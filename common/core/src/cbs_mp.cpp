@@ -1127,14 +1127,15 @@ uint64_t portfolio_seed(uint64_t seed, int member) {
 namespace {
 
 // planner.portfolio > 1: the members of portfolio.h, member 0 on `team` (the
-// request's roadmaps, prepared) on this thread, the others on their own.
+// request's roadmaps, prepared, planning on one thread) on this thread, the
+// others on their own.
 Plan query_portfolio(const Scenario& scenario, Team& team, const Termination& stop,
                      CbsMpStats* stats_out, const CbsMpQueryOptions& options) {
   const int members = scenario.planner.portfolio;
   PortfolioGate gate(members);
-  // Members past 0: the request with its own seed.
+  // Members past 0: the request with its own seed (scenarios[0] is unused).
   std::vector<Scenario> scenarios(static_cast<size_t>(members), scenario);
-  for (int m = 0; m < members; ++m) {
+  for (int m = 1; m < members; ++m) {
     PlannerOptions& o = scenarios[static_cast<size_t>(m)].planner;
     o.seed = portfolio_seed(scenario.planner.seed, m);
     o.threads = 1;  // so that each member's work counts are its own, run after run
@@ -1221,7 +1222,15 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
   if (auto err = Team::check_request(scenario, context.limits))
     return finish(failed_plan(status_for_error(err->code), *err));
   Termination stop(scenario.planner.time_limit, context.cancel, context.progress);
-  Team team(scenario, context.roadmaps);
+  // A portfolio's members plan on one thread each, member 0 too, so that
+  // their work counts do not depend on timing.
+  const bool one_thread = scenario.planner.portfolio > 1 && scenario.planner.threads != 1;
+  Scenario single;
+  if (one_thread) {
+    single = scenario;
+    single.planner.threads = 1;
+  }
+  Team team(one_thread ? single : scenario, context.roadmaps);
   const auto g0 = Clock::now();
   auto err = team.prepare(stop);
   stats.roadmap_growth_s += seconds_since(g0);
