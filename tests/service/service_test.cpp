@@ -116,13 +116,7 @@ TEST_F(Service, SplitIntervalReachesThePlanner) {
   ASSERT_GT(std::abs(local.cost - local_default.cost), 1e-9);
   const msg::TeamRequest request = request_from(sc);
   ASSERT_EQ(request.options.split_interval, 1);
-  auto status = team.wait(team.submit(request), 90s);
-  ASSERT_TRUE(status) << daemon->log();
-  ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED) << status->error_code << ": " << status->message;
-  Plan plan = msg::assemble_plan(team.plans(*status, 10s));
-  expect_valid(sc, plan);
-  EXPECT_NEAR(plan.cost, local.cost, 1e-9);
-  expect_same_paths(local, plan);
+  expect_answer_is(team, *daemon, request, sc, local);
 }
 
 // planner.portfolio is the workspace's setting, not the request's (as
@@ -148,13 +142,7 @@ TEST_F(Service, WorkspacePortfolioReachesThePlanner) {
   auto daemon = start_daemon({"--workspace", workspace}, false);
   client::TeamClient team;
   ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
-  auto status = team.wait(team.submit(request_from(sc)), 90s);
-  ASSERT_TRUE(status) << daemon->log();
-  ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED) << status->error_code << ": " << status->message;
-  Plan plan = msg::assemble_plan(team.plans(*status, 10s));
-  expect_valid(sc, plan);
-  EXPECT_NEAR(plan.cost, local.cost, 1e-9);
-  expect_same_paths(local, plan);
+  expect_answer_is(team, *daemon, request_from(sc), sc, local);
 }
 
 // (b) Three robot-client processes publish goals with one team_id; a team

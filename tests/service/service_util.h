@@ -165,6 +165,21 @@ class Service : public ::testing::Test {
     return r;
   }
 
+  // The daemon's answer to `request` is solved, validates, and is `local`
+  // (in-process planning of the same request), path for path.
+  static void expect_answer_is(client::TeamClient& team, Process& daemon,
+                               const msg::TeamRequest& request, const Scenario& sc,
+                               const Plan& local) {
+    auto status = team.wait(team.submit(request), 90s);
+    ASSERT_TRUE(status) << daemon.log();
+    ASSERT_EQ(status->state, mrmp_msg_STATE_SOLVED)
+        << status->error_code << ": " << status->message;
+    Plan plan = msg::assemble_plan(team.plans(*status, 10s));
+    expect_valid(sc, plan);
+    EXPECT_NEAR(plan.cost, local.cost, 1e-9);
+    expect_same_paths(local, plan);
+  }
+
   // The plan passes the independent validator (obstacles, every pair of
   // robots, bounds and velocity limits at a tenth of the time step).
   static void expect_valid(const Scenario& sc, const Plan& plan) {
