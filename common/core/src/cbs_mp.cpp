@@ -1151,6 +1151,8 @@ Plan query_portfolio(const Scenario& scenario, Team& team, const Termination& st
     CbsMpQueryOptions q = options;
     q.portfolio = &gate;
     q.member = m;
+    // The request's conflict-tree budget, shared equally.
+    q.max_tree_bytes = options.max_tree_bytes / static_cast<size_t>(members);
     try {
       if (m == 0) {
         plans[k] = query_cbs_mp(team, own, true, &stats[k], q);

@@ -12,8 +12,11 @@
 // plan or ended, and it stops at the first such gate past the answer's work.
 // So, whatever the timing, what it did to its roadmaps is the same on every
 // run. The other members, on private roadmaps, never wait: how far past the
-// answer they get changes nothing. Since member 0 is never ahead, it is the
-// others that race, and the answer is known soon after its member found it.
+// answer they get changes nothing. A plan of member 0 is the answer at once
+// (no other member is behind it); another member's, once member 0 has done
+// as much work, which takes as long as member 0 is slower per unit (work
+// leaves out lazy edge checks and growth: Scenario II N=8 seed 13 waited
+// 14 s).
 //
 // A member that has done `done` units without a plan finds one, if ever,
 // with at least done + 1 (the expansion that finds it counts one).

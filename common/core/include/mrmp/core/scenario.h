@@ -94,7 +94,8 @@ struct PlannerOptions {
   // low-level and conflict-tree expansions, and the plan is the one found
   // with the least work (ties: the lowest member), so it is a function of
   // the request, as with one member (see portfolio.h). `threads` is then
-  // unused. Not on the DDS request, as threads.
+  // unused, and the members share the request's conflict-tree memory
+  // budget equally. Not on the DDS request, as threads.
   int portfolio = 1;
 };
 
