@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 #include <unordered_map>
+#include <utility>
 
 #include "mrmp/core/hash.h"
 #include "mrmp/core/space_time_search.h"
@@ -103,15 +104,14 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
                                          std::to_string(kMaxSplitInterval) + " steps, got " +
                                          std::to_string(o.split_interval));
   }
-  if (o.threads < 1 || o.threads > kMaxPlannerThreads) {
-    return invalid("invalid_option", "planner.threads must be 1 to " +
-                                         std::to_string(kMaxPlannerThreads) + ", got " +
-                                         std::to_string(o.threads));
-  }
-  if (o.portfolio < 1 || o.portfolio > kMaxPlannerThreads) {
-    return invalid("invalid_option", "planner.portfolio must be 1 to " +
-                                         std::to_string(kMaxPlannerThreads) + ", got " +
-                                         std::to_string(o.portfolio));
+  // Options counted in threads: 1 to kMaxPlannerThreads.
+  for (const auto& [name, value] : {std::pair<const char*, int>{"threads", o.threads},
+                                    std::pair<const char*, int>{"portfolio", o.portfolio}}) {
+    if (value < 1 || value > kMaxPlannerThreads) {
+      return invalid("invalid_option", std::string("planner.") + name + " must be 1 to " +
+                                           std::to_string(kMaxPlannerThreads) + ", got " +
+                                           std::to_string(value));
+    }
   }
   const Workspace& ws = sc.workspace;
   if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() ||

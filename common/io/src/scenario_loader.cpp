@@ -411,20 +411,16 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
     o.split_interval = static_cast<int>(steps);
   }
   if (n["lazy_edges"]) o.lazy_edges = r.boolean(n["lazy_edges"], "planner.lazy_edges");
-  if (n["threads"]) {
-    const long threads = r.integer(n["threads"], "planner.threads", 1);
-    if (threads > kMaxPlannerThreads)
-      r.fail(n["threads"], "planner.threads",
-             "must be at most " + std::to_string(kMaxPlannerThreads));
-    o.threads = static_cast<int>(threads);
-  }
-  if (n["portfolio"]) {
-    const long members = r.integer(n["portfolio"], "planner.portfolio", 1);
-    if (members > kMaxPlannerThreads)
-      r.fail(n["portfolio"], "planner.portfolio",
-             "must be at most " + std::to_string(kMaxPlannerThreads));
-    o.portfolio = static_cast<int>(members);
-  }
+  // Options counted in threads: 1 to kMaxPlannerThreads.
+  auto threads_option = [&](const char* key) {
+    const std::string path = std::string("planner.") + key;
+    const long value = r.integer(n[key], path, 1);
+    if (value > kMaxPlannerThreads)
+      r.fail(n[key], path, "must be at most " + std::to_string(kMaxPlannerThreads));
+    return static_cast<int>(value);
+  };
+  if (n["threads"]) o.threads = threads_option("threads");
+  if (n["portfolio"]) o.portfolio = threads_option("portfolio");
   return o;
 }
 
