@@ -103,7 +103,8 @@ struct Run {
   long samples = 0;          // Scenario IV: samples drawn per roadmap
   double low_level_s = 0, conflict_s = 0, growth_s = 0, improve_s = 0;
   double validate_s = 0;
-  bool late = false;  // solved, but after the time limit: counted as a timeout
+  int portfolio_member = -1;  // CBS-MP with --portfolio > 1: whose plan it is
+  bool late = false;          // solved, but after the time limit: counted as a timeout
   bool success() const { return solved && validated == 1 && !late; }
 };
 
@@ -202,6 +203,7 @@ void fill_stats(Run& r, const Plan& plan, const Scenario& sc) {
   r.conflict_s = plan.stats.conflict_detection_s;
   r.growth_s = plan.stats.roadmap_growth_s;
   r.improve_s = plan.stats.improve_s;
+  r.portfolio_member = plan.stats.portfolio_member;
   double sum = 0;
   for (const auto& [id, v] : plan.stats.roadmap_vertices) sum += static_cast<double>(v);
   r.vertices_mean = plan.stats.roadmap_vertices.empty()
@@ -439,7 +441,8 @@ struct Summary {
   double time_solved = std::nan(""), time_all = std::nan(""), cost = std::nan(""),
          bound = std::nan(""), vertices = std::nan(""), ct = std::nan(""), low_level = std::nan(""),
          conflict = std::nan(""), growth = std::nan(""), improve = std::nan(""),
-         speedup = std::nan("");  // median over seeds of t_alg / t_cbs-mp, where both succeed
+         speedup = std::nan("");      // median over seeds of t_alg / t_cbs-mp, where both succeed
+  double cpu_speedup = std::nan("");  // the same of CPU times
   int speedup_pairs = 0;
 };
 
@@ -454,7 +457,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
       Summary s;
       s.size = size;
       s.algorithm = alg;
-      std::vector<double> cs, ts, ta, c, b, v, ct, ll, cd, gr, im, sp;
+      std::vector<double> cs, ts, ta, c, b, v, ct, ll, cd, gr, im, sp, csp;
       for (const Run& r : runs) {
         if (r.size != size || r.algorithm != alg) continue;
         s.robots = r.robots;
@@ -483,6 +486,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
               if (o.size == size && o.algorithm == "cbs-mp" && o.seed == r.seed && o.success() &&
                   o.time_s > 0) {
                 sp.push_back(r.time_s / o.time_s);
+                if (o.cpu_s > 0) csp.push_back(r.cpu_s / o.cpu_s);
               }
             }
           }
@@ -512,6 +516,7 @@ std::vector<Summary> summarize(const PaperArgs& a, const std::vector<Run>& runs)
       s.growth = median(gr);
       s.improve = median(im);
       s.speedup = median(sp);
+      s.cpu_speedup = median(csp);
       s.speedup_pairs = static_cast<int>(sp.size());
       out.push_back(s);
     }
@@ -525,7 +530,7 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
        "cpu_s,"
        "cost,lower_bound,conflict_tree_nodes,roadmap_growths,roadmap_vertices_mean,"
        "roadmap_vertices_total,roadmap_samples,low_level_s,conflict_detection_s,roadmap_growth_s,"
-       "validate_s,violation,late,improve_s\n";
+       "validate_s,violation,late,improve_s,portfolio_member\n";
   for (const Run& r : runs) {
     f << scenario << "," << r.size << "," << r.robots << "," << r.algorithm << "," << r.seed << ","
       << r.status << "," << csv_field(r.error) << "," << (r.solved ? 1 : 0) << ","
@@ -537,7 +542,8 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
       << csv_num(r.vertices_mean) << "," << r.vertices_total << "," << r.samples << ","
       << csv_num(r.low_level_s) << "," << csv_num(r.conflict_s) << "," << csv_num(r.growth_s) << ","
       << csv_num(r.validate_s) << "," << csv_field(r.violation) << "," << (r.late ? 1 : 0) << ","
-      << csv_num(r.improve_s) << "\n";
+      << csv_num(r.improve_s) << ","
+      << (r.portfolio_member < 0 ? "" : std::to_string(r.portfolio_member)) << "\n";
   }
 }
 
@@ -548,7 +554,7 @@ void write_summary_csv(const fs::path& file, int scenario, const std::vector<Sum
        "median_cost,"
        "median_lower_bound,median_roadmap_vertices,median_conflict_tree_nodes,"
        "median_low_level_s,median_conflict_detection_s,median_roadmap_growth_s,"
-       "median_speedup_of_cbs_mp,speedup_pairs,median_improve_s\n";
+       "median_speedup_of_cbs_mp,speedup_pairs,median_improve_s,median_cpu_speedup_of_cbs_mp\n";
   for (const Summary& s : sums) {
     const int ran = s.runs - s.skipped;
     f << scenario << "," << s.size << "," << s.robots << "," << s.algorithm << "," << s.runs << ","
@@ -559,7 +565,7 @@ void write_summary_csv(const fs::path& file, int scenario, const std::vector<Sum
       << csv_num(s.cost) << "," << csv_num(s.bound) << "," << csv_num(s.vertices) << ","
       << csv_num(s.ct) << "," << csv_num(s.low_level) << "," << csv_num(s.conflict) << ","
       << csv_num(s.growth) << "," << csv_num(s.speedup) << "," << s.speedup_pairs << ","
-      << csv_num(s.improve) << "\n";
+      << csv_num(s.improve) << "," << csv_num(s.cpu_speedup) << "\n";
   }
 }
 
@@ -668,13 +674,15 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
        "the fair measure on a shared machine); \"time, all\" is the median wall time over every "
        "run "
        "made, failures included. Roadmap vertices: mean over the agents' roadmaps. Speed-up: "
-       "median over seeds where both succeed of (this algorithm's time / CBS-MP's).\n\n";
+       "median over seeds where both succeed of (this algorithm's time / CBS-MP's); CPU speed-up: "
+       "the same of CPU times (the fair one when CBS-MP runs on more threads than the "
+       "baselines, or the machine is shared).\n\n";
   f << "| " << (iv ? "roadmap samples" : "robots") << " | algorithm | success | failures | "
     << (iv ? "query" : "planning")
     << " time [s] | CPU [s] | time, all [s] | cost [s] | lower bound [s] | "
     << "roadmap vertices | CT nodes | low level [s] | conflicts [s] | growth [s] | improve [s] | "
-       "speed-up of CBS-MP |\n";
-  f << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "speed-up of CBS-MP | CPU speed-up |\n";
+  f << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Summary& s : sums) {
     const int ran = s.runs - s.skipped;
     f << "| " << s.size << " | " << paper_name(s.algorithm) << " | " << s.validated << "/" << ran
@@ -686,6 +694,9 @@ void write_markdown(const fs::path& file, const PaperArgs& a, const std::vector<
       << (s.algorithm == "cbs-mp" || s.speedup_pairs == 0
               ? std::string("-")
               : fmt(s.speedup, 1) + "x (" + std::to_string(s.speedup_pairs) + ")")
+      << " | "
+      << (s.algorithm == "cbs-mp" || std::isnan(s.cpu_speedup) ? std::string("-")
+                                                               : fmt(s.cpu_speedup, 1) + "x")
       << " |\n";
   }
   if (iv) {

@@ -98,8 +98,13 @@ TEST(PlanMemo, AnyChangeOfRequestOrRoadmapMeansANewSearch) {
   // A portfolio's answer may be another member's plan: another request.
   Scenario portfolio = sc;
   portfolio.planner.portfolio = 2;
-  EXPECT_FALSE(plan_on(portfolio, &set).stats.reused);
-  EXPECT_TRUE(plan_on(portfolio, &set).stats.reused);
+  const Plan first = plan_on(portfolio, &set);
+  EXPECT_FALSE(first.stats.reused);
+  ASSERT_GE(first.stats.portfolio_member, 0);
+  const Plan again = plan_on(portfolio, &set);
+  EXPECT_TRUE(again.stats.reused);
+  // The reused plan still says whose it is.
+  EXPECT_EQ(again.stats.portfolio_member, first.stats.portfolio_member);
 
   // Grow a roadmap of the team: the stored plan no longer answers the request
   // (the search on the bigger roadmap may find a cheaper one).

@@ -11,6 +11,7 @@
 
 #include "mrmp/core/cbs_mp.h"
 #include "mrmp/core/plan_memo.h"
+#include "mrmp/io/plan_json.h"
 #include "mrmp/io/scenario_loader.h"
 #include "test_util.h"
 
@@ -140,6 +141,9 @@ TEST(CbsMpPortfolio, ThePlanIsTheMemberWithTheLeastWorkSearchedAlone) {
       const Plan plan = plan_cbs_mp(pf, nullptr, &st);
       expect_valid(pf, plan);
       EXPECT_EQ(st.portfolio_member, best) << "seed " << seed << ", " << members << " members";
+      // The plan says whose it is, in its JSON too; a plan searched alone does not.
+      EXPECT_EQ(io::plan_from_json(io::plan_to_json(plan)).stats.portfolio_member, best);
+      EXPECT_EQ(alone.front().stats.portfolio_member, -1);
       EXPECT_EQ(st.ct_expanded, best_nodes);
       EXPECT_EQ(st.low_level_expansions + st.ct_expanded, best_work);
       test::expect_same_paths(plan, alone[static_cast<size_t>(best)]);

@@ -1219,6 +1219,8 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     p.stats.roadmap_growth_s = stats.roadmap_growth_s;
     p.stats.roadmap_growths = stats.roadmap_growths;
     p.stats.improve_s = stats.improve_s;
+    if (scenario.planner.portfolio > 1 && p.status == Status::kSolved)
+      p.stats.portfolio_member = stats.portfolio_member;
     return p;
   };
   if (auto err = Team::check_request(scenario, context.limits))
@@ -1242,6 +1244,8 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     return finish(p);
   }
   if (std::optional<Plan> reused = reuse_plan(team, context)) {
+    // A memo kept in memory knows whose plan it was; one read from disk does not (-1).
+    stats.portfolio_member = reused->stats.portfolio_member;
     reused->stats = PlanStats{};
     reused->stats.reused = true;
     reused->stats.roadmap_vertices = team.roadmap_sizes();

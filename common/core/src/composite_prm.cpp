@@ -14,15 +14,16 @@ namespace {
 constexpr int kSubsteps = 10;
 using JointConfig = std::vector<Config>;
 
+// The joint roadmap: a Roadmap over flattened joint configurations (for its
+// graph, lazy-edge bookkeeping and nearest neighbours), with each vertex's
+// per-agent configurations kept for the checks.
 class JointRoadmap {
  public:
-  JointRoadmap(Team& team) : team_(team), nn_(joint_dimensions(team)) {
-    for (const TeamAgent& a : team_.agents()) offsets_.push_back(a.robot->model().dof());
-  }
+  JointRoadmap(Team& team) : team_(team), graph_(joint_dimensions(team)) {}
 
-  int num_vertices() const { return static_cast<int>(vertices_.size()); }
+  int num_vertices() const { return graph_.num_vertices(); }
   const JointConfig& vertex(int v) const { return vertices_[static_cast<size_t>(v)]; }
-  const std::vector<RoadmapEdge>& edges(int v) const { return adjacency_[static_cast<size_t>(v)]; }
+  const std::vector<RoadmapEdge>& edges(int v) const { return graph_.edges(v); }
 
   bool valid(const JointConfig& q) const {
     const auto& agents = team_.agents();
@@ -67,43 +68,30 @@ class JointRoadmap {
   // With `lazy`, the joint edges are added unchecked (Lazy PRM, as the agents'
   // roadmaps with planner.lazy_edges): check_path checks those a path uses.
   int add(const JointConfig& q, int neighbors, bool lazy) {
-    const int v = num_vertices();
     vertices_.push_back(q);
-    adjacency_.emplace_back();
     const Config flat = flatten(q);
-    nn_.add(flat);
-    for (int u : nn_.nearest(flat, neighbors + 1)) {
+    const int v = graph_.add_vertex(flat);
+    for (int u : graph_.nearest(flat, neighbors + 1)) {
       if (u == v) continue;
       const int s = steps(vertex(u), q);
-      if (lazy || motion_valid(vertex(u), q, s)) {
-        adjacency_[static_cast<size_t>(u)].push_back({v, s, 0.0, !lazy});
-        adjacency_[static_cast<size_t>(v)].push_back({u, s, 0.0, !lazy});
-      }
+      if (lazy || motion_valid(vertex(u), q, s)) graph_.add_edge(u, v, s, 0.0, !lazy);
     }
     return v;
   }
 
   // Checks the unchecked edges of `path`: marks those that pass, removes
-  // those that fail. True if every edge of the path is valid.
+  // those that fail (as Prm::check_walk). True if every edge of the path is
+  // valid.
   bool check_path(const std::vector<std::pair<int, int>>& path) {
     bool valid = true;
-    auto find = [this](int a, int b) -> RoadmapEdge* {
-      for (RoadmapEdge& e : adjacency_[static_cast<size_t>(a)])
-        if (e.to == b) return &e;
-      return nullptr;
-    };
     for (size_t i = 1; i < path.size(); ++i) {
       const int a = path[i - 1].first, b = path[i].first;
-      RoadmapEdge* ab = find(a, b);
+      const RoadmapEdge* ab = graph_.edge(a, b);
       if (!ab || ab->checked) continue;
       if (motion_valid(vertex(a), vertex(b), ab->steps)) {
-        ab->checked = find(b, a)->checked = true;
+        graph_.mark_checked(a, b);
       } else {
-        for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-          auto& adj = adjacency_[static_cast<size_t>(from)];
-          adj.erase(std::find_if(adj.begin(), adj.end(),
-                                 [to = to](const RoadmapEdge& e) { return e.to == to; }));
-        }
+        graph_.remove_edge(a, b);
         valid = false;
       }
     }
@@ -121,7 +109,8 @@ class JointRoadmap {
 
   // Fewest steps from `from` to `to`, as vertex sequence with arrival steps.
   std::vector<std::pair<int, int>> shortest(int from, int to, const Termination& stop) const {
-    std::vector<int> dist(vertices_.size(), -1), parent(vertices_.size(), -1);
+    const size_t n = vertices_.size();
+    std::vector<int> dist(n, -1), parent(n, -1);
     using Item = std::pair<int, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
     dist[static_cast<size_t>(from)] = 0;
@@ -156,9 +145,9 @@ class JointRoadmap {
     }
     return dims;
   }
-  Config flatten(const JointConfig& q) const {
-    int n = 0;
-    for (int d : offsets_) n += d;
+  static Config flatten(const JointConfig& q) {
+    Eigen::Index n = 0;
+    for (const Config& c : q) n += c.size();
     Config f(n);
     int o = 0;
     for (size_t i = 0; i < q.size(); ++i) {
@@ -169,10 +158,8 @@ class JointRoadmap {
   }
 
   Team& team_;
-  NearestNeighbors nn_;
-  std::vector<int> offsets_;
+  Roadmap graph_;
   std::vector<JointConfig> vertices_;
-  std::vector<std::vector<RoadmapEdge>> adjacency_;
 };
 
 }  // namespace

@@ -38,6 +38,8 @@ json plan_to_json(const Plan& plan) {
                 {"conflict_detection_s", plan.stats.conflict_detection_s},
                 {"roadmap_growth_s", plan.stats.roadmap_growth_s},
                 {"improve_s", plan.stats.improve_s}};
+  if (plan.stats.portfolio_member >= 0)
+    j["stats"]["portfolio_member"] = plan.stats.portfolio_member;
   if (plan.stats.reused) j["stats"]["reused"] = true;
   return j;
 }
@@ -112,6 +114,7 @@ Plan plan_from_json(const json& j) {
     p.stats.conflict_detection_s = s.value("conflict_detection_s", 0.0);
     p.stats.roadmap_growth_s = s.value("roadmap_growth_s", 0.0);
     p.stats.improve_s = s.value("improve_s", 0.0);
+    p.stats.portfolio_member = s.value("portfolio_member", -1);
     p.stats.reused = s.value("reused", false);
     if (s.contains("roadmap_vertices"))
       p.stats.roadmap_vertices = s["roadmap_vertices"].get<std::map<std::string, long>>();

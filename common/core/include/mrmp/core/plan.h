@@ -47,6 +47,10 @@ struct PlanStats {
   double roadmap_growth_s = 0.0;
   // CBS-MP focal mode: the improvement phase after the search (improve_rounds).
   double improve_s = 0.0;
+  // CBS-MP with planner.portfolio > 1: the member whose plan this is (0: the
+  // request's roadmaps; see portfolio.h). -1 without a portfolio, or not
+  // known (a plan memo read back from disk keeps no statistics).
+  int portfolio_member = -1;
   // The plan came from the plan memo (plan_memo.h): a repeated request on
   // unchanged roadmaps, answered without a search.
   bool reused = false;

@@ -66,6 +66,9 @@ struct RemovedEdge {
 class Roadmap {
  public:
   explicit Roadmap(const RobotModel& model) : nn_(NearestNeighbors::dimensions_of(model)) {}
+  // A roadmap over another space, e.g. a team's joint configurations.
+  explicit Roadmap(std::vector<NearestNeighbors::Dimension> dimensions)
+      : nn_(std::move(dimensions)) {}
 
   int add_vertex(const Config& q);
   void add_edge(int a, int b, int steps, double time, bool checked = true);
