@@ -20,10 +20,13 @@
 #include <variant>
 
 #include "mrmp/client/topics.h"
+#include "mrmp/core/identifier.h"
 #include "mrmp/core/planner.h"
 #include "mrmp/io/scenario_loader.h"
 #include "mrmp/io/workspace_bundle.h"
 #include "mrmp/store/roadmap_persistence.h"
+#include "state_dir.h"
+#include "wire_checks.h"
 
 namespace mrmp::server {
 
@@ -69,6 +72,8 @@ struct WorkspaceState {
 
 struct Job {
   std::string request_id, client_id, workspace_name;
+  std::string requester;  // the participant that sent the request (GUID), empty for auto mode
+  std::map<std::string, uint32_t> goal_sequences;  // robot -> the goal this request answers
   std::shared_ptr<WorkspaceState> workspace;
   Scenario scenario;
   std::vector<std::string> robots;
@@ -81,9 +86,28 @@ struct Job {
   bool started = false;
 };
 
-struct RequestError {
-  std::string code, message, agent;
-};
+using RequestError = WireError;
+
+// The GUID of the participant whose writer wrote a sample, as hex; empty
+// when the writer is no longer known.
+std::string writer_participant(dds_entity_t reader, dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
+  if (!ep) return "";
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (unsigned char b : ep->participant_key.v) {
+    out += digits[b >> 4];
+    out += digits[b & 15];
+  }
+  dds_builtintopic_free_endpoint(ep);
+  return out;
+}
+
+DaemonConfig resolved(DaemonConfig c) {
+  if (c.server_id.empty()) c.server_id = default_server_id();
+  if (c.state_dir.empty()) c.state_dir = default_state_dir();
+  return c;
+}
 
 std::vector<msg::RoadmapInfo> roadmap_info_of(const RoadmapSet& set) {
   std::vector<msg::RoadmapInfo> info;
@@ -92,6 +116,17 @@ std::vector<msg::RoadmapInfo> roadmap_info_of(const RoadmapSet& set) {
                                     prm->roadmap().num_components()});
   }
   return info;
+}
+
+}  // namespace
+
+namespace {
+
+template <class T>
+T positive(const YAML::Node& v) {
+  const T x = v.as<T>();
+  if (!(x > 0)) throw std::runtime_error("must be positive");
+  return x;
 }
 
 }  // namespace
@@ -142,6 +177,38 @@ DaemonConfig load_config(const std::string& path) {
         if (!(c.limits.max_tree_memory_mb > 0)) throw std::runtime_error("must be positive");
       } else if (key == "reuse_plans") {
         c.reuse_plans = v.as<bool>();
+      } else if (key == "max_workspace_bytes") {
+        c.intake.max_workspace_bytes = positive<size_t>(v);
+      } else if (key == "max_file_bytes") {
+        c.intake.files.max_file_bytes = positive<size_t>(v);
+      } else if (key == "max_mesh_triangles") {
+        c.intake.files.max_mesh_triangles = positive<size_t>(v);
+      } else if (key == "allow_paths") {
+        if (!v.IsSequence()) throw std::runtime_error("expected a list of folders");
+        for (const auto& f : v) {
+          fs::path p = f.as<std::string>();
+          c.intake.allow_paths.push_back((p.is_absolute() ? p : dir / p).string());
+        }
+      } else if (key == "max_workspaces") {
+        c.max_workspaces = positive<int>(v);
+      } else if (key == "max_goals") {
+        c.max_goals = positive<int>(v);
+      } else if (key == "goal_ttl") {
+        c.goal_ttl_s = positive<double>(v);
+      } else if (key == "max_roadmap_vertices") {
+        c.limits.max_roadmap_vertices = positive<long>(v);
+      } else if (key == "max_roadmap_samples") {
+        c.limits.max_roadmap_samples = positive<int>(v);
+      } else if (key == "max_growth_samples") {
+        c.limits.max_growth_samples = positive<int>(v);
+      } else if (key == "max_neighbors") {
+        c.limits.max_neighbors = positive<int>(v);
+      } else if (key == "max_conflict_tree_limit") {
+        c.limits.max_conflict_tree_limit = positive<int>(v);
+      } else if (key == "max_certify_limit") {
+        c.limits.max_certify_limit = positive<int>(v);
+      } else if (key == "max_improve_rounds") {
+        c.limits.max_improve_rounds = positive<int>(v);
       } else {
         throw std::runtime_error("unknown field");
       }
@@ -158,6 +225,8 @@ struct Daemon::Impl {
   explicit Impl(DaemonConfig c);
 
   DaemonConfig config;
+  StateDirLock state_lock;  // before anything else: a second daemon stops here
+  uint64_t epoch;           // this run's, on config.state_dir
   Clock::time_point started = Clock::now();
 
   dds::Participant participant;
@@ -184,8 +253,9 @@ struct Daemon::Impl {
   std::mutex workspaces_mutex;
   std::map<std::string, std::shared_ptr<WorkspaceState>> workspaces;
 
-  // Robot goals by (workspace, robot); I/O thread only.
+  // Robot goals by (workspace, robot), with when they came; I/O thread only.
   std::map<std::pair<std::string, std::string>, msg::RobotGoal> goals;
+  std::map<std::pair<std::string, std::string>, Clock::time_point> goal_times;
   struct Batch {
     Clock::time_point due;
     std::set<std::string> robots;
@@ -202,8 +272,17 @@ struct Daemon::Impl {
   std::atomic<int> busy_workers{0};
   std::atomic<uint64_t> served{0};
 
-  std::mutex revision_mutex;
-  std::map<std::pair<std::string, std::string>, uint64_t> plan_revisions;
+  std::atomic<uint64_t> plans_published{0};  // this run's; the low half of plan_revision
+
+  // Workspace samples waiting to be parsed, off the I/O thread (assimp and
+  // urdfdom run on the intake thread). At most kIntakeQueue; a newer sample
+  // of a waiting workspace replaces it.
+  static constexpr size_t kIntakeQueue = 4;
+  std::mutex intake_mutex;
+  std::condition_variable intake_cv;
+  std::deque<msg::WorkspaceSpec> intake_queue;
+  bool intake_closing = false;
+  std::thread intake_thread;
 
   // Final statuses, unregistered after status_retention_s.
   std::deque<std::pair<Clock::time_point, std::string>> finished_statuses;
@@ -213,14 +292,22 @@ struct Daemon::Impl {
   std::unique_ptr<store::RoadmapPersistence> persistence;  // state_dir/roadmaps
 
   // Workspaces.
-  void add_workspace(Scenario sc, uint64_t revision, const std::string& origin);
+  // False (and a resource_limit status) when it would pass max_workspaces.
+  bool add_workspace(Scenario sc, uint64_t revision, const std::string& origin);
   void load_workspace_file(const std::string& path);
-  void on_workspace(const msg::WorkspaceSpec& spec);
+  void reload_saved_workspaces();
+  void workspace_failed(const std::string& name, uint64_t revision, const std::string& code,
+                        const std::string& message);
+  void on_workspace_sample(const mrmp_msg_WorkspaceSpec& m);          // I/O thread
+  void on_workspace(const msg::WorkspaceSpec& spec, bool from_disk);  // intake thread
+  void intake();
 
   // Requests.
   void on_goal(const msg::RobotGoal& g);
-  void on_request(const msg::TeamRequest& r);
-  void on_cancel(const std::string& request_id);
+  void expire_goals();
+  void on_request(const msg::TeamRequest& r, const std::string& requester);
+  void on_cancel(const std::string& request_id, const std::string& client_id,
+                 const std::string& sender);
   void flush_batches(bool all);
   std::variant<std::shared_ptr<Job>, RequestError> resolve(const msg::TeamRequest& r);
   void enqueue(std::shared_ptr<Job> job);
@@ -239,7 +326,9 @@ struct Daemon::Impl {
 };
 
 Daemon::Impl::Impl(DaemonConfig c)
-    : config(std::move(c)),
+    : config(resolved(std::move(c))),
+      state_lock(config.state_dir, config.server_id),
+      epoch(next_epoch(config.state_dir)),
       participant(),
       workspace_topic(participant, dds::workspace_qos()),
       goal_topic(participant, dds::robot_goal_qos()),
@@ -251,11 +340,17 @@ Daemon::Impl::Impl(DaemonConfig c)
                                     static_cast<long>(config.liveliness_lease_s * 1000)))),
       ping_topic(participant, dds::ping_qos()),
       pong_topic(participant, dds::ping_qos()),
-      workspace_reader(participant, workspace_topic, dds::workspace_qos()),
-      goal_reader(participant, goal_topic, dds::robot_goal_qos()),
-      request_reader(participant, request_topic, dds::team_request_qos()),
-      cancel_reader(participant, cancel_topic, dds::cancel_qos()),
-      ping_reader(participant, ping_topic, dds::ping_qos()),
+      // Every reader's cache is bounded (samples, instances, per instance),
+      // whatever the writers send.
+      workspace_reader(participant, workspace_topic,
+                       dds::Qos(dds::workspace_qos()).resource_limits(4, 64, 1)),
+      goal_reader(participant, goal_topic,
+                  dds::Qos(dds::robot_goal_qos()).resource_limits(4096, 4096, 1)),
+      request_reader(participant, request_topic,
+                     dds::Qos(dds::team_request_qos()).resource_limits(1024, 1024, 16)),
+      cancel_reader(participant, cancel_topic,
+                    dds::Qos(dds::cancel_qos()).resource_limits(1024, 1024, 1)),
+      ping_reader(participant, ping_topic, dds::Qos(dds::ping_qos()).resource_limits(256, 256, 1)),
       plan_writer(participant, plan_topic, dds::plan_qos()),
       status_writer(participant, status_topic, dds::request_status_qos()),
       server_writer(participant, server_topic,
@@ -264,17 +359,38 @@ Daemon::Impl::Impl(DaemonConfig c)
       pong_writer(dds::check(
           dds_create_writer(participant.get(), pong_topic.get(), dds::ping_qos().get(), nullptr),
           "create pong writer")) {
-  if (config.server_id.empty()) config.server_id = default_server_id();
-  if (config.state_dir.empty()) {
-    config.state_dir = (fs::temp_directory_path() / config.server_id).string();
-  }
-  fs::create_directories(config.state_dir);
+  spdlog::info("mrmpd {}: state dir {}, epoch {}", config.server_id, config.state_dir, epoch);
   persistence =
       std::make_unique<store::RoadmapPersistence>(fs::path(config.state_dir) / "roadmaps");
   for (const std::string& f : config.workspace_files) load_workspace_file(f);
+  reload_saved_workspaces();
+  intake_thread = std::thread([this] { intake(); });
 }
 
-void Daemon::Impl::add_workspace(Scenario sc, uint64_t revision, const std::string& origin) {
+void Daemon::Impl::reload_saved_workspaces() {
+  std::vector<std::string> errors;
+  for (const msg::WorkspaceSpec& spec : saved_workspaces(config.state_dir, &errors)) {
+    {
+      std::lock_guard<std::mutex> lock(workspaces_mutex);
+      if (workspaces.count(spec.workspace)) {
+        spdlog::info("saved workspace '{}' not reloaded: a workspace file of the config has it",
+                     spec.workspace);
+        continue;
+      }
+    }
+    on_workspace(spec, true);
+  }
+  for (const std::string& e : errors) spdlog::error("{}", e);
+}
+
+bool Daemon::Impl::add_workspace(Scenario sc, uint64_t revision, const std::string& origin) {
+  {
+    std::lock_guard<std::mutex> lock(workspaces_mutex);
+    if (!workspaces.count(sc.workspace.name) &&
+        static_cast<int>(workspaces.size()) >= config.max_workspaces) {
+      return false;
+    }
+  }
   std::vector<std::string> models;
   for (const auto& [name, m] : sc.robot_models) models.push_back(name);
   const std::string name = sc.workspace.name;
@@ -298,71 +414,117 @@ void Daemon::Impl::add_workspace(Scenario sc, uint64_t revision, const std::stri
     }
     workspaces[name] = state;
   }
+  return true;
 }
 
 void Daemon::Impl::load_workspace_file(const std::string& path) {
+  Scenario sc = server::load_workspace_file(path, config.intake);
   io::WorkspaceBundle b = io::read_bundle(path);
-  add_workspace(io::load_workspace(path), b.revision, path);
+  if (!add_workspace(std::move(sc), b.revision, path)) {
+    throw std::runtime_error(path + ": more workspaces than max_workspaces (" +
+                             std::to_string(config.max_workspaces) + ")");
+  }
 }
 
-void Daemon::Impl::on_workspace(const msg::WorkspaceSpec& spec) {
-  const std::string tag = "workspace:" + spec.workspace;
-  auto fail = [&](const std::string& code, const std::string& message) {
-    spdlog::error("workspace '{}' revision {} rejected: {}: {}", spec.workspace, hex(spec.revision),
-                  code, message);
-    msg::RequestStatus s;
-    s.request_id = tag;
-    s.server_id = config.server_id;
-    s.workspace = spec.workspace;
-    s.state = mrmp_msg_STATE_FAILED;
-    s.status = mrmp_msg_STATUS_INVALID_REQUEST;
-    s.error_code = code;
-    s.message = message;
-    publish_status(s);
-  };
+void Daemon::Impl::workspace_failed(const std::string& name, uint64_t revision,
+                                    const std::string& code, const std::string& message) {
+  spdlog::error("workspace '{}' revision {} rejected: {}: {}", name, hex(revision), code, message);
+  msg::RequestStatus s;
+  s.request_id = "workspace:" + name;
+  if (s.request_id.size() > kMaxIdentifierLength) s.request_id.resize(kMaxIdentifierLength);
+  s.server_id = config.server_id;
+  s.workspace = name.size() > kMaxIdentifierLength ? "" : name;
+  s.state = mrmp_msg_STATE_FAILED;
+  s.status = code == "resource_limit" ? mrmp_msg_STATUS_BUSY : mrmp_msg_STATUS_INVALID_REQUEST;
+  s.error_code = code;
+  s.message = message;
+  publish_status(s);
+}
+
+void Daemon::Impl::on_workspace_sample(const mrmp_msg_WorkspaceSpec& m) {
+  // Checked on the sample as it arrived, before a byte of it is copied.
+  const std::string name = m.workspace;
+  if (auto p = identifier_problem("workspace", name)) {
+    return workspace_failed(name, m.revision, "invalid_identifier", *p);
+  }
+  const size_t bytes = sample_bytes(m);
+  if (bytes > config.intake.max_workspace_bytes) {
+    return workspace_failed(name, m.revision, "workspace_too_large",
+                            "the workspace sample carries " + std::to_string(bytes) +
+                                " bytes, over the daemon's limit of " +
+                                std::to_string(config.intake.max_workspace_bytes));
+  }
   {
     std::lock_guard<std::mutex> lock(workspaces_mutex);
-    auto it = workspaces.find(spec.workspace);
-    if (it != workspaces.end() && it->second->revision == spec.revision) return;  // have it
+    auto it = workspaces.find(name);
+    if (it != workspaces.end() && it->second->revision == m.revision) return;  // have it
   }
-  std::vector<io::BundleFile> files;
-  for (const msg::WorkspaceFile& f : spec.files) {
-    if (!io::safe_relative_path(f.path)) {
-      return fail("invalid_workspace", "file path '" + f.path + "' is not a safe relative path");
+  msg::WorkspaceSpec spec = msg::from_msg(m);
+  {
+    std::lock_guard<std::mutex> lock(intake_mutex);
+    auto same = std::find_if(intake_queue.begin(), intake_queue.end(),
+                             [&](const msg::WorkspaceSpec& w) { return w.workspace == name; });
+    if (same != intake_queue.end()) {
+      *same = std::move(spec);
+    } else if (intake_queue.size() >= kIntakeQueue) {
+      return workspace_failed(name, m.revision, "busy",
+                              "workspaces are arriving faster than they can be parsed; "
+                              "publish it again later");
+    } else {
+      intake_queue.push_back(std::move(spec));
     }
-    files.push_back(io::BundleFile{f.path, f.data});
   }
-  if (io::bundle_revision(spec.document, files) != spec.revision) {
-    return fail("invalid_workspace", "revision does not match the content hash of the document");
+  intake_cv.notify_one();
+}
+
+void Daemon::Impl::intake() {
+  for (;;) {
+    msg::WorkspaceSpec spec;
+    {
+      std::unique_lock<std::mutex> lock(intake_mutex);
+      intake_cv.wait(lock, [&] { return intake_closing || !intake_queue.empty(); });
+      if (intake_closing) return;
+      spec = std::move(intake_queue.front());
+      intake_queue.pop_front();
+    }
+    on_workspace(spec, false);
   }
-  const fs::path dir =
-      fs::path(config.state_dir) / "workspaces" / (spec.workspace + "-" + hex(spec.revision));
+}
+
+void Daemon::Impl::on_workspace(const msg::WorkspaceSpec& spec, bool from_disk) {
   try {
-    fs::create_directories(dir);
-    for (const io::BundleFile& f : files) {
-      fs::create_directories((dir / f.path).parent_path());
-      std::ofstream out(dir / f.path, std::ios::binary | std::ios::trunc);
-      out.write(f.data.data(), static_cast<std::streamsize>(f.data.size()));
-      if (!out) throw std::runtime_error("cannot write " + (dir / f.path).string());
+    auto parsed = parse_workspace_sample(spec, config.intake);
+    if (auto* e = std::get_if<IntakeError>(&parsed)) {
+      return workspace_failed(spec.workspace, spec.revision, e->code, e->message);
     }
-    Scenario sc =
-        io::parse_scenario(spec.document, "mrmp/workspace:" + spec.workspace, dir.string(), false);
-    if (sc.workspace.name != spec.workspace) {
-      return fail("invalid_workspace", "the document names workspace '" + sc.workspace.name +
-                                           "', the sample '" + spec.workspace + "'");
+    // Saved before it is served: a restarted daemon serves it again.
+    if (!from_disk) save_workspace(config.state_dir, spec);
+    if (!add_workspace(std::move(std::get<Scenario>(parsed)), spec.revision,
+                       from_disk ? "saved in the state dir" : "mrmp/workspace")) {
+      return workspace_failed(spec.workspace, spec.revision, "resource_limit",
+                              "the daemon serves " + std::to_string(config.max_workspaces) +
+                                  " workspaces already (max_workspaces)");
     }
-    add_workspace(std::move(sc), spec.revision, "mrmp/workspace");
     publish_server_status();
-  } catch (const io::ScenarioError& e) {
-    return fail("invalid_workspace", e.what());
   } catch (const std::exception& e) {
-    return fail("internal_error", e.what());
+    workspace_failed(spec.workspace, spec.revision, "internal_error", e.what());
   }
 }
 
 void Daemon::Impl::on_goal(const msg::RobotGoal& g) {
+  if (auto e = check_goal(g)) {
+    spdlog::warn("robot goal {}/{} dropped: {}: {}", g.workspace.substr(0, 64),
+                 g.robot.substr(0, 64), e->code, e->message);
+    return;
+  }
   auto key = std::make_pair(g.workspace, g.robot);
   auto it = goals.find(key);
+  if (it == goals.end() && static_cast<int>(goals.size()) >= config.max_goals) {
+    spdlog::error("robot goal {}/{} dropped: resource_limit: {} robot goals are held (max_goals)",
+                  g.workspace, g.robot, goals.size());
+    return;
+  }
+  goal_times[key] = Clock::now();
   if (it != goals.end() && it->second.sequence_number == g.sequence_number &&
       it->second.goal.size() == g.goal.size() && it->second.goal == g.goal) {
     return;  // the same goal again (a re-delivered transient-local sample)
@@ -380,6 +542,20 @@ void Daemon::Impl::on_goal(const msg::RobotGoal& g) {
   }
 }
 
+void Daemon::Impl::expire_goals() {
+  const auto now = Clock::now();
+  for (auto it = goal_times.begin(); it != goal_times.end();) {
+    if (seconds_between(it->second, now) > config.goal_ttl_s) {
+      spdlog::info("robot goal {}/{} expired after {:.0f} s", it->first.first, it->first.second,
+                   config.goal_ttl_s);
+      goals.erase(it->first);
+      it = goal_times.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
 void Daemon::Impl::flush_batches(bool all) {
   const auto now = Clock::now();
   for (auto it = batches.begin(); it != batches.end();) {
@@ -388,7 +564,8 @@ void Daemon::Impl::flush_batches(bool all) {
       continue;
     }
     msg::TeamRequest r;
-    r.request_id = "auto-" + it->first + "-" + std::to_string(++auto_requests);
+    r.request_id = "auto-" + std::to_string(++auto_requests) + "-" + it->first;
+    if (r.request_id.size() > kMaxIdentifierLength) r.request_id.resize(kMaxIdentifierLength);
     r.client_id = config.server_id;
     r.workspace = it->first;
     {
@@ -410,7 +587,7 @@ void Daemon::Impl::flush_batches(bool all) {
     spdlog::info("auto mode: request {} plans {} robots of workspace '{}'", r.request_id,
                  r.agents.size(), r.workspace);
     it = batches.erase(it);
-    on_request(r);
+    on_request(r, "");
   }
 }
 
@@ -440,6 +617,7 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
     if (g.base) a.base = *g.base;
     a.start = g.start;
     a.goal = g.goal;
+    job->goal_sequences[g.robot] = g.sequence_number;
     return a;
   };
   if (!r.team_id.empty()) {
@@ -554,7 +732,12 @@ void Daemon::Impl::reject(const msg::TeamRequest& r, mrmp_msg_PlanStatus status,
   publish_status(s);
 }
 
-void Daemon::Impl::on_request(const msg::TeamRequest& r) {
+void Daemon::Impl::on_request(const msg::TeamRequest& r, const std::string& requester) {
+  if (auto e = check_request_ids(r)) {
+    // The status goes out under the request id as given (a bounded string on
+    // the wire); nothing of the request is kept.
+    return reject(r, mrmp_msg_STATUS_INVALID_REQUEST, *e);
+  }
   spdlog::info("request {} from '{}': workspace '{}', {} agents{}", r.request_id, r.client_id,
                r.workspace, r.agents.size(), r.team_id.empty() ? "" : ", team " + r.team_id);
   if (r.request_id.empty()) {
@@ -573,7 +756,9 @@ void Daemon::Impl::on_request(const msg::TeamRequest& r) {
   if (auto* e = std::get_if<RequestError>(&resolved)) {
     return reject(r, mrmp_msg_STATUS_INVALID_REQUEST, *e);
   }
-  enqueue(std::get<std::shared_ptr<Job>>(resolved));
+  auto job = std::get<std::shared_ptr<Job>>(resolved);
+  job->requester = requester;
+  enqueue(std::move(job));
 }
 
 void Daemon::Impl::enqueue(std::shared_ptr<Job> job) {
@@ -608,7 +793,12 @@ void Daemon::Impl::enqueue(std::shared_ptr<Job> job) {
   queue_cv.notify_one();
 }
 
-void Daemon::Impl::on_cancel(const std::string& request_id) {
+void Daemon::Impl::on_cancel(const std::string& request_id, const std::string& client_id,
+                             const std::string& sender) {
+  if (auto e = check_cancel(request_id, client_id)) {
+    spdlog::warn("cancel dropped: {}: {}", e->code, e->message);
+    return;
+  }
   std::shared_ptr<Job> job;
   bool was_queued = false;
   {
@@ -616,6 +806,15 @@ void Daemon::Impl::on_cancel(const std::string& request_id) {
     auto it = jobs.find(request_id);
     if (it == jobs.end()) {
       spdlog::info("cancel of {}: not queued or running", request_id);
+      return;
+    }
+    // Only the participant that sent a request may cancel it (under DDS
+    // Security a participant's identity is authenticated).
+    if (it->second->requester.empty() || sender.empty() || sender != it->second->requester) {
+      spdlog::warn("cancel of {} from participant {} refused: the request came from {}", request_id,
+                   sender.empty() ? "(unknown)" : sender,
+                   it->second->requester.empty() ? "the daemon's auto mode"
+                                                 : "participant " + it->second->requester);
       return;
     }
     job = it->second;
@@ -714,10 +913,12 @@ void Daemon::Impl::publish_plans(Job& job, const Plan& plan) {
     rp.workspace = job.workspace_name;
     rp.robot = a.id;
     rp.request_id = job.request_id;
-    {
-      std::lock_guard<std::mutex> lock(revision_mutex);
-      rp.plan_revision = ++plan_revisions[{job.workspace_name, a.id}];
-    }
+    // The epoch in the high half: revisions rise across restarts on one state dir.
+    rp.plan_revision = (epoch << 32) | (plans_published.fetch_add(1) + 1);
+    rp.server_id = config.server_id;
+    rp.epoch = epoch;
+    auto seq = job.goal_sequences.find(a.id);
+    rp.goal_sequence = seq == job.goal_sequences.end() ? 0 : seq->second;
     rp.status = msg::to_msg(plan.status);
     rp.algorithm = to_string(plan.algorithm);
     rp.objective = to_string(plan.objective);
@@ -859,6 +1060,12 @@ void Daemon::Impl::publish_server_status() {
 }
 
 void Daemon::Impl::shutdown() {
+  {
+    std::lock_guard<std::mutex> lock(intake_mutex);
+    intake_closing = true;
+  }
+  intake_cv.notify_all();
+  if (intake_thread.joinable()) intake_thread.join();
   std::vector<std::shared_ptr<Job>> queued;
   {
     std::lock_guard<std::mutex> lock(queue_mutex);
@@ -910,16 +1117,18 @@ void Daemon::run(const std::atomic<bool>& stop) {
       dds_write(d.pong_writer.get(), &p);
     });
     d.workspace_reader.take([&](const mrmp_msg_WorkspaceSpec& m, const dds_sample_info_t&) {
-      d.on_workspace(msg::from_msg(m));
+      d.on_workspace_sample(m);
     });
     d.goal_reader.take([&](const mrmp_msg_RobotGoal& m, const dds_sample_info_t&) {
       d.on_goal(msg::from_msg(m));
     });
-    d.cancel_reader.take([&](const mrmp_msg_CancelRequest& m, const dds_sample_info_t&) {
-      d.on_cancel(m.request_id);
+    d.cancel_reader.take([&](const mrmp_msg_CancelRequest& m, const dds_sample_info_t& info) {
+      d.on_cancel(m.request_id, m.client_id,
+                  writer_participant(d.cancel_reader.get(), info.publication_handle));
     });
-    d.request_reader.take([&](const mrmp_msg_TeamRequest& m, const dds_sample_info_t&) {
-      d.on_request(msg::from_msg(m));
+    d.request_reader.take([&](const mrmp_msg_TeamRequest& m, const dds_sample_info_t& info) {
+      d.on_request(msg::from_msg(m),
+                   writer_participant(d.request_reader.get(), info.publication_handle));
     });
     d.flush_batches(false);
     const auto now = Clock::now();
@@ -932,6 +1141,7 @@ void Daemon::run(const std::atomic<bool>& stop) {
       last_served = served_now;
       d.publish_server_status();
       d.expire_statuses();
+      d.expire_goals();
       next_status = now + milliseconds(static_cast<long>(d.config.status_period_s * 1000));
     }
   }

@@ -9,6 +9,7 @@
 
 #include "daemon.h"
 #include "mrmp/io/scenario_loader.h"
+#include "state_dir.h"
 
 namespace {
 
@@ -31,7 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--workspace", workspaces,
                  "workspace file (YAML, the scenario schema); repeatable")
       ->check(CLI::ExistingFile);
-  app.add_option("--state-dir", flags.state_dir, "directory for state (workspace files, roadmaps)");
+  app.add_option("--state-dir", flags.state_dir,
+                 "state (roadmaps, plan memos, workspaces received over DDS, epoch); default "
+                 "$STATE_DIRECTORY, /var/lib/mrmp as root, else $XDG_STATE_HOME/mrmp");
   app.add_option("--server-id", flags.server_id, "id on mrmp/server_status");
   app.add_option("--workers", workers, "planner worker threads (default 2)");
   app.add_option("--queue", queue, "request queue capacity; past it requests get busy (default 8)");
@@ -71,6 +74,9 @@ int main(int argc, char** argv) {
     // A snapshot over RLIMIT_FSIZE fails with EFBIG (logged) instead of killing the daemon.
     std::signal(SIGXFSZ, SIG_IGN);
     daemon.run(g_stop);
+  } catch (const mrmp::server::StateDirBusy& e) {
+    spdlog::error("{}", e.what());
+    return 3;
   } catch (const mrmp::io::ScenarioError& e) {
     spdlog::error("bad workspace: {}", e.what());
     return 2;

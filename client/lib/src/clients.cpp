@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <map>
+#include <random>
 
 namespace mrmp::client {
 
@@ -39,6 +40,9 @@ std::string make_id(const std::string& prefix) {
 RobotClient::RobotClient(std::string workspace, std::string robot)
     : workspace_(std::move(workspace)),
       robot_(std::move(robot)),
+      // A random first sequence number: a restarted robot's first goal never
+      // matches a plan the daemon still holds for the previous run's goals.
+      sequence_(static_cast<uint32_t>(std::random_device{}())),
       participant_(),
       goal_topic_(participant_, dds::robot_goal_qos()),
       plan_topic_(participant_, dds::plan_qos()),
@@ -69,7 +73,7 @@ void RobotClient::poll() {
     std::function<void(const msg::RobotPlan&)> cb;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (latest_ && latest_->plan_revision >= p.plan_revision) continue;
+      if (!accepts(p)) continue;
       latest_ = p;
       cb = callback_;
     }
@@ -87,9 +91,27 @@ void RobotClient::publish_goal(const std::string& model, const Config& start, co
   g.start = start;
   g.goal = goal;
   g.team_id = team_id;
-  g.sequence_number = ++sequence_;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // 0 stands for "no goal" on mrmp/plan, so it is skipped when the counter wraps.
+    if (++sequence_ == 0) ++sequence_;
+    g.sequence_number = sequence_;
+    goal_published_ = true;
+  }
   auto m = msg::to_msg(g);
   goal_writer_.write(m.get());
+}
+
+bool RobotClient::accepts(const msg::RobotPlan& p) const {
+  // After a goal, only a plan of the request that answered it: a plan for an
+  // earlier goal, delivered late, never replaces it.
+  if (goal_published_ && p.goal_sequence != sequence_) return false;
+  if (!latest_) return true;
+  if (goal_published_ && latest_->goal_sequence != sequence_) return true;
+  // Revisions rise on one daemon's state dir across its restarts (the epoch
+  // is in their high bits); another daemon's plan is newer by arrival.
+  if (p.server_id != latest_->server_id) return true;
+  return p.plan_revision > latest_->plan_revision;
 }
 
 std::optional<msg::RobotPlan> RobotClient::latest() const {

@@ -47,6 +47,10 @@ Qos& Qos::keep_last(int depth) {
   dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, depth);
   return *this;
 }
+Qos& Qos::resource_limits(int max_samples, int max_instances, int max_samples_per_instance) {
+  dds_qset_resource_limits(qos_, max_samples, max_instances, max_samples_per_instance);
+  return *this;
+}
 Qos& Qos::keep_all(int max_samples, int max_samples_per_instance) {
   dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
   dds_qset_resource_limits(qos_, max_samples, DDS_LENGTH_UNLIMITED, max_samples_per_instance);

@@ -179,6 +179,9 @@ RobotPlan from_msg(const mrmp_msg_RobotPlan& m) {
   p.robot = m.robot;
   p.request_id = m.request_id;
   p.plan_revision = m.plan_revision;
+  p.server_id = m.server_id;
+  p.epoch = m.epoch;
+  p.goal_sequence = m.goal_sequence;
   p.status = m.status;
   p.algorithm = m.algorithm;
   p.objective = m.objective;
@@ -353,6 +356,9 @@ Message<mrmp_msg_RobotPlan> to_msg(const RobotPlan& v) {
   set(m.robot, v.robot, "robot");
   set(m.request_id, v.request_id, "request_id");
   m.plan_revision = v.plan_revision;
+  set(m.server_id, v.server_id, "server_id");
+  m.epoch = v.epoch;
+  m.goal_sequence = v.goal_sequence;
   m.status = v.status;
   set(m.algorithm, v.algorithm, "algorithm");
   set(m.objective, v.objective, "objective");

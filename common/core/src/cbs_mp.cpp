@@ -1054,7 +1054,13 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
     for (size_t a = 0; a < team.agents().size(); ++a) {
       if (found.involved.empty() || found.involved.count(a)) to_grow.push_back(a);
     }
-    team.grow_agents(to_grow, stop);
+    if (!team.grow_agents(to_grow, stop)) {
+      plan.status = Status::kTimeout;
+      plan.error = team.resource_limit_error();
+      plan.lower_bound = static_cast<double>(found.lower_bound) * o.time_step;
+      fill_stats();
+      return plan;
+    }
     ++stats.roadmap_growths;
     stats.roadmap_growth_s += seconds_since(g0);
   }
@@ -1235,6 +1241,7 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     single.planner.threads = 1;
   }
   Team team(one_thread ? single : scenario, context.roadmaps);
+  team.set_max_roadmap_vertices(context.limits.max_roadmap_vertices);
   const auto g0 = Clock::now();
   auto err = team.prepare(stop);
   stats.roadmap_growth_s += seconds_since(g0);

@@ -189,6 +189,7 @@ Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
   }
   Termination stop(o.time_limit, context.cancel, context.progress);
   Team team(scenario, context.roadmaps);
+  team.set_max_roadmap_vertices(context.limits.max_roadmap_vertices);
   JointRoadmap jr(team);
   JointConfig start, goal;
   for (const TeamAgent& a : team.agents()) {

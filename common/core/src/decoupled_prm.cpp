@@ -43,7 +43,11 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
             Status::kTimeout,
             {"no_path_on_roadmaps", "no path avoiding the agents planned before it", ta.agent->id});
       }
-      team.grow(i, stop);
+      if (!team.grow(i, stop)) {
+        PlanError e = team.resource_limit_error();
+        e.agent = ta.agent->id;
+        return failed_plan(Status::kTimeout, std::move(e));
+      }
       ++plan.stats.roadmap_growths;
     }
   }
@@ -74,6 +78,7 @@ Plan plan_decoupled_prm(const Scenario& scenario, const PlanContext& context) {
     return finish(failed_plan(status_for_error(err->code), *err));
   Termination stop(scenario.planner.time_limit, context.cancel, context.progress);
   Team team(scenario, context.roadmaps);
+  team.set_max_roadmap_vertices(context.limits.max_roadmap_vertices);
   if (auto err = team.prepare(stop)) {
     Plan p = failed_plan(status_for_error(err->code), *err);
     p.stats.roadmap_vertices = team.roadmap_sizes();

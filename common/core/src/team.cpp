@@ -5,6 +5,7 @@
 #include <exception>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 
@@ -55,7 +56,7 @@ PlanError invalid(std::string code, std::string message, std::string agent = "")
 Status status_for_error(const std::string& code) {
   if (code == "infeasible" || code == "goal_collision" || code == "goal_in_collision")
     return Status::kInfeasible;
-  if (code == "timeout") return Status::kTimeout;
+  if (code == "timeout" || code == "resource_limit") return Status::kTimeout;
   if (code == "cancelled") return Status::kCancelled;
   if (code == "internal_error") return Status::kInternalError;
   return Status::kInvalidRequest;
@@ -91,6 +92,21 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
       o.growth_samples < 1) {
     return invalid("invalid_option",
                    "conflict_tree_limit, neighbors and sample counts must be positive");
+  }
+  // Upper bounds: the daemon's, so that one request cannot ask for unbounded work.
+  for (const auto& [name, value, bound] :
+       {std::tuple<const char*, long, long>{"roadmap_samples", o.roadmap_samples,
+                                            limits.max_roadmap_samples},
+        {"growth_samples", o.growth_samples, limits.max_growth_samples},
+        {"neighbors", o.neighbors, limits.max_neighbors},
+        {"conflict_tree_limit", o.conflict_tree_limit, limits.max_conflict_tree_limit},
+        {"certify_limit", o.certify_limit, limits.max_certify_limit},
+        {"improve_rounds", o.improve_rounds, limits.max_improve_rounds}}) {
+    if (value > bound) {
+      return invalid("invalid_option", std::string("planner.") + name + " must be at most " +
+                                           std::to_string(bound) + ", got " +
+                                           std::to_string(value));
+    }
   }
   if (!std::isfinite(o.suboptimality) || o.suboptimality < 1.0 ||
       !std::isfinite(o.low_level_suboptimality) || o.low_level_suboptimality < 1.0 ||
@@ -316,25 +332,43 @@ std::optional<PlanError> Team::prepare(const Termination& stop, int connect_roun
                            std::to_string(ta.prm->samples_drawn()) + " samples",
                        ta.agent->id);
       }
-      grow(i, stop);
+      if (!grow(i, stop)) {
+        PlanError e = resource_limit_error();
+        e.agent = ta.agent->id;
+        return e;
+      }
     }
   }
   report_progress(stop);
   return std::nullopt;
 }
 
-void Team::grow(size_t i, const Termination& stop) {
-  grow_agents({i}, stop);
+bool Team::grow(size_t i, const Termination& stop) {
+  return grow_agents({i}, stop);
 }
 
-void Team::grow_agents(const std::vector<size_t>& agents, const Termination& stop) {
-  const std::vector<Prm*> prms = distinct_roadmaps(agents_, agents);
+PlanError Team::resource_limit_error() const {
+  return invalid("resource_limit", "a roadmap reached the daemon's limit of " +
+                                       std::to_string(max_roadmap_vertices_) +
+                                       " vertices and may grow no more");
+}
+
+bool Team::grow_agents(const std::vector<size_t>& agents, const Termination& stop) {
+  std::vector<Prm*> prms = distinct_roadmaps(agents_, agents);
+  const size_t asked = prms.size();
+  prms.erase(std::remove_if(prms.begin(), prms.end(),
+                            [&](const Prm* prm) {
+                              return prm->roadmap().num_vertices() >= max_roadmap_vertices_;
+                            }),
+             prms.end());
+  if (prms.empty() && asked > 0) return false;
   grow_each(prms, scenario_.planner.threads, scenario_.planner.growth_samples, stop.fn());
   for (Prm* prm : prms) {
     roadmaps_->grew(*prm);
     if (Progress* p = stop.progress()) p->roadmap_growths.fetch_add(1, std::memory_order_relaxed);
   }
   report_progress(stop);
+  return true;
 }
 
 std::map<std::string, long> Team::roadmap_sizes() const {

@@ -11,10 +11,18 @@ namespace mrmp::io {
 
 namespace {
 
-void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, MeshData* out) {
+void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, MeshData* out,
+             size_t max_triangles, const std::string& name, int depth = 0) {
+  if (depth > 256) throw std::runtime_error("mesh " + name + ": nodes nested too deep");
   const aiMatrix4x4 t = parent * node->mTransformation;
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    if (node->mMeshes[m] >= scene->mNumMeshes)
+      throw std::runtime_error("mesh " + name + ": bad mesh index");
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+    if (out->triangles.size() + mesh->mNumFaces > max_triangles) {
+      throw std::runtime_error("mesh " + name + " has more than " + std::to_string(max_triangles) +
+                               " triangles");
+    }
     const int offset = static_cast<int>(out->vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D p = t * mesh->mVertices[v];
@@ -23,32 +31,59 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;
+      if (face.mIndices[0] >= mesh->mNumVertices || face.mIndices[1] >= mesh->mNumVertices ||
+          face.mIndices[2] >= mesh->mNumVertices)
+        throw std::runtime_error("mesh " + name + ": a face indexes a missing vertex");
       out->triangles.push_back({offset + static_cast<int>(face.mIndices[0]),
                                 offset + static_cast<int>(face.mIndices[1]),
                                 offset + static_cast<int>(face.mIndices[2])});
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], t, out);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    collect(scene, node->mChildren[c], t, out, max_triangles, name, depth + 1);
 }
 
 }  // namespace
 
-std::shared_ptr<const MeshData> load_mesh(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error("mesh file not found: " + path);
+std::shared_ptr<const MeshData> parse_mesh(const std::string& bytes, const std::string& name,
+                                           const FileLimits& limits) {
+  if (!mesh_format_allowed(name)) {
+    throw std::runtime_error("mesh " + name + ": only " + kMeshFormats + " meshes are read");
+  }
+  if (bytes.size() > limits.max_file_bytes) {
+    throw std::runtime_error("mesh " + name + " is " + std::to_string(bytes.size()) +
+                             " bytes, over the limit of " + std::to_string(limits.max_file_bytes));
+  }
+  const std::string ext = std::filesystem::path(name).extension().string().substr(1);
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  // From memory, with the extension as the format hint: assimp opens no file
+  // (an OBJ's material library, say, is not read).
+  const aiScene* scene =
+      importer.ReadFileFromMemory(bytes.data(), bytes.size(),
+                                  aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                      aiProcess_SortByPType | aiProcess_ValidateDataStructure,
+                                  ext.c_str());
   if (!scene || !scene->mRootNode) {
-    throw std::runtime_error("cannot read mesh " + path + ": " + importer.GetErrorString());
+    throw std::runtime_error("cannot read mesh " + name + ": " + importer.GetErrorString());
   }
   auto mesh = std::make_shared<MeshData>();
-  collect(scene, scene->mRootNode, aiMatrix4x4(), mesh.get());
-  if (mesh->triangles.empty()) throw std::runtime_error("mesh " + path + " has no triangles");
+  collect(scene, scene->mRootNode, aiMatrix4x4(), mesh.get(), limits.max_mesh_triangles, name);
+  if (mesh->triangles.empty()) throw std::runtime_error("mesh " + name + " has no triangles");
   for (const Vec3& v : mesh->vertices) {
-    if (!v.allFinite()) throw std::runtime_error("mesh " + path + " has a non-finite vertex");
+    if (!v.allFinite()) throw std::runtime_error("mesh " + name + " has a non-finite vertex");
   }
   return mesh;
+}
+
+std::shared_ptr<const MeshData> load_mesh(const std::string& path, const FileLimits& limits) {
+  const FileAccess files = FileAccess::unconfined(".", limits);
+  std::string bytes;
+  try {
+    bytes = files.read(path);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("mesh ") + e.what());
+  }
+  return parse_mesh(bytes, path, limits);
 }
 
 }  // namespace mrmp::io

@@ -29,8 +29,7 @@ std::string describe(const std::string& file, int line, const std::string& field
 // the file, the line and the field.
 class Reader {
  public:
-  Reader(std::string file, std::filesystem::path dir)
-      : file_(std::move(file)), dir_(std::move(dir)) {}
+  Reader(std::string file, const FileAccess& files) : file_(std::move(file)), files_(files) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& field,
                          const std::string& problem) const {
@@ -153,17 +152,21 @@ class Reader {
       only_keys(n, {"shape", "file", "scale", "pose"}, path);
       s.kind = ShapeKind::kMesh;
       const YAML::Node file = require(n, "file", path);
-      s.mesh_file = resolve(text(file, join(path, "file")));
+      s.mesh_file = resolve(file, join(path, "file"));
       if (n["scale"]) {
         s.scale = vec3(n["scale"], join(path, "scale"));
         for (int i = 0; i < 3; ++i)
           positive(n["scale"][static_cast<size_t>(i)],
                    index(join(path, "scale"), static_cast<size_t>(i)));
       }
-      if (!std::filesystem::is_regular_file(s.mesh_file))
-        fail(file, join(path, "file"), "mesh file not found: " + s.mesh_file);
       try {
-        s.mesh = load_mesh(s.mesh_file);
+        std::string bytes;
+        try {
+          bytes = files_.read(s.mesh_file);
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error(std::string("mesh ") + e.what());
+        }
+        s.mesh = parse_mesh(bytes, s.mesh_file, files_.limits());
       } catch (const std::exception& e) {
         fail(file, join(path, "file"), e.what());
       }
@@ -182,10 +185,17 @@ class Reader {
     return out;
   }
 
-  std::string resolve(const std::string& file) const {
-    const std::filesystem::path p(file);
-    return p.is_absolute() ? p.string() : (dir_ / p).lexically_normal().string();
+  // The file a document's field names, as a key of files(); fails with the
+  // reason when the field may not name it.
+  std::string resolve(const YAML::Node& n, const std::string& field) const {
+    const std::string name = text(n, field);
+    try {
+      return files_.resolve("", name);
+    } catch (const std::runtime_error& e) {
+      fail(n, field, e.what());
+    }
   }
+  const FileAccess& files() const { return files_; }
 
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
@@ -196,7 +206,7 @@ class Reader {
 
  private:
   std::string file_;
-  std::filesystem::path dir_;
+  const FileAccess& files_;
 };
 
 Workspace read_workspace(const Reader& r, const YAML::Node& n) {
@@ -262,13 +272,11 @@ std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string&
       base_shapes = r.shapes(n["geometry"], p + ".geometry");
     }
     if (n["urdf"]) {
-      const std::string file = r.resolve(r.text(n["urdf"], p + ".urdf"));
-      if (!std::filesystem::is_regular_file(file))
-        r.fail(n["urdf"], p + ".urdf", "URDF file not found: " + file);
+      const std::string file = r.resolve(n["urdf"], p + ".urdf");
       const std::string base = r.text(r.require(n, "base_link", p), p + ".base_link");
       const std::string tip = r.text(r.require(n, "tip_link", p), p + ".tip_link");
       try {
-        UrdfChain chain = load_urdf_chain(file, base, tip);
+        UrdfChain chain = load_urdf_chain(r.files(), file, base, tip);
         joints = std::move(chain.joints);
         base_shapes = std::move(chain.base_shapes);
       } catch (const std::runtime_error& e) {
@@ -435,13 +443,19 @@ ScenarioError::ScenarioError(std::string file, int line, std::string field, std:
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
                         const std::string& base_dir, bool require_agents) {
+  return parse_scenario(text, source, FileAccess::unconfined(base_dir.empty() ? "." : base_dir),
+                        require_agents);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source, const FileAccess& files,
+                        bool require_agents) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError(source, e.mark.line + 1, "(document)", "YAML syntax error: " + e.msg);
   }
-  Reader r(source, base_dir);
+  Reader r(source, files);
   if (!root.IsMap())
     throw ScenarioError(source, 0, "(document)",
                         "expected a mapping with workspace, robot_models and agents");
@@ -487,6 +501,27 @@ Scenario load_workspace(const std::string& path) {
   buf << in.rdbuf();
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   return parse_scenario(buf.str(), path, dir.empty() ? "." : dir.string(), false);
+}
+
+Scenario load_workspace_confined(const std::string& path,
+                                 const std::vector<std::string>& extra_roots,
+                                 const FileLimits& limits) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw ScenarioError(path, 0, "(file)", "cannot open file");
+  if (size > kMaxDocumentBytes) {
+    throw ScenarioError(path, 0, "(file)",
+                        "the document is " + std::to_string(size) + " bytes, over the limit of " +
+                            std::to_string(kMaxDocumentBytes));
+  }
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path, 0, "(file)", "cannot open file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  return parse_scenario(buf.str(), path,
+                        FileAccess::confined(dir.empty() ? "." : dir.string(), extra_roots, limits),
+                        false);
 }
 
 }  // namespace mrmp::io

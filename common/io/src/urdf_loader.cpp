@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -28,7 +29,7 @@ Pose to_pose(const Transform& t) {
 }
 
 std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame,
-                               const std::filesystem::path& dir) {
+                               const FileAccess& files, const std::string& urdf_key) {
   std::vector<Shape> shapes;
   for (const urdf::CollisionSharedPtr& c : link.collision_array) {
     if (!c || !c->geometry) continue;
@@ -54,18 +55,22 @@ std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame,
       }
       case urdf::Geometry::MESH: {
         const auto& m = static_cast<const urdf::Mesh&>(g);
-        std::string file = m.filename;
-        if (file.rfind("file://", 0) == 0) file = file.substr(7);
-        if (file.find("://") != std::string::npos) {
-          throw std::runtime_error("link '" + link.name + "': mesh URI '" + m.filename +
-                                   "' is not supported (use a path relative to the URDF file)");
+        std::string key;
+        try {
+          key = files.resolve(urdf_key, m.filename);
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error("link '" + link.name + "': mesh " + e.what());
         }
-        const std::filesystem::path p =
-            std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : dir / file;
         s.kind = ShapeKind::kMesh;
-        s.mesh_file = p.string();
+        s.mesh_file = key;
         s.scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
-        s.mesh = load_mesh(s.mesh_file);
+        std::string bytes;
+        try {
+          bytes = files.read(key);
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error("link '" + link.name + "': mesh " + e.what());
+        }
+        s.mesh = parse_mesh(bytes, key, files.limits());
         break;
       }
     }
@@ -79,9 +84,39 @@ std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame,
 
 UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
                           const std::string& tip_link) {
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error("URDF file not found: " + path);
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
+  const FileAccess files = FileAccess::unconfined(".");
+  return load_urdf_chain(files, files.resolve("", path), base_link, tip_link);
+}
+
+std::vector<std::string> urdf_mesh_files(const std::string& xml) {
+  std::vector<std::string> out;
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model) return out;
+  std::vector<urdf::LinkSharedPtr> links;
+  model->getLinks(links);
+  for (const urdf::LinkSharedPtr& link : links) {
+    for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+      if (c && c->geometry && c->geometry->type == urdf::Geometry::MESH) {
+        out.push_back(static_cast<const urdf::Mesh&>(*c->geometry).filename);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+UrdfChain load_urdf_chain(const FileAccess& files, const std::string& path,
+                          const std::string& base_link, const std::string& tip_link) {
+  std::string xml;
+  try {
+    xml = files.read(path);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind("file not found", 0) == 0 ? "URDF " + what
+                                                                  : "URDF " + path + ": " + what);
+  }
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) throw std::runtime_error("cannot parse URDF " + path);
   urdf::LinkConstSharedPtr base = model->getLink(base_link);
   urdf::LinkConstSharedPtr tip = model->getLink(tip_link);
@@ -100,15 +135,14 @@ UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
   }
   std::reverse(chain.begin(), chain.end());
 
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   UrdfChain out;
-  out.base_shapes = link_shapes(*base, Transform::Identity(), dir);
+  out.base_shapes = link_shapes(*base, Transform::Identity(), files, path);
   Transform pending = Transform::Identity();  // from the last moving frame to the current link
   for (const urdf::LinkConstSharedPtr& link : chain) {
     const urdf::Joint& j = *link->parent_joint;
     pending = pending * to_transform(j.parent_to_joint_origin_transform);
     if (j.type == urdf::Joint::FIXED) {
-      auto shapes = link_shapes(*link, pending, dir);
+      auto shapes = link_shapes(*link, pending, files, path);
       auto& target = out.joints.empty() ? out.base_shapes : out.joints.back().link;
       target.insert(target.end(), shapes.begin(), shapes.end());
       continue;
@@ -127,7 +161,7 @@ UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
       joint.upper = j.limits->upper;
     }
     joint.max_velocity = j.limits && j.limits->velocity > 0 ? j.limits->velocity : 0.0;
-    joint.link = link_shapes(*link, Transform::Identity(), dir);
+    joint.link = link_shapes(*link, Transform::Identity(), files, path);
     out.joints.push_back(std::move(joint));
     pending = Transform::Identity();
   }

@@ -10,23 +10,28 @@
 
 #include "mrmp/core/hash.h"
 #include "mrmp/io/scenario_loader.h"
+#include "mrmp/io/urdf_loader.h"
 
 namespace mrmp::io {
 
 namespace {
 
-void collect(const YAML::Node& n, std::set<std::string>* out) {
+// The scalars under `file:` and `urdf:` keys; URDFs also into *urdfs.
+void collect(const YAML::Node& n, std::set<std::string>* out, std::set<std::string>* urdfs,
+             int depth = 0) {
+  if (depth > 64) return;  // the scenario parser reports what it makes of such a document
   if (n.IsMap()) {
     for (const auto& kv : n) {
-      const std::string key = kv.first.Scalar();
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
       if ((key == "file" || key == "urdf") && kv.second.IsScalar()) {
         out->insert(kv.second.Scalar());
+        if (key == "urdf") urdfs->insert(kv.second.Scalar());
       } else {
-        collect(kv.second, out);
+        collect(kv.second, out, urdfs, depth + 1);
       }
     }
   } else if (n.IsSequence()) {
-    for (const auto& v : n) collect(v, out);
+    for (const auto& v : n) collect(v, out, urdfs, depth + 1);
   }
 }
 
@@ -41,9 +46,9 @@ std::string read_all(const std::string& path, const std::string& source, const s
 }  // namespace
 
 std::vector<std::string> referenced_files(const std::string& document) {
-  std::set<std::string> paths;
+  std::set<std::string> paths, urdfs;
   try {
-    collect(YAML::Load(document), &paths);
+    collect(YAML::Load(document), &paths, &urdfs);
   } catch (const YAML::Exception&) {
     return {};  // the scenario parser reports syntax errors with their line
   }
@@ -57,6 +62,12 @@ bool safe_relative_path(const std::string& path) {
     if (part == "..") return false;
   }
   return true;
+}
+
+size_t bundle_bytes(const std::string& document, const std::vector<BundleFile>& files) {
+  size_t n = document.size();
+  for (const BundleFile& f : files) n += f.path.size() + f.data.size();
+  return n;
 }
 
 uint64_t bundle_revision(const std::string& document, std::vector<BundleFile> files) {
@@ -81,13 +92,38 @@ WorkspaceBundle read_bundle(const std::string& path) {
   b.name = sc.workspace.name;
   b.document = read_all(path, path, "(file)");
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  for (const std::string& rel : referenced_files(b.document)) {
+  std::set<std::string> paths, urdfs;
+  collect(YAML::Load(b.document), &paths, &urdfs);
+  auto add = [&](const std::string& rel, const std::string& field) {
     if (!safe_relative_path(rel)) {
-      throw ScenarioError(path, 0, rel,
+      throw ScenarioError(path, 0, field,
                           "files sent to the daemon must be relative paths inside the "
-                          "document's directory");
+                          "document's directory, not '" +
+                              rel + "'");
     }
-    b.files.push_back(BundleFile{rel, read_all((dir / rel).string(), path, rel)});
+    const std::string key = std::filesystem::path(rel).lexically_normal().generic_string();
+    for (const BundleFile& f : b.files) {
+      if (f.path == key) return f.data;
+    }
+    b.files.push_back(BundleFile{key, read_all((dir / key).string(), path, field)});
+    return b.files.back().data;
+  };
+  for (const std::string& rel : paths) {
+    const std::string data = add(rel, rel);
+    if (!urdfs.count(rel)) continue;
+    // The meshes a URDF names travel with it, by their paths relative to the
+    // document (a mesh name resolves against the URDF's folder).
+    const std::filesystem::path urdf_dir = std::filesystem::path(rel).parent_path();
+    for (std::string mesh : urdf_mesh_files(data)) {
+      if (mesh.rfind("file://", 0) == 0) mesh = mesh.substr(7);
+      if (mesh.find("://") != std::string::npos || std::filesystem::path(mesh).is_absolute()) {
+        throw ScenarioError(path, 0, rel,
+                            "URDF mesh '" + mesh +
+                                "' must be a path relative to the URDF file to be sent to the "
+                                "daemon");
+      }
+      add((urdf_dir / mesh).lexically_normal().generic_string(), rel + ": mesh " + mesh);
+    }
   }
   b.revision = bundle_revision(b.document, b.files);
   return b;

@@ -29,7 +29,10 @@ namespace mrmp::client {
 using std::chrono::milliseconds;
 
 // One robot: publishes its goal on mrmp/robot_goal and receives its own plan
-// from mrmp/plan (a late joiner gets the latest one).
+// from mrmp/plan (a late joiner gets the latest one). Once it has published a
+// goal, it takes only plans that answer its latest goal (their goal_sequence),
+// whichever daemon run made them, so a robot that stays up across a daemon
+// restart gets the new daemon's plan for its next goal.
 class RobotClient {
  public:
   RobotClient(std::string workspace, std::string robot);
@@ -51,8 +54,10 @@ class RobotClient {
 
  private:
   void poll();
+  bool accepts(const msg::RobotPlan& p) const;  // with mutex_ held
   std::string workspace_, robot_;
-  uint32_t sequence_ = 0;
+  uint32_t sequence_ = 0;  // of the latest goal published
+  bool goal_published_ = false;
   dds::Participant participant_;
   dds::Topic<mrmp_msg_RobotGoal> goal_topic_;
   dds::Topic<mrmp_msg_RobotPlan> plan_topic_;

@@ -67,6 +67,8 @@ class Qos {
   Qos& keep_last(int depth);
   // KEEP_ALL bounded by resource limits (samples in all, per instance).
   Qos& keep_all(int max_samples, int max_samples_per_instance);
+  // Bounds a reader's (or writer's) cache: samples in all, instances, samples per instance.
+  Qos& resource_limits(int max_samples, int max_instances, int max_samples_per_instance);
   Qos& durability_service_keep_last(int depth);
   Qos& liveliness_automatic(std::chrono::milliseconds lease);
 

@@ -120,6 +120,9 @@ struct TeamRequest {
 struct RobotPlan {
   std::string workspace, robot, request_id;
   uint64_t plan_revision = 0;
+  std::string server_id;
+  uint64_t epoch = 0;
+  uint32_t goal_sequence = 0;  // the robot_goal answered; 0 for an inline agent
   mrmp_msg_PlanStatus status = mrmp_msg_STATUS_INTERNAL_ERROR;
   std::string algorithm, objective;
   double time_step = 0.1;

@@ -35,6 +35,17 @@ struct RequestLimits {
   // What one request's conflict trees may hold (MiB), so that a hard
   // request ends with `memory_limit` instead of exhausting the machine.
   double max_tree_memory_mb = 2048.0;
+  // Upper bounds on the planner options a request may set (invalid_option
+  // past them), so that no request asks for unbounded work or memory.
+  int max_roadmap_samples = 100000;
+  int max_growth_samples = 100000;
+  int max_neighbors = 64;
+  int max_conflict_tree_limit = 1 << 20;
+  int max_certify_limit = 1 << 20;
+  int max_improve_rounds = 1000;
+  // A roadmap that holds this many vertices grows no more: a request that
+  // needs it to ends with `resource_limit` (status timeout).
+  long max_roadmap_vertices = 2000000;
 };
 
 // Live counters of a running request, written by the planner and read by
@@ -161,13 +172,20 @@ class Team {
   // reports infeasible naming the agent.
   std::optional<PlanError> prepare(const Termination& stop, int connect_rounds = 3);
 
-  // Grows the roadmap of agent i by the scenario's growth_samples.
-  void grow(size_t i, const Termination& stop);
+  // Grows the roadmap of agent i by the scenario's growth_samples. False
+  // when it holds max_roadmap_vertices already and so did not grow.
+  bool grow(size_t i, const Termination& stop);
   // Grows the roadmaps of these agents once each (agents sharing one grow it
   // once), up to planner.threads at a time: each roadmap's growth depends on
   // that roadmap alone, so the roadmaps are the one-thread ones. The set's
   // growth observer is called in the agents' order, on this thread.
-  void grow_agents(const std::vector<size_t>& agents, const Termination& stop);
+  // Roadmaps at max_roadmap_vertices are left as they are; false when no
+  // roadmap grew for that reason.
+  bool grow_agents(const std::vector<size_t>& agents, const Termination& stop);
+  // The roadmap size past which no roadmap of this team grows.
+  void set_max_roadmap_vertices(long n) { max_roadmap_vertices_ = n; }
+  // The error a planner reports when growth is needed and refused.
+  PlanError resource_limit_error() const;
 
   const Scenario& scenario() const { return scenario_; }
   const PlannerOptions& options() const { return scenario_.planner; }
@@ -182,6 +200,7 @@ class Team {
   std::unique_ptr<RoadmapSet> own_roadmaps_;
   RoadmapSet* roadmaps_;
   std::vector<TeamAgent> agents_;
+  long max_roadmap_vertices_ = RequestLimits{}.max_roadmap_vertices;
 };
 
 // Timed paths of robots treated as moving obstacles, sampled at tenths of a

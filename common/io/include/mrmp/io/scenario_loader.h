@@ -3,8 +3,10 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "mrmp/core/scenario.h"
+#include "mrmp/io/file_access.h"
 
 namespace mrmp::io {
 
@@ -35,7 +37,21 @@ Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(const std::string& text, const std::string& source,
                         const std::string& base_dir, bool require_agents = true);
 
+// Same, with the files the document names read through `files` (see
+// file_access.h: unconfined, confined to folders, or a bundle in memory).
+Scenario parse_scenario(const std::string& text, const std::string& source, const FileAccess& files,
+                        bool require_agents = true);
+
 // A workspace document: a scenario whose agents are optional.
 Scenario load_workspace(const std::string& path);
+
+// The largest workspace or scenario document (the wire's bound).
+constexpr size_t kMaxDocumentBytes = 1u << 20;
+
+// A workspace file of the daemon's: the files it names must lie under its own
+// folder or one of `extra_roots` (symbolic links resolved).
+Scenario load_workspace_confined(const std::string& path,
+                                 const std::vector<std::string>& extra_roots = {},
+                                 const FileLimits& limits = {});
 
 }  // namespace mrmp::io

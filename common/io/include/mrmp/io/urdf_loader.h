@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mrmp/core/robot_model.h"
+#include "mrmp/io/file_access.h"
 
 namespace mrmp::io {
 
@@ -17,5 +18,13 @@ struct UrdfChain {
 // no path between the links, a prismatic joint, a missing mesh).
 UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
                           const std::string& tip_link);
+
+// The same, with the URDF `path` (a key of `files`) and the meshes it names
+// read through `files` (mesh names resolve against the URDF's folder).
+UrdfChain load_urdf_chain(const FileAccess& files, const std::string& path,
+                          const std::string& base_link, const std::string& tip_link);
+
+// The mesh file names a URDF document's collision elements use, as written.
+std::vector<std::string> urdf_mesh_files(const std::string& xml);
 
 }  // namespace mrmp::io

@@ -3,6 +3,7 @@
 // the same files give the same revision on every machine.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -22,9 +23,13 @@ struct WorkspaceBundle {
   uint64_t revision = 0;
 };
 
-// Reads a scenario or workspace file and every file it names. Throws
+// Reads a scenario or workspace file and every file it names, the meshes its
+// URDFs name included (by their paths relative to the document). Throws
 // ScenarioError (file, field, problem) when it cannot.
 WorkspaceBundle read_bundle(const std::string& path);
+
+// The bytes a bundle carries (document, paths and files).
+size_t bundle_bytes(const std::string& document, const std::vector<BundleFile>& files);
 
 // FNV-1a 64 over the document and the files, sorted by path.
 uint64_t bundle_revision(const std::string& document, std::vector<BundleFile> files);
