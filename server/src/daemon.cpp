@@ -91,16 +91,7 @@ using RequestError = WireError;
 // The GUID of the participant whose writer wrote a sample, as hex; empty
 // when the writer is no longer known.
 std::string writer_participant(dds_entity_t reader, dds_instance_handle_t publication) {
-  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
-  if (!ep) return "";
-  static const char* digits = "0123456789abcdef";
-  std::string out;
-  for (unsigned char b : ep->participant_key.v) {
-    out += digits[b >> 4];
-    out += digits[b & 15];
-  }
-  dds_builtintopic_free_endpoint(ep);
-  return out;
+  return dds::participant_of_publication(reader, publication);
 }
 
 DaemonConfig resolved(DaemonConfig c) {
@@ -419,7 +410,7 @@ bool Daemon::Impl::add_workspace(Scenario sc, uint64_t revision, const std::stri
 
 void Daemon::Impl::load_workspace_file(const std::string& path) {
   Scenario sc = server::load_workspace_file(path, config.intake);
-  io::WorkspaceBundle b = io::read_bundle(path);
+  io::WorkspaceBundle b = io::read_bundle(path, false);  // its files were confined above
   if (!add_workspace(std::move(sc), b.revision, path)) {
     throw std::runtime_error(path + ": more workspaces than max_workspaces (" +
                              std::to_string(config.max_workspaces) + ")");

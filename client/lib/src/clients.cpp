@@ -200,7 +200,8 @@ std::optional<std::string> TeamClient::apply_workspace(const msg::WorkspaceSpec&
   if (!poll_until(timeout, [&] { return workspace_writer_.matched() > 0; }))
     return "no daemon subscribes to mrmp/workspace";
   workspace_writer_.write(m.get());
-  const std::string tag = "workspace:" + spec.workspace;
+  // The daemon's status key for a workspace, cut to the wire's 64 characters.
+  const std::string tag = ("workspace:" + spec.workspace).substr(0, 64);
   std::optional<std::string> error;
   bool served = poll_until(timeout, [&] {
     drain();
@@ -230,8 +231,23 @@ std::string TeamClient::submit(msg::TeamRequest request, milliseconds match_time
   if (request.request_id.empty()) request.request_id = make_id("req");
   request.client_id = client_id_;
   auto m = msg::to_msg(request);
-  if (!poll_until(match_timeout,
-                  [&] { return request_writer_.matched() > 0 && status_reader_.matched() > 0; })) {
+  // A live daemon (its server_status alive) must read the request and write
+  // the status: a daemon that was killed stays matched until its lease ends,
+  // and a request sent only to it would be lost.
+  auto live_daemon_matched = [&] {
+    std::set<std::string> live;
+    server_reader_.read([&](const mrmp_msg_ServerStatus&, const dds_sample_info_t& info) {
+      if (info.instance_state == DDS_IST_ALIVE)
+        live.insert(dds::participant_of_publication(server_reader_.get(), info.publication_handle));
+    });
+    const auto readers = dds::matched_reader_participants(request_writer_.get());
+    const auto writers = dds::matched_writer_participants(status_reader_.get());
+    for (const std::string& p : live) {
+      if (!p.empty() && readers.count(p) && writers.count(p)) return true;
+    }
+    return false;
+  };
+  if (!poll_until(match_timeout, live_daemon_matched)) {
     throw std::runtime_error("no daemon matched mrmp/team_request within " +
                              std::to_string(match_timeout.count()) + " ms");
   }

@@ -75,6 +75,52 @@ uint32_t publication_matched(dds_entity_t writer) {
   return st.current_count;
 }
 
+namespace {
+
+std::string guid_hex(const dds_guid_t& g) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (unsigned char b : g.v) {
+    out += digits[b >> 4];
+    out += digits[b & 15];
+  }
+  return out;
+}
+
+template <class Handles, class Data>
+std::set<std::string> matched_participants(dds_entity_t e, Handles handles, Data data) {
+  std::set<std::string> out;
+  dds_instance_handle_t ih[256];
+  const dds_return_t n = handles(e, ih, 256);
+  for (dds_return_t i = 0; i < n && i < 256; ++i) {
+    if (dds_builtintopic_endpoint_t* ep = data(e, ih[i])) {
+      out.insert(guid_hex(ep->participant_key));
+      dds_builtintopic_free_endpoint(ep);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string participant_of_publication(dds_entity_t reader, dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
+  if (!ep) return "";
+  std::string out = guid_hex(ep->participant_key);
+  dds_builtintopic_free_endpoint(ep);
+  return out;
+}
+
+std::set<std::string> matched_reader_participants(dds_entity_t writer) {
+  return matched_participants(writer, dds_get_matched_subscriptions,
+                              dds_get_matched_subscription_data);
+}
+
+std::set<std::string> matched_writer_participants(dds_entity_t reader) {
+  return matched_participants(reader, dds_get_matched_publications,
+                              dds_get_matched_publication_data);
+}
+
 uint32_t subscription_matched(dds_entity_t reader) {
   dds_subscription_matched_status_t st{};
   if (dds_get_subscription_matched_status(reader, &st) < 0) return 0;

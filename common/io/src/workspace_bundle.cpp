@@ -86,7 +86,7 @@ uint64_t bundle_revision(const std::string& document, std::vector<BundleFile> fi
   return h;
 }
 
-WorkspaceBundle read_bundle(const std::string& path) {
+WorkspaceBundle read_bundle(const std::string& path, bool relative_only) {
   const Scenario sc = load_workspace(path);  // validates the document first
   WorkspaceBundle b;
   b.name = sc.workspace.name;
@@ -95,7 +95,7 @@ WorkspaceBundle read_bundle(const std::string& path) {
   std::set<std::string> paths, urdfs;
   collect(YAML::Load(b.document), &paths, &urdfs);
   auto add = [&](const std::string& rel, const std::string& field) {
-    if (!safe_relative_path(rel)) {
+    if (relative_only && !safe_relative_path(rel)) {
       throw ScenarioError(path, 0, field,
                           "files sent to the daemon must be relative paths inside the "
                           "document's directory, not '" +
@@ -116,7 +116,8 @@ WorkspaceBundle read_bundle(const std::string& path) {
     const std::filesystem::path urdf_dir = std::filesystem::path(rel).parent_path();
     for (std::string mesh : urdf_mesh_files(data)) {
       if (mesh.rfind("file://", 0) == 0) mesh = mesh.substr(7);
-      if (mesh.find("://") != std::string::npos || std::filesystem::path(mesh).is_absolute()) {
+      if (relative_only &&
+          (mesh.find("://") != std::string::npos || std::filesystem::path(mesh).is_absolute())) {
         throw ScenarioError(path, 0, rel,
                             "URDF mesh '" + mesh +
                                 "' must be a path relative to the URDF file to be sent to the "

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -97,6 +98,14 @@ class Topic : public Entity {
 
 uint32_t publication_matched(dds_entity_t writer);
 uint32_t subscription_matched(dds_entity_t reader);
+
+// Participant GUIDs (hex): of the writer of a sample a reader received, of
+// the readers a writer is matched with, of the writers a reader is matched
+// with. A participant that died stays matched until its lease expires, so
+// "matched" alone does not say that a live peer is there.
+std::string participant_of_publication(dds_entity_t reader, dds_instance_handle_t publication);
+std::set<std::string> matched_reader_participants(dds_entity_t writer);
+std::set<std::string> matched_writer_participants(dds_entity_t reader);
 
 template <class T>
 class Writer : public Entity {

@@ -26,7 +26,9 @@ struct WorkspaceBundle {
 // Reads a scenario or workspace file and every file it names, the meshes its
 // URDFs name included (by their paths relative to the document). Throws
 // ScenarioError (file, field, problem) when it cannot.
-WorkspaceBundle read_bundle(const std::string& path);
+// With `relative_only` false, files outside the document's folder are read
+// too (the daemon's own workspace files under allow_paths: their revision).
+WorkspaceBundle read_bundle(const std::string& path, bool relative_only = true);
 
 // The bytes a bundle carries (document, paths and files).
 size_t bundle_bytes(const std::string& document, const std::vector<BundleFile>& files);
