@@ -12,8 +12,8 @@ packages=(
   liburdfdom-dev liburdfdom-headers-dev libassimp-dev
   # formats, CLI, logging
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  # storage and transport
-  libprotobuf-dev protobuf-compiler cyclonedds-dev cyclonedds-tools
+  # storage and transport; openssl makes the DDS Security identities
+  libprotobuf-dev protobuf-compiler cyclonedds-dev cyclonedds-tools openssl
   # tests and benchmarks
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   # benchmark baselines and plots: OMPL's PRM, matplotlib, and OMPL's
