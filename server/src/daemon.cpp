@@ -25,6 +25,7 @@
 #include "mrmp/io/scenario_loader.h"
 #include "mrmp/io/workspace_bundle.h"
 #include "mrmp/store/roadmap_persistence.h"
+#include "request_mapping.h"
 #include "state_dir.h"
 #include "wire_checks.h"
 
@@ -590,119 +591,18 @@ std::variant<std::shared_ptr<Job>, RequestError> Daemon::Impl::resolve(const msg
     if (it != workspaces.end()) ws = it->second;
   }
   if (!ws) return RequestError{"unknown_workspace", "unknown workspace '" + r.workspace + "'", ""};
+  auto mapped = map_request(r, ws->base, goals);
+  if (auto* e = std::get_if<WireError>(&mapped)) return *e;
+  MappedRequest& m = std::get<MappedRequest>(mapped);
   auto job = std::make_shared<Job>();
   job->request_id = r.request_id;
   job->client_id = r.client_id;
   job->workspace_name = r.workspace;
   job->workspace = ws;
-  Scenario& sc = job->scenario;
-  sc.source = "request " + r.request_id;
-  sc.workspace = ws->base.workspace;
-  sc.robot_models = ws->base.robot_models;
-  sc.planner = ws->base.planner;
-
-  auto agent_from_goal = [&](const msg::RobotGoal& g) {
-    Agent a;
-    a.id = g.robot;
-    a.model = g.model;
-    if (g.base) a.base = *g.base;
-    a.start = g.start;
-    a.goal = g.goal;
-    job->goal_sequences[g.robot] = g.sequence_number;
-    return a;
-  };
-  if (!r.team_id.empty()) {
-    for (const auto& [key, g] : goals) {
-      if (key.first == r.workspace && g.team_id == r.team_id) {
-        sc.agents.push_back(agent_from_goal(g));
-        job->from_robot_goals = true;
-      }
-    }
-    if (sc.agents.empty()) {
-      return RequestError{"unknown_team",
-                          "no robot of workspace '" + r.workspace +
-                              "' published a goal with team_id '" + r.team_id + "'",
-                          ""};
-    }
-  }
-  for (const msg::AgentSpec& s : r.agents) {
-    if (s.use_robot_goal) {
-      auto it = goals.find({r.workspace, s.id});
-      if (it == goals.end()) {
-        return RequestError{
-            "unknown_robot",
-            "robot '" + s.id + "' has published no goal in workspace '" + r.workspace + "'", s.id};
-      }
-      sc.agents.push_back(agent_from_goal(it->second));
-      job->from_robot_goals = true;
-    } else {
-      Agent a;
-      a.id = s.id;
-      a.model = s.model;
-      if (s.base) a.base = *s.base;
-      a.start = s.start;
-      a.goal = s.goal;
-      sc.agents.push_back(std::move(a));
-    }
-  }
-  for (const Agent& a : sc.agents) {
-    if (a.id.empty()) return RequestError{"invalid_request", "an agent has an empty id", ""};
-    if (!sc.robot_models.count(a.model)) {
-      return RequestError{
-          "unknown_model",
-          "unknown robot model '" + a.model + "' in workspace '" + r.workspace + "'", a.id};
-    }
-    job->robots.push_back(a.id);
-  }
-  const msg::RequestOptions& o = r.options;
-  if (!o.algorithm.empty()) {
-    auto alg = algorithm_from_string(o.algorithm);
-    if (!alg) {
-      return RequestError{"unknown_algorithm",
-                          "unknown algorithm '" + o.algorithm +
-                              "' (expected cbs-mp, composite-prm or decoupled-prm)",
-                          ""};
-    }
-    sc.planner.algorithm = *alg;
-  }
-  if (!o.objective.empty()) {
-    auto obj = objective_from_string(o.objective);
-    if (!obj) {
-      return RequestError{
-          "unknown_objective",
-          "unknown objective '" + o.objective + "' (expected sum_of_costs or makespan)", ""};
-    }
-    sc.planner.objective = *obj;
-  }
-  if (o.time_step != 0.0) sc.planner.time_step = o.time_step;
-  sc.planner.time_limit = o.time_limit;  // always as given; check_request refuses <= 0
-  if (o.conflict_tree_limit != 0) sc.planner.conflict_tree_limit = o.conflict_tree_limit;
-  sc.planner.seed = o.seed;
-  sc.planner.allow_wait = o.allow_wait;
-  // 0: the workspace's default; anything else (NaN included) is checked by
-  // check_request, which refuses a bound below 1 with invalid_option.
-  if (o.suboptimality != 0.0) sc.planner.suboptimality = o.suboptimality;
-  if (o.low_level_suboptimality != 0.0)
-    sc.planner.low_level_suboptimality = o.low_level_suboptimality;
-  // 0: the default; -1: none (on the wire 0 is taken for the default).
-  if (o.improve_rounds < -1) {
-    return RequestError{"invalid_option",
-                        "improve_rounds must be -1 (none), 0 (the workspace's default) or a "
-                        "positive number of rounds, got " +
-                            std::to_string(o.improve_rounds),
-                        ""};
-  }
-  if (o.improve_rounds != 0)
-    sc.planner.improve_rounds = o.improve_rounds == -1 ? 0 : o.improve_rounds;
-  if (o.split_interval < 0) {
-    return RequestError{"invalid_option",
-                        "split_interval must be 0 (the workspace's default) or a positive "
-                        "number of steps, got " +
-                            std::to_string(o.split_interval),
-                        ""};
-  }
-  if (o.split_interval != 0) sc.planner.split_interval = o.split_interval;
-  sc.planner.lazy_edges = o.lazy_edges;
+  job->scenario = std::move(m.scenario);
+  job->robots = std::move(m.robots);
+  job->from_robot_goals = m.from_robot_goals;
+  job->goal_sequences = std::move(m.goal_sequences);
   return job;
 }
 

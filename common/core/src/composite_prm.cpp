@@ -219,6 +219,13 @@ Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
       plan.stats.roadmap_vertices["joint"] = jr.num_vertices();
       return finish(plan);
     }
+    // The joint roadmap is this request's alone, but bounded all the same.
+    if (jr.num_vertices() >= context.limits.max_roadmap_vertices) {
+      plan.status = Status::kTimeout;
+      plan.error = team.resource_limit_error();
+      plan.stats.roadmap_vertices["joint"] = jr.num_vertices();
+      return finish(plan);
+    }
     for (int i = 0; i < budget && !stop.stop(); ++i) {
       const JointConfig q = jr.sample(o.seed, drawn++);
       if (jr.valid(q)) jr.add(q, o.neighbors, lazy);
