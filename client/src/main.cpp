@@ -1,8 +1,10 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 
 #include "commands.h"
+#include "mrmp/client/dds.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"mrmp: multi-robot motion planning (CBS-MP) client"};
@@ -22,6 +24,11 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const mrmp::dds::DdsError& e) {
+    // E.g. a topic this identity may not write under DDS Security.
+    spdlog::error("DDS: {}", e.what());
+    std::fprintf(stderr, "mrmp: DDS: %s\n", e.what());
+    return 3;
   }
   return exit_code;
 }

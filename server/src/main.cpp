@@ -63,7 +63,14 @@ int main(int argc, char** argv) {
     if (batch_window >= 0) config.batch_window_s = batch_window;
     if (max_tree_memory > 0) config.limits.max_tree_memory_mb = max_tree_memory;
     if (no_plan_reuse) config.reuse_plans = false;
-    if (!std::getenv("CYCLONEDDS_URI")) {
+    const char* uri = std::getenv("CYCLONEDDS_URI");
+    if (uri && std::string(uri).find("secure") == std::string::npos &&
+        std::string(uri).find("loopback") == std::string::npos) {
+      spdlog::warn(
+          "CYCLONEDDS_URI has no security profile: any participant on the domain may write "
+          "every topic; fleets add deploy/cyclonedds-secure.xml (deploy/security/README.md)");
+    }
+    if (!uri) {
       spdlog::warn(
           "CYCLONEDDS_URI is not set: Cyclone's default config multicasts on the "
           "first interface; use deploy/cyclonedds-loopback.xml or -lan.xml");

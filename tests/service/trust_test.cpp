@@ -313,10 +313,14 @@ TEST_F(Trust, DefaultStateDirIsStableAndExclusive) {
   auto rival = start("rival");
   EXPECT_EQ(rival->wait_for(20s), 3) << rival->log();
   EXPECT_NE(rival->log().find("in use by another mrmpd"), std::string::npos) << rival->log();
+  // The roadmap sizes of the status published after the request.
   long vertices = 0;
-  for (const auto& s : team.servers(2s)) {
-    for (const auto& w : s.workspaces)
-      for (const auto& r : w.roadmaps) vertices += r.vertices;
+  for (auto end = Clock::now() + 10s; vertices == 0 && Clock::now() < end;) {
+    for (const auto& s : team.servers(2s)) {
+      for (const auto& w : s.workspaces)
+        for (const auto& r : w.roadmaps) vertices += r.vertices;
+    }
+    if (vertices == 0) std::this_thread::sleep_for(50ms);
   }
   ASSERT_GT(vertices, 0);
   daemon->signal(SIGTERM);

@@ -142,15 +142,9 @@ bool RobotClient::wait_for_daemon(milliseconds timeout) const {
 TeamClient::TeamClient(std::string client_id)
     : client_id_(client_id.empty() ? make_id("client") : std::move(client_id)),
       participant_(),
-      workspace_topic_(participant_, dds::workspace_qos()),
-      request_topic_(participant_, dds::team_request_qos()),
       status_topic_(participant_, dds::request_status_qos()),
-      cancel_topic_(participant_, dds::cancel_qos()),
       server_topic_(participant_, dds::server_status_qos(milliseconds(2000))),
       plan_topic_(participant_, dds::plan_qos()),
-      workspace_writer_(participant_, workspace_topic_, dds::workspace_qos()),
-      request_writer_(participant_, request_topic_, dds::team_request_qos()),
-      cancel_writer_(participant_, cancel_topic_, dds::cancel_qos()),
       status_reader_(participant_, status_topic_, dds::request_status_qos()),
       // The reader asks for no liveliness lease of its own: any lease a daemon offers matches.
       server_reader_(participant_, server_topic_,
@@ -197,9 +191,10 @@ std::optional<msg::ServerStatus> TeamClient::wait_for_server(milliseconds timeou
 std::optional<std::string> TeamClient::apply_workspace(const msg::WorkspaceSpec& spec,
                                                        milliseconds timeout) {
   auto m = msg::to_msg(spec);
-  if (!poll_until(timeout, [&] { return workspace_writer_.matched() > 0; }))
+  const auto& writer = workspace_writer_.get(participant_, dds::workspace_qos());
+  if (!poll_until(timeout, [&] { return writer.matched() > 0; }))
     return "no daemon subscribes to mrmp/workspace";
-  workspace_writer_.write(m.get());
+  writer.write(m.get());
   // The daemon's status key for a workspace, cut to the wire's 64 characters.
   const std::string tag = ("workspace:" + spec.workspace).substr(0, 64);
   std::optional<std::string> error;
@@ -234,13 +229,14 @@ std::string TeamClient::submit(msg::TeamRequest request, milliseconds match_time
   // A live daemon (its server_status alive) must read the request and write
   // the status: a daemon that was killed stays matched until its lease ends,
   // and a request sent only to it would be lost.
+  const auto& request_writer = request_writer_.get(participant_, dds::team_request_qos());
   auto live_daemon_matched = [&] {
     std::set<std::string> live;
     server_reader_.read([&](const mrmp_msg_ServerStatus&, const dds_sample_info_t& info) {
       if (info.instance_state == DDS_IST_ALIVE)
         live.insert(dds::participant_of_publication(server_reader_.get(), info.publication_handle));
     });
-    const auto readers = dds::matched_reader_participants(request_writer_.get());
+    const auto readers = dds::matched_reader_participants(request_writer.get());
     const auto writers = dds::matched_writer_participants(status_reader_.get());
     for (const std::string& p : live) {
       if (!p.empty() && readers.count(p) && writers.count(p)) return true;
@@ -251,7 +247,7 @@ std::string TeamClient::submit(msg::TeamRequest request, milliseconds match_time
     throw std::runtime_error("no daemon matched mrmp/team_request within " +
                              std::to_string(match_timeout.count()) + " ms");
   }
-  request_writer_.write(m.get());
+  request_writer.write(m.get());
   return request.request_id;
 }
 
@@ -298,8 +294,9 @@ void TeamClient::cancel(const std::string& request_id) {
   mrmp_msg_CancelRequest m{};
   msg::set(m.request_id, request_id, "request_id");
   msg::set(m.client_id, client_id_, "client_id");
-  poll_until(milliseconds(2000), [&] { return cancel_writer_.matched() > 0; });
-  cancel_writer_.write(m);
+  const auto& writer = cancel_writer_.get(participant_, dds::cancel_qos());
+  poll_until(milliseconds(2000), [&] { return writer.matched() > 0; });
+  writer.write(m);
 }
 
 }  // namespace mrmp::client

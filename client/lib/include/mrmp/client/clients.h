@@ -107,15 +107,27 @@ class TeamClient {
   std::string client_id_;
   long counter_ = 0;
   dds::Participant participant_;
-  dds::Topic<mrmp_msg_WorkspaceSpec> workspace_topic_;
-  dds::Topic<mrmp_msg_TeamRequest> request_topic_;
+
   dds::Topic<mrmp_msg_RequestStatus> status_topic_;
-  dds::Topic<mrmp_msg_CancelRequest> cancel_topic_;
   dds::Topic<mrmp_msg_ServerStatus> server_topic_;
   dds::Topic<mrmp_msg_RobotPlan> plan_topic_;
-  dds::Writer<mrmp_msg_WorkspaceSpec> workspace_writer_;
-  dds::Writer<mrmp_msg_TeamRequest> request_writer_;
-  dds::Writer<mrmp_msg_CancelRequest> cancel_writer_;
+  // Created on first use: under DDS Security a robot's identity may not
+  // write these topics, and reading status needs none of them.
+  template <class T>
+  struct LazyWriter {
+    std::unique_ptr<dds::Topic<T>> topic;
+    std::unique_ptr<dds::Writer<T>> writer;
+    const dds::Writer<T>& get(const dds::Participant& p, const dds::Qos& qos) {
+      if (!writer) {
+        topic = std::make_unique<dds::Topic<T>>(p, qos);
+        writer = std::make_unique<dds::Writer<T>>(p, *topic, qos);
+      }
+      return *writer;
+    }
+  };
+  LazyWriter<mrmp_msg_WorkspaceSpec> workspace_writer_;
+  LazyWriter<mrmp_msg_TeamRequest> request_writer_;
+  LazyWriter<mrmp_msg_CancelRequest> cancel_writer_;
   dds::Reader<mrmp_msg_RequestStatus> status_reader_;
   dds::Reader<mrmp_msg_ServerStatus> server_reader_;
   dds::Reader<mrmp_msg_RobotPlan> plan_reader_;
