@@ -155,3 +155,18 @@ TEST(Identifier, Pattern) {
 
 }  // namespace
 }  // namespace mrmp::io
+
+namespace mrmp::io {
+namespace {
+
+// Found by the scenario fuzzer: a map key that is not a scalar threw
+// yaml-cpp's TypedBadConversion out of parse_scenario.
+TEST(ScenarioLoaderFuzz, ANonScalarMapKeyIsAScenarioError) {
+  for (const char* text : {"{[]}", "workspace: {[a]: 1}\n", "? [x]\n: y\n"}) {
+    EXPECT_THROW(parse_scenario(text, "fuzz.yaml", FileAccess::bundle({}), false), ScenarioError)
+        << text;
+  }
+}
+
+}  // namespace
+}  // namespace mrmp::io

@@ -447,8 +447,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
                         require_agents);
 }
 
-Scenario parse_scenario(const std::string& text, const std::string& source, const FileAccess& files,
-                        bool require_agents) {
+static Scenario parse_document(const std::string& text, const std::string& source,
+                               const FileAccess& files, bool require_agents) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -483,6 +483,17 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
   }
   sc.planner = read_planner(r, root["planner"]);
   return sc;
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source, const FileAccess& files,
+                        bool require_agents) {
+  try {
+    return parse_document(text, source, files, require_agents);
+  } catch (const YAML::Exception& e) {
+    // What the reader's own checks do not foresee (a map key that is not a
+    // scalar, say) is still an error in the document, never another exception.
+    throw ScenarioError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(document)", e.msg);
+  }
 }
 
 Scenario load_scenario(const std::string& path) {
