@@ -2,7 +2,6 @@
 
 #include <spdlog/spdlog.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
@@ -111,107 +110,6 @@ std::vector<msg::RoadmapInfo> roadmap_info_of(const RoadmapSet& set) {
 }
 
 }  // namespace
-
-namespace {
-
-template <class T>
-T positive(const YAML::Node& v) {
-  const T x = v.as<T>();
-  if (!(x > 0)) throw std::runtime_error("must be positive");
-  return x;
-}
-
-}  // namespace
-
-DaemonConfig load_config(const std::string& path) {
-  DaemonConfig c;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  if (!root.IsMap()) throw std::runtime_error(path + ": expected a mapping");
-  const fs::path dir = fs::path(path).parent_path();
-  for (const auto& kv : root) {
-    const std::string key = kv.first.Scalar();
-    const YAML::Node& v = kv.second;
-    auto where = [&] {
-      return path + ":" + std::to_string(v.Mark().line + 1) + ": field '" + key + "': ";
-    };
-    try {
-      if (key == "server_id") {
-        c.server_id = v.as<std::string>();
-      } else if (key == "workspaces") {
-        if (!v.IsSequence()) throw std::runtime_error("expected a list of files");
-        for (const auto& f : v) {
-          fs::path p = f.as<std::string>();
-          c.workspace_files.push_back((p.is_absolute() ? p : dir / p).string());
-        }
-      } else if (key == "state_dir") {
-        c.state_dir = v.as<std::string>();
-      } else if (key == "workers") {
-        c.workers = v.as<int>();
-      } else if (key == "queue_capacity") {
-        c.queue_capacity = v.as<int>();
-      } else if (key == "batch_window") {
-        c.batch_window_s = v.as<double>();
-      } else if (key == "status_period") {
-        c.status_period_s = v.as<double>();
-      } else if (key == "liveliness_lease") {
-        c.liveliness_lease_s = v.as<double>();
-      } else if (key == "max_agents") {
-        c.limits.max_agents = v.as<int>();
-      } else if (key == "max_time_limit") {
-        c.limits.max_time_limit = v.as<double>();
-      } else if (key == "max_tree_memory") {
-        c.limits.max_tree_memory_mb = v.as<double>();
-        if (!(c.limits.max_tree_memory_mb > 0)) throw std::runtime_error("must be positive");
-      } else if (key == "reuse_plans") {
-        c.reuse_plans = v.as<bool>();
-      } else if (key == "max_workspace_bytes") {
-        c.intake.max_workspace_bytes = positive<size_t>(v);
-      } else if (key == "max_file_bytes") {
-        c.intake.files.max_file_bytes = positive<size_t>(v);
-      } else if (key == "max_mesh_triangles") {
-        c.intake.files.max_mesh_triangles = positive<size_t>(v);
-      } else if (key == "allow_paths") {
-        if (!v.IsSequence()) throw std::runtime_error("expected a list of folders");
-        for (const auto& f : v) {
-          fs::path p = f.as<std::string>();
-          c.intake.allow_paths.push_back((p.is_absolute() ? p : dir / p).string());
-        }
-      } else if (key == "max_workspaces") {
-        c.max_workspaces = positive<int>(v);
-      } else if (key == "max_goals") {
-        c.max_goals = positive<int>(v);
-      } else if (key == "goal_ttl") {
-        c.goal_ttl_s = positive<double>(v);
-      } else if (key == "max_roadmap_vertices") {
-        c.limits.max_roadmap_vertices = positive<long>(v);
-      } else if (key == "max_roadmap_samples") {
-        c.limits.max_roadmap_samples = positive<int>(v);
-      } else if (key == "max_growth_samples") {
-        c.limits.max_growth_samples = positive<int>(v);
-      } else if (key == "max_neighbors") {
-        c.limits.max_neighbors = positive<int>(v);
-      } else if (key == "max_conflict_tree_limit") {
-        c.limits.max_conflict_tree_limit = positive<int>(v);
-      } else if (key == "max_certify_limit") {
-        c.limits.max_certify_limit = positive<int>(v);
-      } else if (key == "max_improve_rounds") {
-        c.limits.max_improve_rounds = positive<int>(v);
-      } else {
-        throw std::runtime_error("unknown field");
-      }
-    } catch (const YAML::Exception& e) {
-      throw std::runtime_error(where() + e.what());
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error(where() + e.what());
-    }
-  }
-  return c;
-}
 
 struct Daemon::Impl {
   explicit Impl(DaemonConfig c);

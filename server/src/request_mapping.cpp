@@ -1,6 +1,23 @@
 #include "request_mapping.h"
 
+#include <optional>
+
 namespace mrmp::server {
+
+namespace {
+
+Agent agent_of(const std::string& id, const std::string& model, const std::optional<Pose>& base,
+               const Config& start, const Config& goal) {
+  Agent a;
+  a.id = id;
+  a.model = model;
+  if (base) a.base = *base;
+  a.start = start;
+  a.goal = goal;
+  return a;
+}
+
+}  // namespace
 
 std::variant<MappedRequest, WireError> map_request(const msg::TeamRequest& r, const Scenario& base,
                                                    const GoalMap& goals) {
@@ -12,20 +29,14 @@ std::variant<MappedRequest, WireError> map_request(const msg::TeamRequest& r, co
   sc.planner = base.planner;
 
   auto agent_from_goal = [&](const msg::RobotGoal& g) {
-    Agent a;
-    a.id = g.robot;
-    a.model = g.model;
-    if (g.base) a.base = *g.base;
-    a.start = g.start;
-    a.goal = g.goal;
     out.goal_sequences[g.robot] = g.sequence_number;
-    return a;
+    out.from_robot_goals = true;
+    return agent_of(g.robot, g.model, g.base, g.start, g.goal);
   };
   if (!r.team_id.empty()) {
     for (const auto& [key, g] : goals) {
       if (key.first == r.workspace && g.team_id == r.team_id) {
         sc.agents.push_back(agent_from_goal(g));
-        out.from_robot_goals = true;
       }
     }
     if (sc.agents.empty()) {
@@ -44,15 +55,8 @@ std::variant<MappedRequest, WireError> map_request(const msg::TeamRequest& r, co
             "robot '" + s.id + "' has published no goal in workspace '" + r.workspace + "'", s.id};
       }
       sc.agents.push_back(agent_from_goal(it->second));
-      out.from_robot_goals = true;
     } else {
-      Agent a;
-      a.id = s.id;
-      a.model = s.model;
-      if (s.base) a.base = *s.base;
-      a.start = s.start;
-      a.goal = s.goal;
-      sc.agents.push_back(std::move(a));
+      sc.agents.push_back(agent_of(s.id, s.model, s.base, s.start, s.goal));
     }
   }
   for (const Agent& a : sc.agents) {
