@@ -15,6 +15,7 @@ option(MRMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(MRMP_TSAN "Build with ThreadSanitizer (not with MRMP_SANITIZE)" OFF)
 option(MRMP_BUILD_TESTS "Build unit tests" ON)
 option(MRMP_BUILD_BENCH "Build Google Benchmarks" ON)
+option(MRMP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 set(MRMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-unused-parameter)
 if(MRMP_WERROR)
@@ -38,6 +39,10 @@ if(MRMP_TSAN)
   # not instrumented, so only races in mrmp's own code are reported.
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+
+if(MRMP_FUZZ)
+  include(tests/fuzz/instrument.cmake)  # before any library: instruments them all
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -71,4 +76,9 @@ add_subdirectory(server)
 if(MRMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# libFuzzer targets (tests/fuzz/README.md).
+if(MRMP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command (README.md): builds (Release) with warnings as errors and
 # runs every test, then builds with AddressSanitizer + UndefinedBehaviorSanitizer and runs
-# the unit tests again under them, then the two-thread tests under ThreadSanitizer.
+# the unit tests again under them, then the two-thread tests under ThreadSanitizer,
+# then the fuzz targets briefly (MRMP_SKIP_FUZZ=1 skips them).
 # Assumes deploy/install-deps.sh has run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,4 +35,15 @@ if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   cmake --build build-tsan -j"$jobs" --target mrmp_unit_tests
   TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build-tsan --output-on-failure -j"$jobs" \
     -R '^(CbsMpThreads|CbsConcurrent|TeamThreads|PortfolioGate|CbsMpPortfolio)\.'
+fi
+
+# libFuzzer targets (tests/fuzz/README.md): a clang-14 build of mrmp's
+# libraries instrumented for fuzzing under ASan + UBSan; each target replays
+# its regressions, then fuzzes for MRMP_FUZZ_SECONDS (20).
+# Fails on any crash, leak or timeout.
+if [ "${MRMP_SKIP_FUZZ:-0}" != "1" ]; then
+  CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DMRMP_FUZZ=ON -DMRMP_BUILD_TESTS=OFF -DMRMP_BUILD_BENCH=OFF
+  cmake --build build-fuzz -j"$jobs" --target mrmp_fuzzers
+  bash tests/fuzz/run.sh build-fuzz "${MRMP_FUZZ_SECONDS:-20}"
 fi

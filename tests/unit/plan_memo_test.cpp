@@ -138,6 +138,27 @@ TEST(PlanMemo, AStoredPlanThatNoLongerValidatesIsSearchedAgain) {
   EXPECT_TRUE(plan_on(sc, &set).stats.reused);
 }
 
+// Found by tests/fuzz (plan_memo target): validate_plan throws on a plan
+// without a usable sampling step; reuse_plan let that out of the request
+// instead of dropping the entry.
+TEST(PlanMemo, AStoredPlanTheValidatorCannotSampleIsSearchedAgain) {
+  const Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  RoadmapSet set(sc.workspace);
+  const Plan cold = plan_on(sc, &set);
+  ASSERT_EQ(cold.status, Status::kSolved);
+  auto entries = set.plans().entries();
+  ASSERT_EQ(entries.size(), 1u);
+  Plan damaged = entries[0].second;
+  damaged.time_step = 0.0;
+  set.plans().put(entries[0].first, damaged);
+
+  const Plan again = plan_on(sc, &set);
+  ASSERT_EQ(again.status, Status::kSolved);
+  EXPECT_FALSE(again.stats.reused);
+  test::expect_same_paths(cold, again);
+  EXPECT_TRUE(plan_on(sc, &set).stats.reused);
+}
+
 TEST(PlanMemo, KeepsAtMostItsCapacityOldestOut) {
   PlanMemo memo(2);
   Plan p;

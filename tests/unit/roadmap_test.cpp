@@ -473,6 +473,22 @@ TEST(Prm, StepsForShortAndExactSegments) {
   EXPECT_EQ(p.prm->steps_for(cfg({1, 1}), cfg({1, 3.05})), 21);
 }
 
+// Found by tests/fuzz (snapshot target): far-apart configurations (or a tiny
+// time step) made steps_for's double-to-int conversion overflow (UB).
+TEST(Prm, StepsForSaturatesAndNoEdgeIsThatLong) {
+  Planner p = make(room({}), shuttle(), 1, 0.1);
+  EXPECT_EQ(p.prm->steps_for(cfg({1, 1}), cfg({1, 1.61582e+151})), kMaxEdgeSteps);
+  EXPECT_EQ(p.prm->steps_for(cfg({1, 1}), cfg({1, 1 + 0.1 * (kMaxEdgeSteps - 1)})),
+            kMaxEdgeSteps - 1);
+
+  // 1e-9 s steps: a metre takes 1e9 of them, so the roadmap has vertices but no edges.
+  Planner tiny = make(room({}), shuttle(), 1, 1e-9);
+  EXPECT_EQ(tiny.prm->steps_for(cfg({1, 1}), cfg({2, 1})), kMaxEdgeSteps);
+  tiny.prm->grow(20);
+  EXPECT_GT(tiny.prm->roadmap().num_vertices(), 0);
+  EXPECT_EQ(tiny.prm->roadmap().num_edges(), 0);
+}
+
 TEST(Prm, EdgesAreSymmetricAndSimple) {
   Planner p = make(room(clutter()), shuttle(), 11);
   p.prm->grow(150);
@@ -842,6 +858,25 @@ TEST(LazyPrm, CheckWalkRemovesFailingEdgesUntilTheWallSplitsTheRoadmap) {
       EXPECT_EQ(r.vertex(v)[0] < 5.0, r.vertex(e.to)[0] < 5.0) << "edge " << v << "-" << e.to;
     }
   }
+}
+
+// Found by tests/fuzz (snapshot target): a restored vertex far outside the
+// bounds made the sample count's double-to-long conversion overflow (UB) in
+// check_motion during revalidation; check_edge computes it the same way.
+TEST(CheckEdge, MotionsTooLongToSampleAreInvalid) {
+  Planner p = make(room({}), shuttle(), 1, 0.1);
+  const Config a = cfg({1, 1});
+  for (const Config& far : {cfg({1, 9.58304e+38}), cfg({1, HUGE_VAL}), cfg({1, std::nan("")})}) {
+    EXPECT_FALSE(p.motion->check_motion(a, far));
+    EXPECT_FALSE(check_edge(*p.motion, a, far, 1, true));
+    EXPECT_FALSE(check_edge(*p.motion, a, far, 1, false));
+  }
+  // Ten configurations a step: past kMaxMotionChecks, refused before any is sampled.
+  const int too_many = static_cast<int>(kMaxMotionChecks / 10) + 1;
+  EXPECT_FALSE(p.motion->check_motion(a, cfg({2, 1}), too_many));
+  EXPECT_FALSE(check_edge(*p.motion, a, cfg({2, 1}), too_many, true));
+  EXPECT_TRUE(p.motion->check_motion(a, cfg({2, 1}), 10));
+  EXPECT_TRUE(check_edge(*p.motion, a, cfg({2, 1}), 10, true));
 }
 
 TEST(CheckEdge, SameVerdictAsCheckMotionOnRandomEdges) {

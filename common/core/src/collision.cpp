@@ -401,6 +401,8 @@ MotionValidator::MotionValidator(std::shared_ptr<const ValidityChecker> checker,
 bool MotionValidator::check_motion(const Config& a, const Config& b, int steps) const {
   const RobotModel& model = checker_->robot().model();
   const double reach = model.max_displacement(a, b);
+  // Also NaN: no float-to-int overflow, no unbounded sample list.
+  if (!(reach / resolution_ < kMaxMotionChecks) || steps > kMaxMotionChecks / 10) return false;
   const long n = std::max<long>(1, static_cast<long>(std::ceil(reach / resolution_)));
   std::vector<double> fractions;
   for (long i = 1; i < n; ++i) fractions.push_back(static_cast<double>(i) / static_cast<double>(n));

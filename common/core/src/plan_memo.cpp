@@ -1,5 +1,7 @@
 #include "mrmp/core/plan_memo.h"
 
+#include <stdexcept>
+
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/roadmap.h"
 #include "mrmp/core/signature.h"
@@ -123,7 +125,13 @@ std::optional<Plan> reuse_plan(const Team& team, const PlanContext& context) {
   const uint64_t key = request_fingerprint(team);
   std::optional<Plan> plan = memo.find(key);
   if (!plan) return std::nullopt;
-  if (plan->status != Status::kSolved || validate_plan(team.scenario(), *plan).violation) {
+  bool usable = plan->status == Status::kSolved;
+  try {
+    usable = usable && !validate_plan(team.scenario(), *plan).violation;
+  } catch (const std::invalid_argument&) {
+    usable = false;  // a damaged entry (no sampling step, too many samples): plan afresh
+  }
+  if (!usable) {
     memo.erase(key);
     return std::nullopt;
   }

@@ -276,6 +276,9 @@ bool check_edge(const MotionValidator& motion, const Config& a, const Config& b,
   const ValidityChecker& checker = motion.checker();
   const RobotModel& model = checker.robot().model();
   const double reach = model.max_displacement(a, b);
+  // As check_motion: too many configurations to check (or NaN) is invalid.
+  if (!(reach / motion.resolution() < kMaxMotionChecks) || steps > kMaxMotionChecks / 10)
+    return false;
   const long n = std::max<long>(1, static_cast<long>(std::ceil(reach / motion.resolution())));
   const long sub = 10L * steps;
   std::vector<double>& fr = s.fractions;
@@ -428,6 +431,7 @@ Config Prm::sample(uint64_t index) const {
 
 int Prm::steps_for(const Config& a, const Config& b) const {
   const double t = model().motion_time(a, b) / options_.time_step;
+  if (!(t < kMaxEdgeSteps)) return kMaxEdgeSteps;  // also NaN: no float-to-int overflow
   return std::max(1, static_cast<int>(std::ceil(t - 1e-9)));
 }
 
@@ -437,6 +441,7 @@ void Prm::link(int v) {
     if (u == v || roadmap_.has_edge(u, v)) continue;
     const Config& p = roadmap_.vertex(u);
     const int steps = steps_for(p, q);
+    if (steps >= kMaxEdgeSteps) continue;  // too long to be an edge (see kMaxEdgeSteps)
     if (lazy_edges_) {
       roadmap_.add_edge(u, v, steps, model().motion_time(p, q), false);
     } else if (check_edge(*motion_, p, q, steps, options_.clearance_certificates)) {

@@ -309,7 +309,9 @@ SpaceTimeResult space_time_astar(const SpaceTimeQuery& q) {
       result.stopped = true;
       return result;
     }
-    const auto [node, index] = open.top();
+    // Not a structured binding: lambdas capture those only from C++20 (clang refuses).
+    const Node node = open.top().first;
+    const int index = open.top().second;
     open.pop();
     if (!expanded.insert(key(node.vertex, node.g)).second) continue;
     ++result.expansions;

@@ -83,7 +83,8 @@ std::string check_payload(const RoadmapFile& file, const FileHeader& header) {
         e.from() == e.to())
       return "edge " + std::to_string(i) + " (" + std::to_string(e.from()) + ", " +
              std::to_string(e.to()) + ") is not an edge between " + std::to_string(n) + " vertices";
-    if (e.steps() < 1 || e.steps() > static_cast<uint32_t>(std::numeric_limits<int>::max()))
+    // Prm adds no edge of kMaxEdgeSteps or more (the searches add steps in ints).
+    if (e.steps() < 1 || e.steps() >= static_cast<uint32_t>(kMaxEdgeSteps))
       return "edge " + std::to_string(i) + " has " + std::to_string(e.steps()) + " steps";
     if (!std::isfinite(e.time()) || e.time() < 0.0)
       return "edge " + std::to_string(i) + " has time " + std::to_string(e.time());

@@ -92,10 +92,10 @@ MemoDecodeResult decode_plan_memo(std::string_view bytes, const std::string& wor
   for (const MemoPlan& m : file.plans()) {
     if (m.algorithm() > static_cast<uint32_t>(Algorithm::kDecoupledPrm) ||
         m.objective() > static_cast<uint32_t>(Objective::kMakespan) ||
-        !std::isfinite(m.time_step()) || !std::isfinite(m.cost()) ||
+        !std::isfinite(m.time_step()) || !(m.time_step() > 0.0) || !std::isfinite(m.cost()) ||
         !std::isfinite(m.lower_bound()))
       return failure(Corruption::kInconsistent,
-                     "a plan has an unknown enum or a non-finite number");
+                     "a plan has an unknown enum, a non-finite number or a time step <= 0");
     Plan p;
     p.status = Status::kSolved;
     p.algorithm = static_cast<Algorithm>(m.algorithm());

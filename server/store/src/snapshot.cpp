@@ -108,11 +108,22 @@ std::unique_ptr<Prm> restore_prm(const RoadmapSnapshot& snapshot,
     return nullptr;
   }
   Roadmap roadmap(model);
+  const ValidityChecker& checker = motion->checker();
   for (size_t i = 0; i < snapshot.vertices.size(); ++i) {
     const Config& q = snapshot.vertices[i].q;
     if (q.size() != model.dof()) {
       set_error(error, "vertex " + std::to_string(i) + " has " + std::to_string(q.size()) +
                            " coordinates, expected " + std::to_string(model.dof()));
+      return nullptr;
+    }
+    // Every vertex the Prm added was valid, so within the C-space and
+    // workspace bounds (revalidate() drops those that are not): a vertex
+    // outside them is damage, and far-off coordinates would overflow the
+    // step counts of the edges grown to it.
+    const Validity bounds = checker.check_bounds(q);
+    if (bounds != Validity::kValid) {
+      set_error(error, "vertex " + std::to_string(i) + " is not a configuration of the robot (" +
+                           to_string(bounds) + ")");
       return nullptr;
     }
     roadmap.add_vertex(q);
@@ -150,6 +161,13 @@ RevalidationReport revalidate(RoadmapSnapshot* snapshot, const MotionValidator& 
   vertices.reserve(snapshot->vertices.size());
   for (size_t i = 0; i < snapshot->vertices.size(); ++i) {
     SnapshotVertex& v = snapshot->vertices[i];
+    // A vertex stored valid is trusted, but only within the bounds (a cheap
+    // check): outside them it is damage, and the motions checked to it could
+    // be as long as its coordinates are large.
+    if (v.state == ElementState::kValid && checker.check_bounds(v.q) != Validity::kValid) {
+      ++report.vertices_dropped;
+      continue;
+    }
     if (v.state == ElementState::kUnknown && report.complete) {
       if (stop && stop()) {
         report.complete = false;

@@ -23,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -339,6 +340,41 @@ TEST_F(StoreTest, RestoreRefusesAnotherDimensionOrBadEdges) {
   EXPECT_TRUE(contains(error, "repeats")) << error;
 }
 
+// Found by tests/fuzz (snapshot target, tests/fuzz/regressions/snapshot/):
+// a vertex stored valid but far outside the bounds was restored, and the
+// first growth's edge to it overflowed its step count (UB in Prm::steps_for).
+TEST_F(StoreTest, RestoreRefusesAValidVertexOutsideTheBounds) {
+  std::string error;
+  RoadmapSnapshot far = snapshot();
+  ASSERT_GE(far.vertices.size(), 2u);
+  far.vertices[1].q[1] = 1.61582e+151;
+  EXPECT_EQ(restore_prm(far, setup().motion, &error), nullptr);
+  EXPECT_TRUE(contains(error, "vertex 1 is not a configuration")) << error;
+  EXPECT_TRUE(contains(error, "outside")) << error;
+
+  RoadmapSnapshot outside = snapshot();  // just past the room's wall
+  outside.vertices[0].q[0] = 10.5;
+  EXPECT_EQ(restore_prm(outside, setup().motion, &error), nullptr);
+  EXPECT_TRUE(contains(error, "vertex 0 is not a configuration")) << error;
+
+  // Found by the same target (regressions/snapshot/valid-vertex-far-away-
+  // revalidated-edge.roadmap): revalidating an unknown edge to such a vertex
+  // overflowed check_motion's sample count (UB). revalidate drops the vertex,
+  // stored valid or not, with its edges, and the rest restores and grows.
+  for (bool vertices_unknown : {false, true}) {
+    RoadmapSnapshot s = far;
+    mark_unknown(&s);
+    if (!vertices_unknown)
+      for (SnapshotVertex& v : s.vertices) v.state = ElementState::kValid;
+    const RevalidationReport report = revalidate(&s, *setup().motion);
+    EXPECT_EQ(report.vertices_dropped, 1);
+    EXPECT_EQ(s.vertices.size(), snapshot().vertices.size() - 1);
+    std::unique_ptr<Prm> restored = restore_prm(s, setup().motion, &error);
+    ASSERT_NE(restored, nullptr) << error;
+    restored->grow(20);
+  }
+}
+
 TEST_F(StoreTest, KeepsThePreviousSnapshotAndFallsBackToIt) {
   SnapshotStore store(dir_.path(), options_with(log_));
   RoadmapSnapshot first = snapshot(), second = snapshot();
@@ -548,6 +584,28 @@ TEST_F(StoreTest, InconsistentPayloadIsQuarantined) {
   ASSERT_TRUE(r.corruption.has_value());
   EXPECT_EQ(*r.corruption, Corruption::kInconsistent);
   EXPECT_TRUE(contains(r.message, "(3, 100000) is not an edge")) << r.message;
+}
+
+// An edge of kMaxEdgeSteps or more steps is no edge Prm makes (and would
+// overflow the searches' int step counts, or the motion check's sample list).
+TEST(FileFormat, AnEdgeOfTooManyStepsIsInconsistent) {
+  RoadmapSnapshot s;
+  s.dof = 2;
+  s.options.time_step = 0.1;
+  s.options.neighbors = 4;
+  s.vertices = {{cfg({1, 1}), ElementState::kValid}, {cfg({2, 1}), ElementState::kValid}};
+  for (int steps : {kMaxEdgeSteps - 1, kMaxEdgeSteps, std::numeric_limits<int>::max()}) {
+    s.edges = {{0, 1, steps, 1.0, ElementState::kValid}};
+    std::string bytes, error;
+    ASSERT_TRUE(encode_file(s, &bytes, &error)) << error;
+    const DecodeResult r = decode_file(bytes, uint64_t{1} << 20);
+    if (steps < kMaxEdgeSteps) {
+      EXPECT_TRUE(r.snapshot) << r.message;
+    } else {
+      EXPECT_EQ(r.corruption, Corruption::kInconsistent) << steps;
+      EXPECT_TRUE(contains(r.message, "steps")) << r.message;
+    }
+  }
 }
 
 TEST_F(StoreTest, EverySingleBitFlipIsCaught) {
@@ -1160,6 +1218,21 @@ TEST(PlanMemoFile, EveryDamageIsCaught) {
       ASSERT_FALSE(decode_plan_memo(flipped, "store-test", cap).entries)
           << "byte " << i << " bit " << bit;
     }
+  }
+}
+
+// Found by tests/fuzz (plan_memo target, tests/fuzz/regressions/plan_memo/):
+// a plan with a time step <= 0 decoded, and validate_plan, which reuse_plan
+// runs on it, threw std::invalid_argument.
+TEST(PlanMemoFile, RefusesAPlanWithATimeStepThatIsNotPositive) {
+  for (double dt : {0.0, -0.0, -5.65455e-28, -0.1}) {
+    MemoEntries in = sample_memo();
+    in[1].second.time_step = dt;
+    const MemoDecodeResult r =
+        decode_plan_memo(encode_plan_memo("store-test", in), "store-test", uint64_t{1} << 20);
+    EXPECT_FALSE(r.entries) << dt;
+    EXPECT_EQ(r.corruption, Corruption::kInconsistent) << dt;
+    EXPECT_TRUE(contains(r.message, "time step")) << r.message;
   }
 }
 

@@ -167,10 +167,16 @@ class ValidityChecker {
   mutable std::vector<std::unique_ptr<Scratch>> pool_;
 };
 
+// The most configurations a motion check samples: a segment that would need
+// more (far-apart or non-finite endpoints, or a huge number of time steps) is
+// refused unchecked, as invalid.
+constexpr long kMaxMotionChecks = 1L << 24;
+
 // Checks straight C-space segments. The step is chosen so that no point of the
 // robot moves more than `resolution` metres between two checked configurations;
 // segments that take a whole number of time steps are also checked at every
-// tenth of a step, the instants at which plans are validated.
+// tenth of a step, the instants at which plans are validated. Segments that
+// need more than kMaxMotionChecks configurations are invalid.
 class MotionValidator {
  public:
   MotionValidator(std::shared_ptr<const ValidityChecker> checker, double resolution);

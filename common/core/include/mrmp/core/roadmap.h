@@ -149,6 +149,11 @@ struct StepsToGoal {
   int max_steps = 0;  // over reachable vertices
 };
 
+// The most time steps a roadmap edge may take: Prm::steps_for saturates here
+// (far-apart configurations or a tiny time step would overflow an int) and
+// Prm adds no edge that long.
+constexpr int kMaxEdgeSteps = 1 << 20;
+
 // Seeded uniform-sampling PRM with k-nearest connection. Sample i is a pure
 // function of (seed, i), so a roadmap can be resumed from (seed, samples drawn).
 class Prm {
@@ -198,6 +203,7 @@ class Prm {
   const RobotModel& model() const { return motion_->checker().robot().model(); }
   const PrmOptions& options() const { return options_; }
   uint64_t samples_drawn() const { return samples_drawn_; }
+  // Time steps of the straight motion a -> b at full speed: at least 1, at most kMaxEdgeSteps.
   int steps_for(const Config& a, const Config& b) const;
   // Reverse Dijkstra from `goal`, cached per goal until the roadmap changes, so
   // that conflict-tree nodes, re-runs and later requests share it. Thread-safe.

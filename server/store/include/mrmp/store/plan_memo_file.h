@@ -43,7 +43,7 @@ struct MemoDecodeResult {
 };
 
 // Checks size, magic, version, header CRC, length, payload CRC, parse, schema
-// version, workspace name and finite numbers. Never throws.
+// version, workspace name, finite numbers and positive time steps. Never throws.
 MemoDecodeResult decode_plan_memo(std::string_view bytes, const std::string& workspace,
                                   uint64_t max_bytes);
 

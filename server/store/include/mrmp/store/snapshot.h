@@ -89,7 +89,8 @@ RoadmapSnapshot snapshot_of(const Prm& prm, const std::string& agent_id = "");
 // the caller through the signatures) from `snapshot`, with the snapshot's
 // sampler state, so that it grows exactly as the original would have.
 // Returns nullptr and sets *error when the snapshot has unknown elements (call
-// revalidate() first), the wrong number of degrees of freedom, or bad indices.
+// revalidate() first), the wrong number of degrees of freedom, a vertex outside
+// the C-space or workspace bounds (ValidityChecker::check_bounds), or bad indices.
 std::unique_ptr<Prm> restore_prm(const RoadmapSnapshot& snapshot,
                                  std::shared_ptr<const MotionValidator> motion,
                                  std::string* error = nullptr);
@@ -107,7 +108,9 @@ struct RevalidationReport {
 // Checks every kUnknown vertex (configuration validity) and edge (motion) with
 // `motion`, drops the invalid ones (and the edges of dropped vertices),
 // renumbers the remaining vertices in their order and marks what was checked
-// kValid. kValid elements are trusted. `stop` is polled between checks.
+// kValid. kValid elements are trusted, except a kValid vertex outside the
+// C-space or workspace bounds, which is dropped (damage). `stop` is polled
+// between checks.
 RevalidationReport revalidate(RoadmapSnapshot* snapshot, const MotionValidator& motion,
                               const StopFn& stop = nullptr);
 
