@@ -37,6 +37,11 @@ mrmp_add_fuzzer(snapshot snapshot_fuzzer.cpp mrmp_store mrmp_store_proto mrmp_io
 mrmp_add_fuzzer(plan_memo plan_memo_fuzzer.cpp mrmp_store mrmp_store_proto mrmp_io)
 # (d) plan JSON: mrmp::io::plan_from_json, then validate_plan (`mrmp validate`).
 mrmp_add_fuzzer(plan_json plan_json_fuzzer.cpp mrmp_io)
+# (e) a workspace sample as received from DDS: the daemon's intake
+# (mrmp::server::parse_workspace_sample: ids, sizes, paths, revision, parse).
+mrmp_add_fuzzer(workspace_bundle workspace_bundle_fuzzer.cpp mrmp_daemon)
+# (f) the daemon's request resolver: check_request_ids, map_request, check_request.
+mrmp_add_fuzzer(request request_fuzzer.cpp mrmp_daemon)
 
 # Writes the snapshot and plan-memo seeds of corpus/ (see README.md).
 add_executable(mrmp_fuzz_make_seeds make_seeds.cpp)

@@ -105,7 +105,6 @@ class TeamClient {
 
  private:
   std::string client_id_;
-  long counter_ = 0;
   dds::Participant participant_;
 
   dds::Topic<mrmp_msg_RequestStatus> status_topic_;
