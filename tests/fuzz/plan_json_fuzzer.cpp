@@ -30,33 +30,11 @@ bool finite_scalars(const Plan& p) {
   return true;
 }
 
-// Open (README.md, "Open crashes"; regressions/plan_json/open/):
-// plan_from_json reads the integer stats with json::value<int or long>, which
-// converts a JSON number that is a double beyond the integer's range (e.g.
-// 77777777777777777777) with a cast that is undefined behaviour.
-bool stats_integer_out_of_range(const json& j) {
-  if (!j.is_object() || !j.contains("stats") || !j["stats"].is_object()) return false;
-  const json& s = j["stats"];
-  auto too_big = [](const json& v) {
-    if (!v.is_number_float()) return false;
-    const double x = v.get<double>();
-    return !(x > -2147483648.0 && x < 2147483648.0);  // the int fields' range
-  };
-  for (const char* key : {"conflict_tree_nodes", "roadmap_growths", "conflict_tree_generated",
-                          "low_level_expansions", "portfolio_member"})
-    if (s.contains(key) && too_big(s[key])) return true;
-  if (s.contains("roadmap_vertices") && s["roadmap_vertices"].is_object())
-    for (const auto& item : s["roadmap_vertices"].items())
-      if (too_big(item.value())) return true;
-  return false;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const json j = json::parse(data, data + size, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return 0;
-  if (stats_integer_out_of_range(j) && fuzz::tolerate("plan-json-stats-integer-cast")) return 0;
   Plan plan;
   try {
     plan = io::plan_from_json(j);

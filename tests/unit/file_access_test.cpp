@@ -170,3 +170,30 @@ TEST(ScenarioLoaderFuzz, ANonScalarMapKeyIsAScenarioError) {
 
 }  // namespace
 }  // namespace mrmp::io
+
+#include "mrmp/io/plan_json.h"
+
+namespace mrmp::io {
+namespace {
+
+// Found by the plan_json fuzzer: an integer of stats beyond its type's range
+// was cast from the double it parsed as (undefined behaviour).
+TEST(PlanJson, StatsIntegersBeyondTheirRangeAreRefused) {
+  const auto base = nlohmann::json::parse(R"({"status":"infeasible","time_step":1,"agents":[]})");
+  for (const char* stats : {R"({"conflict_tree_generated": 77777777777777777777})",
+                            R"({"roadmap_growths": 4294967296})", R"({"conflict_tree_nodes": 1.5})",
+                            R"({"roadmap_vertices": {"a": 1e300}})"}) {
+    auto j = base;
+    j["stats"] = nlohmann::json::parse(stats);
+    EXPECT_THROW(plan_from_json(j), std::runtime_error) << stats;
+  }
+  auto j = base;
+  j["stats"] =
+      nlohmann::json::parse(R"({"conflict_tree_nodes": 12, "roadmap_vertices": {"a": 3}})");
+  const Plan p = plan_from_json(j);
+  EXPECT_EQ(p.stats.conflict_tree_nodes, 12);
+  EXPECT_EQ(p.stats.roadmap_vertices.at("a"), 3);
+}
+
+}  // namespace
+}  // namespace mrmp::io

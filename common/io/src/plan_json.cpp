@@ -1,6 +1,7 @@
 #include "mrmp/io/plan_json.h"
 
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace mrmp::io {
@@ -45,6 +46,26 @@ json plan_to_json(const Plan& plan) {
 }
 
 namespace {
+
+// An integer field of `j`: absent gives `fallback`; anything but an integer
+// that fits T is an error (nlohmann would cast a huge number, parsed as a
+// double, to T: undefined behaviour).
+template <class T>
+T count(const json& j, const char* key, T fallback) {
+  if (!j.contains(key)) return fallback;
+  const json& v = j[key];
+  if (v.is_number_integer()) {
+    if (v.is_number_unsigned()) {
+      const auto u = v.get<uint64_t>();
+      if (u <= static_cast<uint64_t>(std::numeric_limits<T>::max())) return static_cast<T>(u);
+    } else {
+      const auto i = v.get<int64_t>();
+      if (i >= std::numeric_limits<T>::min() && i <= std::numeric_limits<T>::max())
+        return static_cast<T>(i);
+    }
+  }
+  throw std::runtime_error(std::string("stats.") + key + ": expected an integer within range");
+}
 
 const json& field(const json& j, const char* name, const std::string& where) {
   if (!j.is_object() || !j.contains(name))
@@ -106,18 +127,22 @@ Plan plan_from_json(const json& j) {
   if (j.contains("stats") && j["stats"].is_object()) {
     const json& s = j["stats"];
     p.stats.planning_time_s = s.value("planning_time_s", 0.0);
-    p.stats.conflict_tree_nodes = s.value("conflict_tree_nodes", 0L);
-    p.stats.roadmap_growths = s.value("roadmap_growths", 0);
-    p.stats.conflict_tree_generated = s.value("conflict_tree_generated", 0L);
-    p.stats.low_level_expansions = s.value("low_level_expansions", 0L);
+    p.stats.conflict_tree_nodes = count<long>(s, "conflict_tree_nodes", 0);
+    p.stats.roadmap_growths = count<int>(s, "roadmap_growths", 0);
+    p.stats.conflict_tree_generated = count<long>(s, "conflict_tree_generated", 0);
+    p.stats.low_level_expansions = count<long>(s, "low_level_expansions", 0);
     p.stats.low_level_s = s.value("low_level_s", 0.0);
     p.stats.conflict_detection_s = s.value("conflict_detection_s", 0.0);
     p.stats.roadmap_growth_s = s.value("roadmap_growth_s", 0.0);
     p.stats.improve_s = s.value("improve_s", 0.0);
-    p.stats.portfolio_member = s.value("portfolio_member", -1);
+    p.stats.portfolio_member = count<int>(s, "portfolio_member", -1);
     p.stats.reused = s.value("reused", false);
-    if (s.contains("roadmap_vertices"))
-      p.stats.roadmap_vertices = s["roadmap_vertices"].get<std::map<std::string, long>>();
+    if (s.contains("roadmap_vertices")) {
+      const json& v = s["roadmap_vertices"];
+      if (!v.is_object()) throw std::runtime_error("stats.roadmap_vertices: expected an object");
+      for (const auto& [id, n] : v.items())
+        p.stats.roadmap_vertices[id] = count<long>(v, id.c_str(), 0);
+    }
   }
   return p;
 }
