@@ -12,7 +12,7 @@ namespace mrmp::server {
 
 struct DaemonConfig {
   std::string server_id;                     // default: mrmpd-<hostname>-<pid>
-  std::vector<std::string> workspace_files;  // YAML, the FORMATS.md schema
+  std::vector<std::string> workspace_files;  // YAML, the docs/formats.md schema
   // Roadmaps, plan memos, the workspaces received over DDS, the epoch; held
   // by one daemon at a time. Empty: default_state_dir() (state_dir.h).
   std::string state_dir;

@@ -45,7 +45,7 @@ void expect_config_near(const Config& actual, const Config& expected, double tol
   }
 }
 
-// The crane of FORMATS.md: a z-axis joint carrying a 2 m boom, then a y-axis
+// The crane of docs/formats.md: a z-axis joint carrying a 2 m boom, then a y-axis
 // joint at the boom's end carrying a 1 m hanging link.
 std::vector<Joint> crane_joints() {
   Joint j0;

@@ -136,7 +136,7 @@ TEST(ScenarioLoader, BaseTextParses) {
 
   EXPECT_DOUBLE_EQ(sc.planner.time_step, 0.2);
   EXPECT_EQ(sc.planner.seed, 5u);
-  // Defaults for what the file does not give (FORMATS.md).
+  // Defaults for what the file does not give (docs/formats.md).
   EXPECT_EQ(sc.planner.algorithm, Algorithm::kCbsMp);
   EXPECT_EQ(sc.planner.objective, Objective::kSumOfCosts);
   EXPECT_EQ(sc.planner.conflict_tree_limit, 64);

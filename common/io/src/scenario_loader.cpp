@@ -264,7 +264,7 @@ std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string&
     std::vector<Joint> joints;
     std::vector<Shape> base_shapes;
     if (n["urdf"] && n["joints"]) r.fail(n, p, "give either joints or urdf, not both");
-    // Optional beyond FORMATS.md: a chain's fixed base shapes (a pedestal),
+    // Optional beyond docs/formats.md: a chain's fixed base shapes (a pedestal),
     // which a URDF gives as its base link's collision shapes.
     if (n["geometry"]) {
       if (n["urdf"])

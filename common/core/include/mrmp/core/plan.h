@@ -1,4 +1,4 @@
-// A team plan: per-agent timed waypoints, status and statistics (FORMATS.md "Plan").
+// A team plan: per-agent timed waypoints, status and statistics (docs/formats.md "Plan").
 #pragma once
 
 #include <map>
@@ -39,7 +39,7 @@ struct PlanStats {
   long conflict_tree_nodes = 0;
   int roadmap_growths = 0;
   std::map<std::string, long> roadmap_vertices;
-  // Beyond FORMATS.md's fields: where the time went.
+  // Beyond docs/formats.md's fields: where the time went.
   long conflict_tree_generated = 0;
   long low_level_expansions = 0;
   double low_level_s = 0.0;

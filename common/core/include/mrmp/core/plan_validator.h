@@ -1,4 +1,4 @@
-// An independent check of a plan against its scenario (FORMATS.md "Plan"). It
+// An independent check of a plan against its scenario (docs/formats.md "Plan"). It
 // re-derives motion, wrapping and geometry on its own and uses FCL only at the
 // narrow-phase level, so that a bug in the planner's collision code cannot hide
 // itself by also being the validator's.

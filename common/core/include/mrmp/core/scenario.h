@@ -59,7 +59,7 @@ struct PlannerOptions {
   double time_limit = 60.0;
   bool allow_wait = false;
   uint64_t seed = 1;
-  // Roadmap construction (optional fields beyond FORMATS.md).
+  // Roadmap construction (optional fields beyond docs/formats.md).
   int roadmap_samples = 200;   // initial samples per roadmap
   int growth_samples = 200;    // samples added per growth round
   int neighbors = 10;          // k of the k-nearest connection

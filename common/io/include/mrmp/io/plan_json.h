@@ -1,4 +1,4 @@
-// Plan files (FORMATS.md "Plan") with nlohmann-json.
+// Plan files (docs/formats.md "Plan") with nlohmann-json.
 #pragma once
 
 #include <nlohmann/json.hpp>

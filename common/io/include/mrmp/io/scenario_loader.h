@@ -1,4 +1,4 @@
-// Reads scenario files (FORMATS.md "Scenario") into mrmp::Scenario.
+// Reads scenario files (docs/formats.md "Scenario") into mrmp::Scenario.
 #pragma once
 
 #include <stdexcept>

@@ -1,4 +1,4 @@
-// Writes a Scenario as a scenario file (FORMATS.md "Scenario"), so that a
+// Writes a Scenario as a scenario file (docs/formats.md "Scenario"), so that a
 // scenario built in code (the paper's, in `mrmp bench paper`) can be planned,
 // validated and shared with the command-line tools.
 #pragma once
