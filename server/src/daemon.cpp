@@ -113,6 +113,8 @@ std::vector<msg::RoadmapInfo> roadmap_info_of(const RoadmapSet& set) {
 
 struct Daemon::Impl {
   explicit Impl(DaemonConfig c);
+  ~Impl() { stop_intake(); }  // if run() never got to shutdown()
+  void stop_intake();
 
   DaemonConfig config;
   StateDirLock state_lock;  // before anything else: a second daemon stops here
@@ -848,13 +850,17 @@ void Daemon::Impl::publish_server_status() {
   }
 }
 
-void Daemon::Impl::shutdown() {
+void Daemon::Impl::stop_intake() {
   {
     std::lock_guard<std::mutex> lock(intake_mutex);
     intake_closing = true;
   }
   intake_cv.notify_all();
   if (intake_thread.joinable()) intake_thread.join();
+}
+
+void Daemon::Impl::shutdown() {
+  stop_intake();
   std::vector<std::shared_ptr<Job>> queued;
   {
     std::lock_guard<std::mutex> lock(queue_mutex);
