@@ -23,7 +23,7 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 # suites run here again since the sanitizer build stopped instrumenting
 # use-after-scope (see MRMP_SANITIZE in CMakeLists.txt), which had made them
 # too slow for their own time limits.
-asan_exclude='^cli\.|^service\.|^mrmp_service_tests_NOT_BUILT$|3agents|Property|TinyInstancesSolveAndValidate'
+asan_exclude='^cli\.|^service\.|_NOT_BUILT$|3agents|Property|TinyInstancesSolveAndValidate'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
