@@ -55,3 +55,11 @@ if(EXISTS "${MRMP_MAPF_DATA}/empty-32-32.map")
   add_test(NAME cli.mapf_smoke COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DDATA=${MRMP_MAPF_DATA}
            -DWORK=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mapf_smoke.cmake)
 endif()
+
+# `mrmp bench soak` in short (CI smoke): a real mrmpd over loopback DDS, one
+# SIGKILL and restart (docs/soak.md).
+add_test(NAME cli.bench_soak_smoke
+  COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DMRMPD=$<TARGET_FILE:mrmpd>
+          -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-soak-smoke
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_soak_smoke.cmake)
+set_tests_properties(cli.bench_soak_smoke PROPERTIES TIMEOUT 120 LABELS service)

@@ -4,6 +4,9 @@
 
 namespace mrmp::cli {
 
+// bench_soak.cpp (declared here: commands.h is shared).
+void add_bench_soak(CLI::App& bench, int* exit_code);
+
 void add_bench_command(CLI::App& app, int* exit_code) {
   auto* bench =
       app.add_subcommand("bench", "Run a benchmark; prints a table, can write CSV and plots");
@@ -12,6 +15,7 @@ void add_bench_command(CLI::App& app, int* exit_code) {
   add_bench_paper(*bench, exit_code);
   add_bench_prm(*bench, exit_code);
   add_bench_service(*bench, exit_code);
+  add_bench_soak(*bench, exit_code);
   add_bench_warm(*bench, exit_code);
 }
 
