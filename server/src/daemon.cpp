@@ -232,17 +232,22 @@ Daemon::Impl::Impl(DaemonConfig c)
                                     static_cast<long>(config.liveliness_lease_s * 1000)))),
       ping_topic(participant, dds::ping_qos()),
       pong_topic(participant, dds::ping_qos()),
-      // Every reader's cache is bounded (samples, instances, per instance),
-      // whatever the writers send.
+      // Every reader's sample cache is bounded, whatever the writers send.
+      // Instances are not: each request id stays an instance while its
+      // writer lives, and at a max_instances limit Cyclone 0.10 blocks its
+      // receive thread, so the daemon stopped hearing anyone after 1024
+      // request ids (found by mrmp bench soak).
       workspace_reader(participant, workspace_topic,
-                       dds::Qos(dds::workspace_qos()).resource_limits(4, 64, 1)),
+                       dds::Qos(dds::workspace_qos()).resource_limits(4, DDS_LENGTH_UNLIMITED, 1)),
       goal_reader(participant, goal_topic,
-                  dds::Qos(dds::robot_goal_qos()).resource_limits(4096, 4096, 1)),
-      request_reader(participant, request_topic,
-                     dds::Qos(dds::team_request_qos()).resource_limits(1024, 1024, 16)),
+                  dds::Qos(dds::robot_goal_qos()).resource_limits(4096, DDS_LENGTH_UNLIMITED, 1)),
+      request_reader(
+          participant, request_topic,
+          dds::Qos(dds::team_request_qos()).resource_limits(1024, DDS_LENGTH_UNLIMITED, 16)),
       cancel_reader(participant, cancel_topic,
-                    dds::Qos(dds::cancel_qos()).resource_limits(1024, 1024, 1)),
-      ping_reader(participant, ping_topic, dds::Qos(dds::ping_qos()).resource_limits(256, 256, 1)),
+                    dds::Qos(dds::cancel_qos()).resource_limits(1024, DDS_LENGTH_UNLIMITED, 1)),
+      ping_reader(participant, ping_topic,
+                  dds::Qos(dds::ping_qos()).resource_limits(256, DDS_LENGTH_UNLIMITED, 1)),
       plan_writer(participant, plan_topic, dds::plan_qos()),
       status_writer(participant, status_topic, dds::request_status_qos()),
       server_writer(participant, server_topic,
