@@ -10,6 +10,7 @@
 #include <iostream>
 #include <thread>
 
+#include "bench_stats.h"
 #include "commands.h"
 #include "daemon_link.h"
 #include "mrmp/io/scenario_loader.h"
@@ -30,14 +31,6 @@ struct ServiceBenchArgs {
   double server_timeout = 5.0;
 };
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())

@@ -32,6 +32,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bench_stats.h"
 #include "commands.h"
 #include "daemon_link.h"
 #include "mrmp/client/clients.h"
@@ -76,14 +77,6 @@ double now_s(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 uint64_t mix(uint64_t a, uint64_t b) {
   uint64_t h = 1469598103934665603ULL;
