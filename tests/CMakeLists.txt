@@ -63,3 +63,19 @@ add_test(NAME cli.bench_soak_smoke
           -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bench-soak-smoke
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_soak_smoke.cmake)
 set_tests_properties(cli.bench_soak_smoke PROPERTIES TIMEOUT 120 LABELS service)
+
+# The hostile-input suite (tests/hostile/README.md, issue 32): crafted YAML,
+# numbers, geometry, meshes, URDFs, plans and file types through the mrmp CLI,
+# each under a 1 GiB address-space cap and its time_limit + 2 s. One test per
+# class so that a failure names its class. Not in the sanitizer builds (the
+# CLI is not built there, and ASan cannot run under an address-space cap).
+if(NOT MRMP_SANITIZE AND NOT MRMP_TSAN)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  foreach(class yaml numbers geometry mesh urdf plan files cli)
+    add_test(NAME hostile.${class}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_hostile.py
+              --mrmp $<TARGET_FILE:mrmp> --class ${class}
+              --work ${CMAKE_CURRENT_BINARY_DIR}/hostile/${class})
+    set_tests_properties(hostile.${class} PROPERTIES TIMEOUT 900 LABELS hostile)
+  endforeach()
+endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the fuzz targets of a MRMP_FUZZ build one after the other (README.md):
 # first replays each target's regressions/<target>/ reproducers, then fuzzes it
-# for SECONDS from corpus/<target>/ (with dict/<target>.dict if there is one).
+# for SECONDS from corpus/<target>/ (with dict/<target>.dict if there is one)
+# and the hostile-input suite's files (tests/hostile/files) as extra seeds.
 # Exits 1 if any reproducer or fuzzing run crashed, leaked, timed out or ran
 # out of memory; crash inputs are kept in BUILD_DIR/fuzz-work/<target>/.
 # Known open crashes are let pass unless MRMP_FUZZ_STRICT=1 (README.md).
@@ -40,6 +41,30 @@ for t in "${targets[@]}"; do
   mkdir -p "$work/corpus"
   dict=()
   [ -f "tests/fuzz/dict/$t.dict" ] && dict=("-dict=tests/fuzz/dict/$t.dict")
+  # The hostile-input suite's files (tests/hostile, issue 32) as extra seeds,
+  # copied fresh into $work/hostile-seeds (files of 64 KiB or more are left
+  # out, so that they do not raise libFuzzer's max_len): its YAML cases for
+  # scenario, its plans for plan_json, and its YAML cases wrapped in the
+  # target's input layout for workspace_bundle.
+  hostile=()
+  seeds="$work/hostile-seeds"
+  rm -rf "$seeds"
+  mkdir -p "$seeds"
+  case "$t" in
+    scenario) find tests/hostile/files -type f -name '*.yaml' -size -64k -exec cp -t "$seeds" {} + ;;
+    plan_json) find tests/hostile/files -type f -name '*.json' -size -64k -exec cp -t "$seeds" {} + ;;
+    workspace_bundle)
+      # FuzzedDataProvider: the name from the front (ended by a backslash and
+      # another character), then from the back: the file count (0), "honest"
+      # (1: the revision is made to match) and 8 bytes of claimed revision;
+      # the rest is the document.
+      while IFS= read -r f; do
+        { printf 'h-%s\\x' "$(basename "$f" .yaml)"; cat "$f"; printf '\0\0\0\0\0\0\0\0\1\0'; } \
+          > "$seeds/$(basename "$f" .yaml).bin"
+      done < <(find tests/hostile/files -type f -name '*.yaml' -size -64k)
+      ;;
+  esac
+  [ -n "$(ls -A "$seeds")" ] && hostile=("$seeds")
 
   # Fixed crashes must stay fixed (regressions/<t>/open/ holds reproducers of
   # crashes not fixed yet: not replayed).
@@ -58,7 +83,7 @@ for t in "${targets[@]}"; do
   # shellcheck disable=SC2086
   "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$work/" "${dict[@]}" ${MRMP_FUZZ_FLAGS:-} \
-    "$work/corpus" "tests/fuzz/corpus/$t" > "$work/fuzz.log" 2>&1
+    "$work/corpus" "tests/fuzz/corpus/$t" "${hostile[@]}" > "$work/fuzz.log" 2>&1
   rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/fuzz.log" | tail -n 1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/fuzz.log" | tail -n 1)

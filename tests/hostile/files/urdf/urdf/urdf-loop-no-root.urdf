@@ -1,0 +1,33 @@
+<?xml version="1.0"?>
+<robot name="hostile_arm">
+  <link name="a">
+    <collision><origin xyz="0.25 0 0" rpy="0 0 0"/><geometry><box size="0.5 0.1 0.1"/></geometry></collision>
+  </link>
+  <link name="b">
+    <collision><origin xyz="0.25 0 0" rpy="0 0 0"/><geometry><box size="0.5 0.1 0.1"/></geometry></collision>
+  </link>
+  <link name="c">
+    <collision><origin xyz="0.25 0 0" rpy="0 0 0"/><geometry><box size="0.5 0.1 0.1"/></geometry></collision>
+  </link>
+  <joint name="j_ab" type="revolute">
+    <parent link="a"/>
+    <child link="b"/>
+    <origin xyz="0 0 0.3" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1.0"/>
+  </joint>
+  <joint name="j_bc" type="revolute">
+    <parent link="b"/>
+    <child link="c"/>
+    <origin xyz="0 0 0.3" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1.0"/>
+  </joint>
+  <joint name="j_ca" type="revolute">
+    <parent link="c"/>
+    <child link="a"/>
+    <origin xyz="0 0 0.3" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1.0"/>
+  </joint>
+</robot>

@@ -1,0 +1,2 @@
+- workspace
+- robot_models
