@@ -180,6 +180,14 @@ def gen_big_mesh(d):
     return [write(os.path.join(d, "big-mesh.yaml"), text)]
 
 
+def gen_abs_mesh_remote(d):
+    mesh = write(os.path.join(d, "cube.stl"),
+                 open(os.path.join(FILES, "mesh", "meshes", "cube.stl")).read())
+    text = BASE.replace("    - {shape: box, size: [1, 1, 1], pose: {xyz: [3, 2, 0.5]}}",
+                        "    - {shape: mesh, file: %s, pose: {xyz: [3, 2, 0.5]}}" % mesh)
+    return [write(os.path.join(d, "absolute-mesh.yaml"), text)]
+
+
 def urdf_chain(n_joints, unused=0):
     out = ['<?xml version="1.0"?>\n<robot name="long">\n']
     out.append('<link name="base_link"/>\n')

@@ -21,3 +21,16 @@ target_compile_definitions(mrmp_security_tests PRIVATE
 add_dependencies(mrmp_security_tests mrmpd mrmp)
 gtest_discover_tests(mrmp_security_tests TEST_PREFIX "service.security." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 LABELS "service;security")
+
+# Issue 32: the hostile-input suite (tests/hostile/cases.tsv) through a live
+# mrmpd over loopback DDS, one test (and one daemon) per class.
+add_executable(mrmp_hostile_service_tests hostile_service_test.cpp)
+target_link_libraries(mrmp_hostile_service_tests PRIVATE mrmp_client mrmp_io yaml-cpp
+  GTest::gtest GTest::gtest_main)
+target_compile_options(mrmp_hostile_service_tests PRIVATE ${MRMP_WARNINGS})
+target_compile_definitions(mrmp_hostile_service_tests PRIVATE
+  MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRMP_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  MRMPD_PATH="$<TARGET_FILE:mrmpd>" MRMP_PATH="$<TARGET_FILE:mrmp>")
+add_dependencies(mrmp_hostile_service_tests mrmpd mrmp)
+gtest_discover_tests(mrmp_hostile_service_tests TEST_PREFIX "service.hostile." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 900 LABELS "service;hostile")
