@@ -413,18 +413,23 @@ TEST_F(PlanValidatorBoxTeam, WaypointViolationStopsSamplingAtItsTime) {
   EXPECT_EQ(r.samples, 100);
 }
 
-TEST_F(PlanValidatorBoxTeam, RejectsBadInputs) {
+TEST_F(PlanValidatorBoxTeam, RejectsBadInputsAsViolations) {
+  // Unusable input is a typed violation naming its field, never an exception.
   ValidationOptions o;
   o.sample_dt = -1;
-  EXPECT_THROW(run(o), std::invalid_argument);
+  EXPECT_EQ(first(run(o)).kind, "invalid_options");
+  EXPECT_NE(first(run(o)).message.find("sample_dt"), std::string::npos);
   o = {};
   o.tolerance = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(run(o), std::invalid_argument);
+  EXPECT_EQ(first(run(o)).kind, "invalid_options");
+  EXPECT_NE(first(run(o)).message.find("tolerance"), std::string::npos);
   plan.time_step = 0;
-  EXPECT_THROW(run(), std::invalid_argument);
+  EXPECT_EQ(first(run()).kind, "invalid_plan");
+  EXPECT_NE(first(run()).message.find("time_step"), std::string::npos);
   plan.time_step = 0.1;
   scenario.agents[1].model = "nope";
-  EXPECT_THROW(run(), std::invalid_argument);
+  EXPECT_EQ(first(run()).kind, "invalid_scenario");
+  EXPECT_NE(first(run()).message.find("agents[1].model"), std::string::npos);
 }
 
 // --- A planar AGV turning on the spot next to the x = 0 wall. Its 0.8 x 0.6

@@ -11,6 +11,7 @@
 
 #include "mrmp/core/cbs.h"
 #include "mrmp/core/conflict_detection.h"
+#include "mrmp/core/input_checks.h"
 #include "mrmp/core/portfolio.h"
 #include "mrmp/core/space_time_search.h"
 
@@ -271,8 +272,10 @@ class RoadmapEnvironment {
     // on after it, and may make that way longer: they get twice the slack. (A
     // walk longer still is not found; the focal search phase that makes these
     // constraints is not complete anyway, see first_conflict.)
-    q.max_step = std::max(q.goal_hold_from, last_constraint_step) +
-                 (from_cs.empty() ? 1 : 2) * h->max_steps + 1;
+    // Never past kMaxPlanSteps (input_checks.h): the plan's discretization cap.
+    q.max_step = static_cast<int>(
+        std::min<long>(kMaxPlanSteps, std::max<long>(q.goal_hold_from, last_constraint_step) +
+                                          (from_cs.empty() ? 1L : 2L) * h->max_steps + 1));
     q.stop = [this] { return stop_.stop() || abandon_.load(std::memory_order_relaxed); };
     q.suboptimality = suboptimality_;
     // A kTouch constraint pins the agent near another robot at one instant.
@@ -1229,9 +1232,12 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
       p.stats.portfolio_member = stats.portfolio_member;
     return p;
   };
-  if (auto err = Team::check_request(scenario, context.limits))
-    return finish(failed_plan(status_for_error(err->code), *err));
+  // The deadline runs from here: the checks and the collision world count.
   Termination stop(scenario.planner.time_limit, context.cancel, context.progress);
+  std::shared_ptr<const CollisionWorld> world =
+      context.roadmaps ? context.roadmaps->world() : nullptr;
+  if (auto err = Team::check_request(scenario, context.limits, &stop, &world))
+    return finish(failed_plan(status_for_error(err->code), *err));
   // A portfolio's members plan on one thread each, member 0 too, so that
   // their work counts do not depend on timing.
   const bool one_thread = scenario.planner.portfolio > 1 && scenario.planner.threads != 1;
@@ -1240,7 +1246,7 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     single = scenario;
     single.planner.threads = 1;
   }
-  Team team(one_thread ? single : scenario, context.roadmaps);
+  Team team(one_thread ? single : scenario, context.roadmaps, world);
   team.set_max_roadmap_vertices(context.limits.max_roadmap_vertices);
   const auto g0 = Clock::now();
   auto err = team.prepare(stop);

@@ -8,6 +8,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mrmp/core/input_checks.h"
+
 namespace mrmp {
 
 FclGeometry make_fcl_geometry(const Shape& shape) {
@@ -95,12 +97,44 @@ void nearest_obstacle(const TreeNode* node, fcl::CollisionObjectd* object,
 }  // namespace
 
 CollisionWorld::CollisionWorld(const Workspace& workspace)
+    : CollisionWorld(workspace, std::function<bool()>{}) {}
+
+CollisionWorld::CollisionWorld(const Workspace& workspace, const std::function<bool()>& stop,
+                               std::optional<std::chrono::steady_clock::time_point> deadline)
     : workspace_(workspace), manager_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {
-  for (const Shape& s : workspace_.obstacles) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // 4096 primitives take about a millisecond to make and register.
+  constexpr size_t kStride = 4096;
+  objects_.reserve(workspace_.obstacles.size());
+  std::vector<fcl::CollisionObjectd*> raw;
+  raw.reserve(workspace_.obstacles.size());
+  for (size_t i = 0; i < workspace_.obstacles.size(); ++i) {
+    const Shape& s = workspace_.obstacles[i];
+    // A mesh's BVH may take long on its own: the clock before each.
+    if (stop && (i % kStride == 0 || s.kind == ShapeKind::kMesh) && stop()) {
+      complete_ = false;
+      return;
+    }
     objects_.push_back(
         std::make_unique<fcl::CollisionObjectd>(make_fcl_geometry(s), to_fcl(s.pose.transform())));
-    manager_->registerObject(objects_.back().get());
+    raw.push_back(objects_.back().get());
   }
+  if (stop && stop()) {
+    complete_ = false;
+    return;
+  }
+  // The bulk build took 1.05 s for 100 000 boxes whose objects took 0.98 s
+  // to make: with half as much again for safety, past the deadline means the
+  // request would time out anyway, only later.
+  if (deadline && raw.size() >= kStride &&
+      std::chrono::steady_clock::now() + (std::chrono::steady_clock::now() - t0) * 3 / 2 >
+          *deadline) {
+    complete_ = false;
+    return;
+  }
+  // One bulk registration: the manager builds its tree top-down from all
+  // the boxes at once in setup().
+  manager_->registerObjects(raw);
   manager_->setup();
 }
 
@@ -429,7 +463,10 @@ double default_motion_resolution(const RobotModel& model, const CollisionWorld& 
   const double feature = std::min(model.min_extent(), world.min_obstacle_extent());
   const double r = 0.25 * feature;
   if (!std::isfinite(r) || r <= 0) return 0.05;
-  return std::min(r, 0.05);
+  const Aabb& b = world.workspace().bounds;
+  const double diagonal = (b.max - b.min).norm();
+  const double floor = std::isfinite(diagonal) ? diagonal * kMinResolutionFraction : 0.0;
+  return std::min(std::max(r, floor), 0.05);
 }
 
 }  // namespace mrmp

@@ -182,13 +182,16 @@ Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return p;
   };
-  if (auto err = Team::check_request(scenario, context.limits)) {
+  // The deadline runs from here: the checks and the collision world count.
+  Termination stop(o.time_limit, context.cancel, context.progress);
+  std::shared_ptr<const CollisionWorld> world =
+      context.roadmaps ? context.roadmaps->world() : nullptr;
+  if (auto err = Team::check_request(scenario, context.limits, &stop, &world)) {
     plan.status = status_for_error(err->code);
     plan.error = *err;
     return finish(plan);
   }
-  Termination stop(o.time_limit, context.cancel, context.progress);
-  Team team(scenario, context.roadmaps);
+  Team team(scenario, context.roadmaps, world);
   team.set_max_roadmap_vertices(context.limits.max_roadmap_vertices);
   JointRoadmap jr(team);
   JointConfig start, goal;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "mrmp/core/input_checks.h"
 #include "mrmp/core/space_time_search.h"
 
 namespace mrmp {
@@ -25,8 +26,10 @@ Plan query_decoupled_prm(Team& team, const Termination& stop, bool grow) {
       const std::shared_ptr<const StepsToGoal> steps = ta.prm->steps_to(ta.goal);
       const std::vector<int>& h = steps->steps;
       const int hold = moving.rest_step(*ta.robot, ta.prm->roadmap().vertex(ta.goal));
-      const int max_step =
-          std::max(max_arrival, hold) + 4 * std::max(0, h[static_cast<size_t>(ta.start)]) + 20;
+      // Never past kMaxPlanSteps (input_checks.h): the plan's discretization cap.
+      const int max_step = static_cast<int>(std::min<long>(
+          kMaxPlanSteps, std::max<long>(max_arrival, hold) +
+                             4L * std::max(0, h[static_cast<size_t>(ta.start)]) + 20));
       const Prm& prm = *ta.prm;
       const SpaceTimeResult r = plan_avoiding(ta, moving, o.allow_wait, hold, max_step, stop.fn());
       if (r.found) {
@@ -74,10 +77,13 @@ Plan plan_decoupled_prm(const Scenario& scenario, const PlanContext& context) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return p;
   };
-  if (auto err = Team::check_request(scenario, context.limits))
-    return finish(failed_plan(status_for_error(err->code), *err));
+  // The deadline runs from here: the checks and the collision world count.
   Termination stop(scenario.planner.time_limit, context.cancel, context.progress);
-  Team team(scenario, context.roadmaps);
+  std::shared_ptr<const CollisionWorld> world =
+      context.roadmaps ? context.roadmaps->world() : nullptr;
+  if (auto err = Team::check_request(scenario, context.limits, &stop, &world))
+    return finish(failed_plan(status_for_error(err->code), *err));
+  Team team(scenario, context.roadmaps, world);
   team.set_max_roadmap_vertices(context.limits.max_roadmap_vertices);
   if (auto err = team.prepare(stop)) {
     Plan p = failed_plan(status_for_error(err->code), *err);

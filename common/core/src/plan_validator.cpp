@@ -15,18 +15,15 @@
 
 #include "mrmp/core/collision.h"
 #include "mrmp/core/geometry.h"
+#include "mrmp/core/input_checks.h"
 #include "mrmp/core/robot_model.h"
 
 namespace mrmp {
 namespace {
 
-constexpr double kTwoPi = 2.0 * M_PI;
-
-// Deliberately not RobotModel::difference or wrap_angle: a wrapping bug shared
-// by planner and validator would pass unnoticed.
-double shortest_turn(double d) {
-  return std::remainder(d, kTwoPi);
-}
+// The turn between two yaws: angle.h's shortest_turn (IEEE remainder), on
+// purpose not RobotModel::difference or wrap_angle, so that a wrapping bug
+// in the planner's arithmetic does not pass unnoticed by sharing it.
 
 // Timed kinds, in their tie-breaking order.
 enum Rank : int {
@@ -234,47 +231,6 @@ std::string shape_label(const std::vector<AttachedShape>& shapes, size_t i) {
 
 ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
                                const ValidationOptions& options) {
-  const double tol = options.tolerance;
-  if (!(tol >= 0.0) || !std::isfinite(tol)) {
-    throw std::invalid_argument("[mrmp::validate_plan] tolerance must be finite and >= 0, got " +
-                                num(tol));
-  }
-  if (!(options.sample_dt >= 0.0) || !std::isfinite(options.sample_dt)) {
-    throw std::invalid_argument("[mrmp::validate_plan] sample_dt must be finite and >= 0, got " +
-                                num(options.sample_dt));
-  }
-  const double dt = options.sample_dt > 0.0 ? options.sample_dt : plan.time_step / 10.0;
-  if (!(dt > 0.0) || !std::isfinite(dt)) {
-    throw std::invalid_argument(
-        "[mrmp::validate_plan] sampling step must be positive: plan time_step is " +
-        num(plan.time_step));
-  }
-
-  const std::vector<Agent>& agents = scenario.agents;
-  const size_t n = agents.size();
-  std::map<std::string, size_t> index_of;
-  std::vector<const RobotModel*> models(n, nullptr);
-  for (size_t i = 0; i < n; ++i) {
-    const Agent& a = agents[i];
-    if (!index_of.emplace(a.id, i).second) {
-      throw std::invalid_argument("[mrmp::validate_plan] scenario '" + scenario.source +
-                                  "': duplicate agent id '" + a.id + "'");
-    }
-    auto it = scenario.robot_models.find(a.model);
-    if (it == scenario.robot_models.end() || !it->second) {
-      throw std::invalid_argument("[mrmp::validate_plan] scenario '" + scenario.source +
-                                  "': agent '" + a.id + "' names unknown model '" + a.model + "'");
-    }
-    models[i] = it->second.get();
-    const long dof = models[i]->dof();
-    if (a.start.size() != dof || a.goal.size() != dof) {
-      throw std::invalid_argument("[mrmp::validate_plan] scenario '" + scenario.source +
-                                  "': agent '" + a.id + "' start/goal size does not match the " +
-                                  std::to_string(dof) + " degrees of freedom of model '" + a.model +
-                                  "'");
-    }
-  }
-
   ValidationReport report;
   auto structural = [&report](const std::string& kind, const std::string& agent,
                               const std::string& detail) {
@@ -282,12 +238,78 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
     return report;
   };
 
+  // --- Unusable input: options, then the scenario, never an exception. ---
+  const double tol = options.tolerance;
+  if (!(tol >= 0.0) || !std::isfinite(tol)) {
+    return structural("invalid_options", "", "tolerance must be finite and >= 0, got " + num(tol));
+  }
+  if (!(options.sample_dt >= 0.0) || !std::isfinite(options.sample_dt)) {
+    return structural("invalid_options", "",
+                      "sample_dt must be finite and >= 0, got " + num(options.sample_dt));
+  }
+
+  const std::vector<Agent>& agents = scenario.agents;
+  const size_t n = agents.size();
+  std::map<std::string, size_t> index_of;
+  std::vector<const RobotModel*> models(n, nullptr);
+  const std::string in_scenario = "scenario " + quoted(scenario.source) + ": ";
+  if (auto e = check_workspace(scenario.workspace)) {
+    return structural("invalid_scenario", "", in_scenario + e->message);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const Agent& a = agents[i];
+    const std::string field = "agents[" + std::to_string(i) + "]";
+    if (!index_of.emplace(a.id, i).second) {
+      return structural("invalid_scenario", a.id,
+                        in_scenario + field + ".id: duplicate agent id " + quoted(a.id));
+    }
+    auto it = scenario.robot_models.find(a.model);
+    if (it == scenario.robot_models.end() || !it->second) {
+      return structural("invalid_scenario", a.id,
+                        in_scenario + field + ".model: agent " + quoted(a.id) +
+                            " names unknown model " + quoted(a.model));
+    }
+    models[i] = it->second.get();
+    if (auto e = check_model(*models[i], a.model)) {
+      return structural("invalid_scenario", a.id, in_scenario + e->message);
+    }
+    const long dof = models[i]->dof();
+    if (a.start.size() != dof || a.goal.size() != dof) {
+      return structural("invalid_scenario", a.id,
+                        in_scenario + field + ".start/goal: agent " + quoted(a.id) +
+                            " start/goal size does not match the " + std::to_string(dof) +
+                            " degrees of freedom of model " + quoted(a.model));
+    }
+    for (const char* which : {"start", "goal"}) {
+      const Config& q = std::string(which) == "start" ? a.start : a.goal;
+      if (auto e = check_config(*models[i], q, i, which, a.id)) {
+        return structural("invalid_scenario", a.id, in_scenario + e->message);
+      }
+    }
+    if (!in_range(a.base.xyz) || !angle_in_range(a.base.rpy.x()) ||
+        !angle_in_range(a.base.rpy.y()) || !angle_in_range(a.base.rpy.z())) {
+      return structural("invalid_scenario", a.id,
+                        in_scenario + field + ".base must be finite, xyz within " +
+                            num(kMaxCoordinate) + " m and rpy within " + num(kMaxAngle) + " rad");
+    }
+  }
+
   // --- Structural checks, in the documented order. ---
   if (plan.status != Status::kSolved) {
     std::string detail =
         std::string("plan status is '") + to_string(plan.status) + "', not 'solved'";
     if (plan.error) detail += " (" + plan.error->code + ": " + plan.error->message + ")";
     return structural("not_solved", "", detail);
+  }
+  if (!(plan.time_step > 0.0) || !std::isfinite(plan.time_step)) {
+    return structural(
+        "invalid_plan", "",
+        "time_step must be a positive finite number of seconds, got " + num(plan.time_step));
+  }
+  const double dt = options.sample_dt > 0.0 ? options.sample_dt : plan.time_step / 10.0;
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    return structural("invalid_plan", "",
+                      "time_step " + num(plan.time_step) + " gives no usable sampling step");
   }
 
   std::vector<const AgentPath*> paths(n, nullptr);
@@ -336,6 +358,24 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
         return structural("non_finite", agents[i].id,
                           "agent " + quoted(agents[i].id) + " waypoint " + std::to_string(k) +
                               " has t=" + num(w[k].t) + " q=" + vec(w[k].q));
+      }
+    }
+  }
+  // The angle convention (angle.h): yaws and joints within kMaxAngle.
+  std::map<const AgentPath*, size_t> plan_index;
+  for (size_t p = 0; p < plan.agents.size(); ++p) plan_index.emplace(&plan.agents[p], p);
+  for (size_t i = 0; i < n; ++i) {
+    const auto& w = paths[i]->waypoints;
+    const RobotModel& model = *models[i];
+    for (size_t k = 0; k < w.size(); ++k) {
+      for (Eigen::Index j = 0; j < w[k].q.size(); ++j) {
+        const bool angle = model.is_wrapped(static_cast<int>(j)) || !model.is_mobile();
+        if (!angle || angle_in_range(w[k].q[j])) continue;
+        return structural("invalid_plan", agents[i].id,
+                          "agents[" + std::to_string(plan_index[paths[i]]) + "].waypoints[" +
+                              std::to_string(k) + "].q[" + std::to_string(j) +
+                              "] = " + num(w[k].q[j]) + ": an angle must be within " +
+                              num(kMaxAngle) + " rad");
       }
     }
   }
@@ -496,11 +536,18 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
   // The small slack keeps T/dt = 300.0000000001 from adding a sample that would
   // only repeat T.
   const double steps = horizon > 0.0 ? std::ceil(horizon / dt - 1e-9) : 0.0;
-  if (steps > 1e9) {
-    throw std::invalid_argument("[mrmp::validate_plan] " + num(horizon) + " s at a step of " +
-                                num(dt) + " s is too many samples");
+  // Only the samples before the earliest waypoint problem are taken.
+  const double needed = t_limit < horizon ? std::ceil(std::max(0.0, t_limit) / dt) : steps;
+  if (!(needed + 1 <= static_cast<double>(kMaxValidationSamples))) {
+    report.violation = make_violation(
+        "too_many_samples", 0.0, "", "",
+        "the plan's horizon of " + num(horizon) + " s at a sampling step of " + num(dt) +
+            " s (sample_dt" + (options.sample_dt > 0.0 ? "" : " = time_step / 10") + ") needs " +
+            num(needed + 1) + " samples, above the cap of " +
+            std::to_string(kMaxValidationSamples) + " (kMaxValidationSamples)");
+    return report;
   }
-  const long last = static_cast<long>(steps);
+  const long last = static_cast<long>(std::min(steps, static_cast<double>(kMaxValidationSamples)));
 
   auto finish = [&](Rank rank, double t, size_t a, const std::string& other,
                     const std::string& detail) {

@@ -10,29 +10,10 @@
 #include <utility>
 
 #include "mrmp/core/hash.h"
+#include "mrmp/core/input_checks.h"
 #include "mrmp/core/space_time_search.h"
 
 namespace mrmp {
-
-namespace {
-
-bool shape_ok(const Shape& s) {
-  if (!s.pose.xyz.allFinite() || !s.pose.rpy.allFinite()) return false;
-  switch (s.kind) {
-    case ShapeKind::kBox:
-      return s.size.allFinite() && (s.size.array() > 0).all();
-    case ShapeKind::kSphere:
-      return std::isfinite(s.radius) && s.radius > 0;
-    case ShapeKind::kCylinder:
-      return std::isfinite(s.radius) && s.radius > 0 && std::isfinite(s.length) && s.length > 0;
-    case ShapeKind::kMesh:
-      return s.mesh && !s.mesh->triangles.empty() && s.scale.allFinite() &&
-             (s.scale.array() > 0).all();
-  }
-  return false;
-}
-
-}  // namespace
 
 std::string roadmap_key(const Agent& agent, const RobotModel& model, double time_step) {
   std::ostringstream key;
@@ -69,8 +50,16 @@ Plan failed_plan(Status status, PlanError error) {
   return p;
 }
 
-std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLimits& limits) {
+std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLimits& limits,
+                                             const Termination* termination,
+                                             std::shared_ptr<const CollisionWorld>* world_io) {
   const PlannerOptions& o = sc.planner;
+  const StopFn stop = termination ? termination->fn() : StopFn{};
+  auto stopped = [&](const std::string& what) {
+    const Status st = termination->stop_status();
+    return invalid(to_string(st), std::string("stopped while ") + what + " (planner.time_limit " +
+                                      std::to_string(o.time_limit) + " s)");
+  };
   if (sc.agents.empty()) return invalid("empty_team", "the team has no agents");
   if (static_cast<int>(sc.agents.size()) > limits.max_agents) {
     return invalid("team_too_large", "team of " + std::to_string(sc.agents.size()) +
@@ -130,25 +119,18 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
     }
   }
   const Workspace& ws = sc.workspace;
-  if (!ws.bounds.min.allFinite() || !ws.bounds.max.allFinite() ||
-      !(ws.bounds.min.array() < ws.bounds.max.array()).all()) {
-    return invalid("invalid_workspace", "workspace bounds must be finite with min < max");
-  }
-  for (const Shape& s : ws.obstacles) {
-    if (!shape_ok(s))
-      return invalid("invalid_workspace",
-                     std::string("invalid ") + to_string(s.kind) + " obstacle");
-  }
-  auto world = std::make_shared<const CollisionWorld>(ws);
-  std::vector<std::shared_ptr<const MountedRobot>> robots;
-  for (const Agent& a : sc.agents) {
+  if (auto e = check_workspace(ws)) return e;
+  // Models and agents before the collision world, the heavy part: a request
+  // refused for its numbers is refused at once.
+  for (size_t i = 0; i < sc.agents.size(); ++i) {
+    const Agent& a = sc.agents[i];
     auto it = sc.robot_models.find(a.model);
-    if (it == sc.robot_models.end())
+    if (it == sc.robot_models.end() || !it->second)
       return invalid("unknown_model", "unknown robot model '" + a.model + "'", a.id);
     const RobotModel& m = *it->second;
-    for (const AttachedShape& s : m.shapes()) {
-      if (!shape_ok(s.shape))
-        return invalid("invalid_model", "model '" + m.name() + "' has an invalid shape", a.id);
+    if (auto e = check_model(m, a.model)) {
+      e->agent = a.id;
+      return e;
     }
     if (a.start.size() != m.dof() || a.goal.size() != m.dof()) {
       return invalid(
@@ -160,16 +142,57 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
         !a.base.rpy.allFinite()) {
       return invalid("non_finite", "start, goal and base must be finite", a.id);
     }
+    if (auto e = check_config(m, a.start, i, "start", a.id)) return e;
+    if (auto e = check_config(m, a.goal, i, "goal", a.id)) return e;
+    // The plan's discretization: the straight motion alone, at full speed,
+    // must fit in kMaxPlanSteps steps (its waypoints, and the validator's
+    // samples, are counted in them).
+    const double steps = m.motion_time(a.start, a.goal) / o.time_step;
+    if (!(steps <= kMaxPlanSteps)) {
+      return invalid("invalid_option",
+                     "planner.time_step " + std::to_string(o.time_step) + " s: agents[" +
+                         std::to_string(i) + "] needs at least " + std::to_string(steps) +
+                         " steps from start to goal, above the cap of " +
+                         std::to_string(kMaxPlanSteps) + " steps per plan",
+                     a.id);
+    }
+    const std::string base = "agents[" + std::to_string(i) + "].base";
+    if (!in_range(a.base.xyz))
+      return invalid("invalid_option",
+                     base + ".xyz must be within " + std::to_string(kMaxCoordinate) + " m", a.id);
+    for (int k = 0; k < 3; ++k) {
+      if (!angle_in_range(a.base.rpy[k]))
+        return invalid("invalid_option",
+                       base + ".rpy[" + std::to_string(k) + "] must be within " +
+                           std::to_string(kMaxAngle) + " rad",
+                       a.id);
+    }
+  }
+  if (stop && stop()) return stopped("checking the request");
+  std::shared_ptr<const CollisionWorld> world = world_io ? *world_io : nullptr;
+  if (!world) {
+    world = termination ? std::make_shared<const CollisionWorld>(ws, stop, termination->deadline())
+                        : std::make_shared<const CollisionWorld>(ws);
+    if (!world->complete()) return stopped("building the collision world");
+    if (world_io) *world_io = world;
+  }
+  std::vector<std::shared_ptr<const MountedRobot>> robots;
+  for (size_t i = 0; i < sc.agents.size(); ++i) {
+    const Agent& a = sc.agents[i];
+    const auto it = sc.robot_models.find(a.model);
     auto robot = std::make_shared<const MountedRobot>(it->second, a.base);
     ValidityChecker checker(world, robot);
+    const std::string at = " (agents[" + std::to_string(i) + "].";
     if (Validity v = checker.check(a.start); v != Validity::kValid) {
-      return invalid("invalid_start", std::string("start is invalid: ") + to_string(v), a.id);
+      return invalid("invalid_start",
+                     std::string("start is invalid: ") + to_string(v) + at + "start)", a.id);
     }
     if (Validity v = checker.check(a.goal); v == Validity::kObstacle) {
       // A well-formed request that simply cannot be achieved.
-      return invalid("goal_in_collision", "goal collides with an obstacle", a.id);
+      return invalid("goal_in_collision", "goal collides with an obstacle" + at + "goal)", a.id);
     } else if (v != Validity::kValid) {
-      return invalid("invalid_goal", std::string("goal is invalid: ") + to_string(v), a.id);
+      return invalid("invalid_goal", std::string("goal is invalid: ") + to_string(v) + at + "goal)",
+                     a.id);
     }
     robots.push_back(robot);
   }
@@ -194,6 +217,8 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
 
 RoadmapSet::RoadmapSet(const Workspace& workspace)
     : world_(std::make_shared<const CollisionWorld>(workspace)) {}
+
+RoadmapSet::RoadmapSet(std::shared_ptr<const CollisionWorld> world) : world_(std::move(world)) {}
 
 Prm& RoadmapSet::get(const std::string& key, const std::shared_ptr<const MountedRobot>& robot,
                      const PlannerOptions& options) {
@@ -232,9 +257,12 @@ long RoadmapSet::total_vertices() const {
   return n;
 }
 
-Team::Team(const Scenario& scenario, RoadmapSet* roadmaps) : scenario_(scenario) {
+Team::Team(const Scenario& scenario, RoadmapSet* roadmaps,
+           std::shared_ptr<const CollisionWorld> world)
+    : scenario_(scenario) {
   if (!roadmaps) {
-    own_roadmaps_ = std::make_unique<RoadmapSet>(scenario.workspace);
+    own_roadmaps_ = world ? std::make_unique<RoadmapSet>(std::move(world))
+                          : std::make_unique<RoadmapSet>(scenario.workspace);
     roadmaps = own_roadmaps_.get();
   }
   roadmaps_ = roadmaps;

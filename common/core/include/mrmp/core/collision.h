@@ -4,9 +4,12 @@
 
 #include <fcl/fcl.h>
 
+#include <chrono>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "mrmp/core/robot_model.h"
@@ -26,6 +29,16 @@ fcl::Transform3d to_fcl(const Transform& t);
 class CollisionWorld {
  public:
   explicit CollisionWorld(const Workspace& workspace);
+  // The same, checking `stop` every few thousand obstacles: when it says
+  // stop, the world is left incomplete (complete() false, and unusable).
+  // With a `deadline`, the broadphase's bulk build (not interruptible, and
+  // measured to take about as long as making the obstacles' FCL objects) is
+  // not started when it would end past the deadline by that estimate: the
+  // world is left incomplete instead.
+  CollisionWorld(const Workspace& workspace, const std::function<bool()>& stop,
+                 std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+  // False when construction was stopped before every obstacle was in.
+  bool complete() const { return complete_; }
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
@@ -45,6 +58,7 @@ class CollisionWorld {
   Workspace workspace_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager_;
+  bool complete_ = true;
 };
 
 // Why a configuration is invalid.
@@ -169,8 +183,11 @@ class ValidityChecker {
 
 // The most configurations a motion check samples: a segment that would need
 // more (far-apart or non-finite endpoints, or a huge number of time steps) is
-// refused unchecked, as invalid.
-constexpr long kMaxMotionChecks = 1L << 24;
+// refused unchecked, as invalid. 2^20: a few seconds of validity checks and
+// ~40 MB of fractions and ranges for the one segment (2^24 was minutes and
+// 2 GB). With the resolution's floor (default_motion_resolution) a segment
+// across the whole workspace needs at most ~2^20 * (1 + pi reach/diagonal).
+constexpr long kMaxMotionChecks = 1L << 20;
 
 // Checks straight C-space segments. The step is chosen so that no point of the
 // robot moves more than `resolution` metres between two checked configurations;
@@ -193,7 +210,11 @@ class MotionValidator {
 };
 
 // The default motion resolution: a quarter of the thinnest robot or obstacle
-// feature, so that no feature can be stepped over, capped at 5 cm.
+// feature, so that no feature can be stepped over, capped at 5 cm, and at
+// least the workspace's diagonal times kMinResolutionFraction (input_checks.h):
+// features thinner than four times that floor (0.5 mm in a 100 m hall) are
+// checked at the floor, not at a quarter of their size. A cap, not a
+// solution: such a sliver may be stepped over.
 double default_motion_resolution(const RobotModel& model, const CollisionWorld& world);
 
 }  // namespace mrmp

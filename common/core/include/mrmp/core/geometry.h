@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "mrmp/core/angle.h"
+
 namespace mrmp {
 
 using Vec3 = Eigen::Vector3d;
@@ -65,9 +67,6 @@ struct Aabb {
 // True if every entry is finite; the gate before anything reaches FCL.
 bool all_finite(const Eigen::Ref<const Eigen::VectorXd>& v);
 bool all_finite(const Transform& t);
-
-// Wraps an angle to [-pi, pi).
-double wrap_angle(double a);
 
 }  // namespace mrmp
 

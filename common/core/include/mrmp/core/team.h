@@ -3,6 +3,7 @@
 // model and mounting share one roadmap.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -61,10 +62,16 @@ struct Progress {
 // Deadline and cancellation, checked inside every planner loop.
 class Termination {
  public:
+  // `seconds` is taken as given when in [0, kMaxSeconds]; a negative or NaN
+  // one as 0 (already expired) and a larger one as kMaxSeconds, so that the
+  // conversion to the clock's ticks never overflows (check_request refuses
+  // such time limits; the deadline may be set before it runs).
+  static constexpr double kMaxSeconds = 1e8;
   Termination(double seconds, const std::atomic<bool>* cancel, Progress* progress = nullptr)
       : deadline_(std::chrono::steady_clock::now() +
                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                      std::chrono::duration<double>(seconds))),
+                      std::chrono::duration<double>(seconds >= 0 ? std::min(seconds, kMaxSeconds)
+                                                                 : 0.0))),
         cancel_(cancel),
         progress_(progress) {}
   // The outer deadline and cancellation, and also `abort` (a portfolio
@@ -81,6 +88,7 @@ class Termination {
     return [this] { return stop(); };
   }
   Status stop_status() const { return cancelled() ? Status::kCancelled : Status::kTimeout; }
+  std::chrono::steady_clock::time_point deadline() const { return deadline_; }
 
  private:
   std::chrono::steady_clock::time_point deadline_;
@@ -101,6 +109,8 @@ class RoadmapSet {
   RoadmapSet(const RoadmapSet&) = delete;
   RoadmapSet& operator=(const RoadmapSet&) = delete;
   explicit RoadmapSet(const Workspace& workspace);
+  // On a world already built (of the workspace the set is for).
+  explicit RoadmapSet(std::shared_ptr<const CollisionWorld> world);
   const std::shared_ptr<const CollisionWorld>& world() const { return world_; }
   // The roadmap for `key`, created empty (sampler seeded from `seed` and the
   // key) when the set has none.
@@ -160,12 +170,21 @@ class Team {
  public:
   // Checks the request (limits, dimensions, finiteness, valid and separated
   // starts and goals) and builds nothing heavy; see prepare().
-  static std::optional<PlanError> check_request(const Scenario& scenario,
-                                                const RequestLimits& limits = {});
+  // Cheap checks first (options, numbers and their ranges, models: see
+  // input_checks.h), then the collision world, then the starts and goals.
+  // With `stop`, the world's construction stops at the deadline (a
+  // `timeout` or `cancelled` error). With `world`: *world, when set, is the
+  // workspace's world and is used as it is; else the world built here is
+  // left in it, for the Team (one build per request, not two).
+  static std::optional<PlanError> check_request(
+      const Scenario& scenario, const RequestLimits& limits = {}, const Termination* stop = nullptr,
+      std::shared_ptr<const CollisionWorld>* world = nullptr);
 
   // With `roadmaps`, the team plans on (and grows) that set, which must be of
-  // the scenario's workspace; without, on a private set built for this request.
-  explicit Team(const Scenario& scenario, RoadmapSet* roadmaps = nullptr);
+  // the scenario's workspace; without, on a private set built for this
+  // request, on `world` when given (check_request's).
+  explicit Team(const Scenario& scenario, RoadmapSet* roadmaps = nullptr,
+                std::shared_ptr<const CollisionWorld> world = nullptr);
 
   // Builds the initial roadmaps and connects starts and goals; when a start and
   // goal lie in different components it grows that roadmap a few rounds, then
