@@ -1,10 +1,14 @@
 #include "mrmp/io/file_access.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace mrmp::io {
@@ -47,7 +51,86 @@ std::string too_large(const std::string& what, size_t size, size_t limit) {
          std::to_string(limit);
 }
 
+// What a file that is not regular is, for the message that refuses it.
+const char* file_type(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a plain file";
+}
+
+// Closes a descriptor on every path out.
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  ~Fd() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
 }  // namespace
+
+std::string read_regular_file(const std::string& path, size_t max_bytes) {
+  if (path.empty()) throw std::runtime_error("file not found: (an empty path)");
+  if (path.find('\0') != std::string::npos)
+    throw std::runtime_error("file not found: a path with a NUL byte");
+  // The type first, by stat (symbolic links followed), so that a device, a
+  // FIFO or a directory is refused before it is even opened: opening a FIFO
+  // blocks, and some devices act on open.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    const int err = errno;
+    if (err == ENOENT || err == ENOTDIR) throw std::runtime_error("file not found: " + path);
+    throw std::runtime_error("cannot read " + path + ": " + std::strerror(err));
+  }
+  if (!S_ISREG(st.st_mode))
+    throw std::runtime_error(path + " is " + file_type(st.st_mode) + ", not a regular file");
+  if (static_cast<uint64_t>(st.st_size) > max_bytes)
+    throw std::runtime_error(too_large("file " + path, static_cast<size_t>(st.st_size), max_bytes));
+  // O_NONBLOCK: should the path have been swapped for a FIFO since the stat,
+  // the open does not wait for a writer; the fstat below then refuses it.
+  Fd fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
+  if (fd.get() < 0) {
+    const int err = errno;
+    if (err == ENOENT) throw std::runtime_error("file not found: " + path);
+    throw std::runtime_error("cannot read " + path + ": " + std::strerror(err));
+  }
+  struct stat opened {};
+  if (::fstat(fd.get(), &opened) != 0)
+    throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+  if (!S_ISREG(opened.st_mode))
+    throw std::runtime_error(path + " is " + file_type(opened.st_mode) + ", not a regular file");
+  // At most max_bytes + 1 bytes, whatever the size said: a file that grows
+  // while it is read is still refused, never read without end.
+  const size_t want =
+      static_cast<size_t>(std::min<uint64_t>(static_cast<uint64_t>(opened.st_size), max_bytes) + 1);
+  std::string data(want, '\0');
+  size_t got = 0;
+  while (got < data.size()) {
+    const ssize_t n = ::read(fd.get(), data.data() + got, data.size() - got);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
+    }
+    if (n == 0) break;
+    got += static_cast<size_t>(n);
+    // The file grew since the fstat: read on, up to one byte past the cap.
+    if (got == data.size() && data.size() <= max_bytes)
+      data.resize(std::min(data.size() * 2, max_bytes + 1));
+  }
+  if (got > max_bytes)
+    throw std::runtime_error(too_large("file " + path, got, max_bytes) + " (it grew while read)");
+  data.resize(got);
+  return data;
+}
 
 bool mesh_format_allowed(const std::string& path) {
   const std::string ext = lower(fs::path(path).extension().string());
@@ -131,20 +214,7 @@ std::string FileAccess::read(const std::string& key) const {
       throw std::runtime_error(too_large("file " + key, it->second.size(), limits_.max_file_bytes));
     return it->second;
   }
-  std::error_code ec;
-  if (!fs::is_regular_file(key, ec)) throw std::runtime_error("file not found: " + key);
-  const auto size = fs::file_size(key, ec);
-  if (ec) throw std::runtime_error("cannot read " + key + ": " + ec.message());
-  if (size > limits_.max_file_bytes)
-    throw std::runtime_error(too_large("file " + key, size, limits_.max_file_bytes));
-  std::ifstream in(key, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + key);
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  std::string data = buf.str();
-  if (data.size() > limits_.max_file_bytes)
-    throw std::runtime_error(too_large("file " + key, data.size(), limits_.max_file_bytes));
-  return data;
+  return read_regular_file(key, limits_.max_file_bytes);
 }
 
 }  // namespace mrmp::io

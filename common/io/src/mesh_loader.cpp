@@ -4,7 +4,9 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 namespace mrmp::io {
@@ -21,7 +23,13 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
     if (out->triangles.size() + mesh->mNumFaces > max_triangles) {
       throw std::runtime_error("mesh " + name + " has more than " + std::to_string(max_triangles) +
-                               " triangles");
+                               " triangles (max_mesh_triangles)");
+    }
+    // Vertices without faces (a point cloud) cost memory too.
+    if (out->vertices.size() + mesh->mNumVertices > 3 * max_triangles) {
+      throw std::runtime_error("mesh " + name + " has more than " +
+                               std::to_string(3 * max_triangles) +
+                               " vertices (three per triangle of max_mesh_triangles)");
     }
     const int offset = static_cast<int>(out->vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
@@ -43,7 +51,43 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
     collect(scene, node->mChildren[c], t, out, max_triangles, name, depth + 1);
 }
 
+std::string point(const Vec3& p) {
+  std::ostringstream s;
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
 }  // namespace
+
+void check_placed_mesh(const MeshData& mesh, const Vec3& scale, const Pose& pose,
+                       const std::string& name) {
+  const bool placed = !(pose == Pose());
+  const char* how = placed ? "scaled and placed at its pose" : "scaled";
+  const Transform t = pose.transform();
+  if (!all_finite(t)) throw std::runtime_error("mesh " + name + ": the pose is not finite");
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vec3 p = t * mesh.vertices[i].cwiseProduct(scale);
+    if (!p.allFinite()) {
+      throw std::runtime_error("mesh " + name + ": vertex " + std::to_string(i) + ", " + how +
+                               ", is " + point(p) + ", not finite");
+    }
+    if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      throw std::runtime_error("mesh " + name + ": vertex " + std::to_string(i) + ", " + how +
+                               ", is at " + point(p) +
+                               ", beyond the bound |coordinate| <= " + kMaxCoordinateText);
+    }
+  }
+  if (placed) return;  // a pose moves the triangles rigidly: their areas are those of the scale
+  for (const auto& tri : mesh.triangles) {
+    const Vec3 a = mesh.vertices[static_cast<size_t>(tri[0])].cwiseProduct(scale);
+    const Vec3 b = mesh.vertices[static_cast<size_t>(tri[1])].cwiseProduct(scale);
+    const Vec3 c = mesh.vertices[static_cast<size_t>(tri[2])].cwiseProduct(scale);
+    if ((b - a).cross(c - a).norm() > 0) return;
+  }
+  throw std::runtime_error("mesh " + name + ": every one of its " +
+                           std::to_string(mesh.triangles.size()) +
+                           " triangles has zero area once scaled (a degenerate mesh)");
+}
 
 std::shared_ptr<const MeshData> parse_mesh(const std::string& bytes, const std::string& name,
                                            const FileLimits& limits) {

@@ -4,11 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "mrmp/core/hash.h"
+#include "mrmp/io/file_access.h"
 #include "mrmp/io/scenario_loader.h"
 #include "mrmp/io/urdf_loader.h"
 
@@ -16,10 +15,13 @@ namespace mrmp::io {
 
 namespace {
 
-// The scalars under `file:` and `urdf:` keys; URDFs also into *urdfs.
+// The scalars under `file:` and `urdf:` keys; URDFs also into *urdfs. Visits
+// at most kMaxYamlNodes nodes (*budget), so that aliases nested in a document
+// the loader has not checked cannot make it walk billions.
 void collect(const YAML::Node& n, std::set<std::string>* out, std::set<std::string>* urdfs,
-             int depth = 0) {
-  if (depth > 64) return;  // the scenario parser reports what it makes of such a document
+             size_t* budget, int depth = 0) {
+  if (depth > 64 || *budget == 0) return;  // the scenario parser reports what it makes of it
+  --*budget;
   if (n.IsMap()) {
     for (const auto& kv : n) {
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
@@ -27,20 +29,27 @@ void collect(const YAML::Node& n, std::set<std::string>* out, std::set<std::stri
         out->insert(kv.second.Scalar());
         if (key == "urdf") urdfs->insert(kv.second.Scalar());
       } else {
-        collect(kv.second, out, urdfs, depth + 1);
+        collect(kv.second, out, urdfs, budget, depth + 1);
       }
     }
   } else if (n.IsSequence()) {
-    for (const auto& v : n) collect(v, out, urdfs, depth + 1);
+    for (const auto& v : n) collect(v, out, urdfs, budget, depth + 1);
   }
 }
 
-std::string read_all(const std::string& path, const std::string& source, const std::string& field) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(source, 0, field, "cannot read file " + path);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+void collect(const YAML::Node& n, std::set<std::string>* out, std::set<std::string>* urdfs) {
+  size_t budget = kMaxYamlNodes;
+  collect(n, out, urdfs, &budget);
+}
+
+// A file of the bundle: a regular file within its size cap, read with a bound.
+std::string read_all(const std::string& path, const std::string& source, const std::string& field,
+                     size_t max_bytes) {
+  try {
+    return read_regular_file(path, max_bytes);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(source, 0, field, std::string("cannot read file: ") + e.what());
+  }
 }
 
 }  // namespace
@@ -90,7 +99,8 @@ WorkspaceBundle read_bundle(const std::string& path, bool relative_only) {
   const Scenario sc = load_workspace(path);  // validates the document first
   WorkspaceBundle b;
   b.name = sc.workspace.name;
-  b.document = read_all(path, path, "(file)");
+  const FileLimits limits;
+  b.document = read_all(path, path, "(file)", limits.max_scenario_bytes);
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   std::set<std::string> paths, urdfs;
   collect(YAML::Load(b.document), &paths, &urdfs);
@@ -105,7 +115,8 @@ WorkspaceBundle read_bundle(const std::string& path, bool relative_only) {
     for (const BundleFile& f : b.files) {
       if (f.path == key) return f.data;
     }
-    b.files.push_back(BundleFile{key, read_all((dir / key).string(), path, field)});
+    b.files.push_back(
+        BundleFile{key, read_all((dir / key).string(), path, field, limits.max_file_bytes)});
     return b.files.back().data;
   };
   for (const std::string& rel : paths) {

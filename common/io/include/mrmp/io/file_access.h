@@ -21,10 +21,48 @@
 
 namespace mrmp::io {
 
+// How much a document and the files it names may ask of the reader; each is
+// checked before the work it bounds, and named with its value when it refuses
+// (docs/formats.md, "Limits").
 struct FileLimits {
-  size_t max_file_bytes = 16u << 20;    // a mesh or a URDF
-  size_t max_mesh_triangles = 2000000;  // after triangulation
+  size_t max_file_bytes = 16u << 20;      // a mesh or a URDF
+  size_t max_mesh_triangles = 2000000;    // one mesh, after triangulation
+  size_t max_scenario_bytes = 16u << 20;  // a scenario or workspace document read from disk
+  size_t max_plan_bytes = 16u << 20;      // a plan file
+  // All mesh shapes of one document together, each use of a file counted:
+  // what the collision checker builds bounding-volume trees for.
+  size_t max_document_triangles = 8000000;
+  size_t max_urdf_joints = 1000;  // <joint> elements of a URDF document, fixed ones included
+  size_t max_urdf_links = 1000;   // <link> elements of a URDF document
 };
+
+// Caps on what a document describes (docs/formats.md, "Limits").
+constexpr size_t kMaxYamlDepth = 32;       // nesting of mappings and sequences
+constexpr size_t kMaxYamlNodes = 2000000;  // nodes of a document, its aliases expanded
+constexpr size_t kMaxObstacles = 100000;   // workspace.obstacles
+constexpr size_t kMaxRobotModels = 1000;   // robot_models
+constexpr size_t kMaxAgents = 10000;       // agents
+constexpr size_t kMaxChainJoints = 64;     // moving joints of one serial chain
+// |coordinate|, length and angle in a document, and every mesh vertex once
+// scaled and placed: the core's own bound (kMaxCoordinate, kMaxAngle).
+constexpr double kMaxCoordinate = 1e6;
+constexpr const char* kMaxCoordinateText = "1e6 m";
+// planner.time_step and a plan's time_step (s): the planner's own floor
+// (RequestLimits::min_time_step), so that no file asks for what it refuses.
+constexpr double kMinTimeStep = 1e-3;
+constexpr const char* kMinTimeStepText = "1e-3 s";
+constexpr size_t kMaxJsonDepth = 32;              // nesting of a plan's objects and arrays
+constexpr size_t kMaxPlanAgents = 10000;          // a plan's agents
+constexpr size_t kMaxPlanWaypoints = 1000000;     // a plan's waypoints, all agents together
+constexpr double kMaxPlanHorizonSteps = 1 << 18;  // |t| / time_step: the planner's horizon cap
+constexpr size_t kMaxConfigurationSize = 64;      // numbers in one q
+
+// The bytes of the regular file `path`, reading at most max_bytes + 1 of
+// them. Throws std::runtime_error, before any read, naming the path: "file
+// not found: P", "P is a directory (a character device, a block device, a
+// FIFO, a socket), not a regular file", "file P is N bytes, over the limit of
+// M".
+std::string read_regular_file(const std::string& path, size_t max_bytes);
 
 // The mesh formats a robot description uses; any other extension is refused.
 bool mesh_format_allowed(const std::string& path);
