@@ -1,13 +1,16 @@
 #include "mrmp/io/scenario_loader.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "mrmp/io/mesh_loader.h"
 #include "mrmp/io/urdf_loader.h"
@@ -23,6 +26,215 @@ std::string describe(const std::string& file, int line, const std::string& field
   if (line > 0) s << ":" << line;
   s << ": " << field << ": " << problem;
   return s.str();
+}
+
+// A key or a string as it appears in a message: quoted, and cut short.
+std::string shown(const std::string& s) {
+  constexpr size_t kShown = 64;
+  return "'" + (s.size() <= kShown ? s : s.substr(0, kShown) + "...") + "'";
+}
+
+std::string join_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+std::string index_path(const std::string& path, size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+int line_of(const YAML::Mark& m) {
+  return m.line >= 0 ? m.line + 1 : 0;
+}
+
+// The first pass over a document, on yaml-cpp's event stream, before any node
+// tree is built: what the node API cannot see or would take too long to
+// build. Refuses, with the field and the line, a key given twice in one
+// mapping (yaml-cpp keeps both pairs), a key that is not a plain scalar (a
+// sequence, a mapping, an alias or null), nesting deeper than
+// kMaxYamlDepth, more entries than the caps of the lists the format has
+// (obstacles, robot models, agents, the joints of a chain), more than
+// kMaxYamlNodes nodes with every alias expanded (a few lines of nested
+// aliases otherwise stand for billions of nodes), an alias inside the node
+// it names (a cycle), and a second document in the file.
+class StrictPass : public YAML::EventHandler {
+ public:
+  explicit StrictPass(std::string file) : file_(std::move(file)) {}
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    // A second document ("---") would be ignored by YAML::Load: refuse it.
+    if (++documents_ > 1)
+      fail(mark, "", "a second YAML document (after '---'); a file holds one document");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    leaf(mark, nullptr, "null", anchor, 1);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    auto it = anchor_nodes_.find(anchor);
+    if (it == anchor_nodes_.end()) {
+      std::string path;
+      begin(mark, nullptr, "an alias", &path);
+      fail(mark, path, "an alias inside the node it names (a cycle)");
+    }
+    leaf(mark, nullptr, "an alias", 0, it->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    leaf(mark, &value, "a scalar", anchor, 1);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, false, anchor);
+  }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(mark, true, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Frame {
+    bool map = false;
+    std::string path;
+    size_t entries = 0;       // list items, or keys of a mapping
+    bool value_next = false;  // a mapping: the next node is the value of `key`
+    std::string key;
+    std::map<std::string, int> keys;  // key -> 1-based line where first seen
+    size_t cap = 0;                   // 0: none
+    const char* what = nullptr;       // what the cap counts
+    YAML::anchor_t anchor = 0;        // 0: none
+    size_t nodes = 1;                 // in this subtree, aliases expanded
+  };
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& field,
+                         const std::string& problem) const {
+    throw ScenarioError(file_, line_of(mark), field.empty() ? "(document)" : field, problem);
+  }
+
+  // The caps of the lists the format has, by field path.
+  static void set_cap(Frame* f, const std::vector<Frame>& stack) {
+    if (!f->map && f->path == "workspace.obstacles") {
+      f->cap = kMaxObstacles;
+      f->what = "obstacles";
+    } else if (!f->map && f->path == "agents") {
+      f->cap = kMaxAgents;
+      f->what = "agents";
+    } else if (f->map && f->path == "robot_models") {
+      f->cap = kMaxRobotModels;
+      f->what = "robot models";
+    } else if (!f->map && stack.size() == 3 && stack[1].path == "robot_models" &&
+               f->path == join_path(stack[2].path, "joints")) {
+      f->cap = kMaxChainJoints;
+      f->what = "joints";
+    }
+  }
+
+  // A node begins: as a key of the mapping on top (`key` is its text, or
+  // null when it is not a plain scalar), or as a value. Returns the path of a
+  // value, or nothing for a key.
+  bool begin(const YAML::Mark& mark, const std::string* key, const char* kind, std::string* path) {
+    if (stack_.empty()) {
+      *path = "";
+      return true;
+    }
+    Frame& top = stack_.back();
+    if (top.map && !top.value_next) {
+      if (!key) {
+        fail(mark, top.path,
+             std::string("a key must be a plain scalar, not ") + kind +
+                 " (complex keys are not part of the format)");
+      }
+      const int line = line_of(mark);
+      auto [it, fresh] = top.keys.emplace(*key, line);
+      if (!fresh) {
+        fail(
+            mark, join_path(top.path, *key),
+            "duplicate key " + shown(*key) + " (first at line " + std::to_string(it->second) + ")");
+      }
+      count(mark, &top);
+      top.key = *key;
+      top.value_next = true;
+      return false;
+    }
+    if (top.map) {
+      top.value_next = false;
+      *path = join_path(top.path, top.key);
+    } else {
+      *path = index_path(top.path, top.entries);
+      count(mark, &top);
+    }
+    return true;
+  }
+
+  void count(const YAML::Mark& mark, Frame* f) const {
+    ++f->entries;
+    if (f->cap && f->entries > f->cap) {
+      fail(mark, f->path,
+           "more than " + std::to_string(f->cap) + " " + f->what + " (the cap is " +
+               std::to_string(f->cap) + ")");
+    }
+  }
+
+  // `nodes` more nodes in the document, aliases expanded. Every subtree is
+  // part of the document, so no count exceeds the cap: none wraps.
+  void add_nodes(const YAML::Mark& mark, const std::string& path, size_t nodes) {
+    if (nodes > kMaxYamlNodes - nodes_) {
+      fail(mark, path,
+           "the document has more than " + std::to_string(kMaxYamlNodes) +
+               " nodes with its aliases expanded (the cap)");
+    }
+    nodes_ += nodes;
+  }
+
+  void leaf(const YAML::Mark& mark, const std::string* value, const char* kind,
+            YAML::anchor_t anchor, size_t nodes) {
+    std::string path;
+    begin(mark, value, kind, &path);
+    add_nodes(mark, path, nodes);
+    if (!stack_.empty()) stack_.back().nodes += nodes;
+    if (anchor) anchor_nodes_[anchor] = nodes;
+  }
+
+  void close() {
+    const Frame& f = stack_.back();
+    if (f.anchor) anchor_nodes_[f.anchor] = f.nodes;
+    const size_t nodes = f.nodes;
+    stack_.pop_back();
+    if (!stack_.empty()) stack_.back().nodes += nodes;
+  }
+
+  void open(const YAML::Mark& mark, bool map, YAML::anchor_t anchor) {
+    // The depth first: unbalanced brackets ("[[[[...") reach yaml-cpp as
+    // flow keys, which would otherwise be reported as complex keys.
+    if (stack_.size() >= kMaxYamlDepth) {
+      fail(mark, stack_.back().path,
+           "nested more than " + std::to_string(kMaxYamlDepth) +
+               " levels deep (the format needs far fewer)");
+    }
+    std::string path;
+    begin(mark, nullptr, map ? "a mapping" : "a sequence", &path);
+    add_nodes(mark, path, 1);
+    Frame f;
+    f.map = map;
+    f.path = path;
+    f.anchor = anchor;
+    set_cap(&f, stack_);
+    stack_.push_back(std::move(f));
+  }
+
+  std::string file_;
+  std::vector<Frame> stack_;
+  int documents_ = 0;
+  size_t nodes_ = 0;                               // so far, aliases expanded
+  std::map<YAML::anchor_t, size_t> anchor_nodes_;  // closed anchors: their subtree's nodes
+};
+
+void strict_pass(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  StrictPass pass(source);
+  while (parser.HandleNextDocument(pass)) {
+  }
 }
 
 // Walks the YAML tree with the field path at hand, so that every error names
@@ -47,9 +259,15 @@ class Reader {
                  const std::string& path) const {
     if (!map.IsMap()) fail(map, path, "expected a mapping");
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = key(kv.first, path);
       if (!allowed.count(k)) fail(kv.first, join(path, k), "unknown field");
     }
+  }
+
+  // A mapping's key as text (the strict pass has refused any other kind).
+  std::string key(const YAML::Node& k, const std::string& path) const {
+    if (!k.IsScalar()) fail(k, path, "a key must be a plain scalar");
+    return k.Scalar();
   }
 
   double number(const YAML::Node& n, const std::string& path) const {
@@ -68,6 +286,22 @@ class Reader {
   double positive(const YAML::Node& n, const std::string& path) const {
     const double v = number(n, path);
     if (v <= 0) fail(n, path, "must be positive, got " + n.Scalar());
+    return v;
+  }
+
+  // A coordinate, an angle or a length: finite and |v| <= kMaxCoordinate.
+  double coordinate(const YAML::Node& n, const std::string& path) const {
+    const double v = number(n, path);
+    if (!(std::abs(v) <= kMaxCoordinate))
+      fail(n, path, "got " + n.Scalar() + ", beyond the bound |value| <= 1e6 (m or rad)");
+    return v;
+  }
+
+  // A length, a radius or a scale factor: positive and at most kMaxCoordinate.
+  double length(const YAML::Node& n, const std::string& path) const {
+    const double v = positive(n, path);
+    if (v > kMaxCoordinate)
+      fail(n, path, "got " + n.Scalar() + ", beyond the bound of " + kMaxCoordinateText);
     return v;
   }
 
@@ -104,7 +338,7 @@ class Reader {
   }
 
   Eigen::VectorXd vector(const YAML::Node& n, const std::string& path, int expected = -1,
-                         const std::string& why = "") const {
+                         const std::string& why = "", bool bounded = false) const {
     if (!n.IsSequence()) fail(n, path, "expected a list of numbers");
     if (expected >= 0 && static_cast<int>(n.size()) != expected) {
       fail(n, path,
@@ -112,12 +346,17 @@ class Reader {
                (why.empty() ? "" : " (" + why + ")") + ", got " + std::to_string(n.size()));
     }
     Eigen::VectorXd v(static_cast<Eigen::Index>(n.size()));
-    for (size_t i = 0; i < n.size(); ++i)
-      v[static_cast<Eigen::Index>(i)] = number(n[i], index(path, i));
+    for (size_t i = 0; i < n.size(); ++i) {
+      v[static_cast<Eigen::Index>(i)] =
+          bounded ? coordinate(n[i], index(path, i)) : number(n[i], index(path, i));
+    }
     return v;
   }
 
-  Vec3 vec3(const YAML::Node& n, const std::string& path) const { return vector(n, path, 3); }
+  // Three coordinates (or angles), each within kMaxCoordinate.
+  Vec3 vec3(const YAML::Node& n, const std::string& path) const {
+    return vector(n, path, 3, "", true);
+  }
 
   Pose pose(const YAML::Node& n, const std::string& path) const {
     Pose p;
@@ -138,16 +377,16 @@ class Reader {
       const YAML::Node size = require(n, "size", path);
       s.size = vec3(size, join(path, "size"));
       for (int i = 0; i < 3; ++i)
-        positive(size[static_cast<size_t>(i)], index(join(path, "size"), static_cast<size_t>(i)));
+        length(size[static_cast<size_t>(i)], index(join(path, "size"), static_cast<size_t>(i)));
     } else if (kind == "sphere") {
       only_keys(n, {"shape", "radius", "pose"}, path);
       s.kind = ShapeKind::kSphere;
-      s.radius = positive(require(n, "radius", path), join(path, "radius"));
+      s.radius = length(require(n, "radius", path), join(path, "radius"));
     } else if (kind == "cylinder") {
       only_keys(n, {"shape", "radius", "length", "pose"}, path);
       s.kind = ShapeKind::kCylinder;
-      s.radius = positive(require(n, "radius", path), join(path, "radius"));
-      s.length = positive(require(n, "length", path), join(path, "length"));
+      s.radius = length(require(n, "radius", path), join(path, "radius"));
+      s.length = length(require(n, "length", path), join(path, "length"));
     } else if (kind == "mesh") {
       only_keys(n, {"shape", "file", "scale", "pose"}, path);
       s.kind = ShapeKind::kMesh;
@@ -156,26 +395,69 @@ class Reader {
       if (n["scale"]) {
         s.scale = vec3(n["scale"], join(path, "scale"));
         for (int i = 0; i < 3; ++i)
-          positive(n["scale"][static_cast<size_t>(i)],
-                   index(join(path, "scale"), static_cast<size_t>(i)));
+          length(n["scale"][static_cast<size_t>(i)],
+                 index(join(path, "scale"), static_cast<size_t>(i)));
       }
+      s.mesh = mesh(file, s.mesh_file, join(path, "file"));
+    } else {
+      fail(n["shape"], join(path, "shape"),
+           "unknown shape " + shown(kind) + " (expected box, sphere, cylinder or mesh)");
+    }
+    s.pose = pose(n["pose"], join(path, "pose"));
+    if (s.kind == ShapeKind::kMesh) {
+      // Finiteness and magnitude after the scale, then after the pose: what
+      // reaches FCL and Eigen, not only the numbers in the files.
+      try {
+        check_placed_mesh(*s.mesh, s.scale, Pose(), s.mesh_file);
+      } catch (const std::runtime_error& e) {
+        // The scale's fault, or the file's when no scale is given.
+        if (n["scale"]) fail(n["scale"], join(path, "scale"), e.what());
+        fail(n["file"], join(path, "file"), e.what());
+      }
+      try {
+        check_placed_mesh(*s.mesh, s.scale, s.pose, s.mesh_file);
+      } catch (const std::runtime_error& e) {
+        fail(n["pose"] ? n["pose"] : n, join(path, "pose"), e.what());
+      }
+    }
+    return s;
+  }
+
+  // The mesh file `key`, read and parsed once per document (a document may
+  // name one file many times), its triangles counted against the document's
+  // budget at every use.
+  std::shared_ptr<const MeshData> mesh(const YAML::Node& at, const std::string& key,
+                                       const std::string& field) const {
+    std::shared_ptr<const MeshData> m;
+    auto it = meshes_.find(key);
+    if (it != meshes_.end()) {
+      m = it->second;
+    } else {
       try {
         std::string bytes;
         try {
-          bytes = files_.read(s.mesh_file);
+          bytes = files_.read(key);
         } catch (const std::runtime_error& e) {
           throw std::runtime_error(std::string("mesh ") + e.what());
         }
-        s.mesh = parse_mesh(bytes, s.mesh_file, files_.limits());
+        m = parse_mesh(bytes, key, files_.limits());
       } catch (const std::exception& e) {
-        fail(file, join(path, "file"), e.what());
+        fail(at, field, e.what());
       }
-    } else {
-      fail(n["shape"], join(path, "shape"),
-           "unknown shape '" + kind + "' (expected box, sphere, cylinder or mesh)");
+      meshes_[key] = m;
     }
-    s.pose = pose(n["pose"], join(path, "pose"));
-    return s;
+    use_triangles(at, field, m->triangles.size());
+    return m;
+  }
+
+  void use_triangles(const YAML::Node& at, const std::string& field, size_t n) const {
+    triangles_ += n;
+    const size_t cap = files_.limits().max_document_triangles;
+    if (triangles_ > cap) {
+      fail(at, field,
+           "the document's meshes have more than " + std::to_string(cap) +
+               " triangles together, each use counted (max_document_triangles)");
+    }
   }
 
   std::vector<Shape> shapes(const YAML::Node& n, const std::string& path) const {
@@ -198,15 +480,15 @@ class Reader {
   const FileAccess& files() const { return files_; }
 
   static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
+    return join_path(path, key);
   }
-  static std::string index(const std::string& path, size_t i) {
-    return path + "[" + std::to_string(i) + "]";
-  }
+  static std::string index(const std::string& path, size_t i) { return index_path(path, i); }
 
  private:
   std::string file_;
   const FileAccess& files_;
+  mutable std::map<std::string, std::shared_ptr<const MeshData>> meshes_;
+  mutable size_t triangles_ = 0;
 };
 
 Workspace read_workspace(const Reader& r, const YAML::Node& n) {
@@ -309,7 +591,7 @@ std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string&
         j.axis = r.vec3(r.require(jn, "axis", jp), jp + ".axis");
         if (j.axis.norm() < 1e-9) r.fail(jn["axis"], jp + ".axis", "axis must not be zero");
         const Eigen::VectorXd lim =
-            r.vector(r.require(jn, "limits", jp), jp + ".limits", 2, "lower and upper");
+            r.vector(r.require(jn, "limits", jp), jp + ".limits", 2, "lower and upper", true);
         j.lower = lim[0];
         j.upper = lim[1];
         if (!(j.lower < j.upper))
@@ -342,8 +624,8 @@ Agent read_agent(const Reader& r, const YAML::Node& n, size_t i,
   const RobotModel& m = *it->second;
   const std::string why = std::string("model '") + m.name() + "' is " + to_string(m.kind()) +
                           " with " + std::to_string(m.dof()) + " degrees of freedom";
-  a.start = r.vector(r.require(n, "start", p), p + ".start", m.dof(), why);
-  a.goal = r.vector(r.require(n, "goal", p), p + ".goal", m.dof(), why);
+  a.start = r.vector(r.require(n, "start", p), p + ".start", m.dof(), why, true);
+  a.goal = r.vector(r.require(n, "goal", p), p + ".goal", m.dof(), why, true);
   if (n["base"]) {
     if (m.is_mobile())
       r.fail(n["base"], p + ".base", "only serial_chain agents are mounted on a base");
@@ -386,7 +668,12 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
              "unknown objective '" + ob + "' (expected sum_of_costs or makespan)");
     }
   }
-  if (n["time_step"]) o.time_step = r.positive(n["time_step"], "planner.time_step");
+  if (n["time_step"]) {
+    o.time_step = r.positive(n["time_step"], "planner.time_step");
+    if (o.time_step < kMinTimeStep)
+      r.fail(n["time_step"], "planner.time_step",
+             "got " + n["time_step"].Scalar() + ", below the floor of " + kMinTimeStepText);
+  }
   if (n["time_limit"]) o.time_limit = r.positive(n["time_limit"], "planner.time_limit");
   if (n["conflict_tree_limit"])
     o.conflict_tree_limit = r.count(n["conflict_tree_limit"], "planner.conflict_tree_limit", 1);
@@ -451,9 +738,12 @@ static Scenario parse_document(const std::string& text, const std::string& sourc
                                const FileAccess& files, bool require_agents) {
   YAML::Node root;
   try {
+    strict_pass(text, source);
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(source, e.mark.line + 1, "(document)", "YAML syntax error: " + e.msg);
+    // DeepRecursion is one: the strict pass refuses deep nesting first, by
+    // its own cap, but the syntax error of a line comes from here.
+    throw ScenarioError(source, line_of(e.mark), "(document)", "YAML syntax error: " + e.msg);
   }
   Reader r(source, files);
   if (!root.IsMap())
@@ -467,7 +757,7 @@ static Scenario parse_document(const std::string& text, const std::string& sourc
   if (!models.IsMap())
     r.fail(models, "robot_models", "expected a mapping from model name to model");
   for (const auto& kv : models) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = r.key(kv.first, "robot_models");
     sc.robot_models[name] = read_model(r, name, kv.second);
   }
   const YAML::Node agents = require_agents ? r.require(root, "agents", "") : root["agents"];
@@ -478,7 +768,7 @@ static Scenario parse_document(const std::string& text, const std::string& sourc
     Agent a = read_agent(r, agents[i], i, sc.robot_models);
     if (!ids.insert(a.id).second)
       r.fail(agents[i]["id"], Reader::index("agents", i) + ".id",
-             "duplicate agent id '" + a.id + "'");
+             "duplicate agent id " + shown(a.id));
     sc.agents.push_back(std::move(a));
   }
   sc.planner = read_planner(r, root["planner"]);
@@ -489,49 +779,56 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
                         bool require_agents) {
   try {
     return parse_document(text, source, files, require_agents);
+  } catch (const ScenarioError&) {
+    throw;
   } catch (const YAML::Exception& e) {
-    // What the reader's own checks do not foresee (a map key that is not a
-    // scalar, say) is still an error in the document, never another exception.
-    throw ScenarioError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "(document)", e.msg);
+    // What the reader's own checks do not foresee is still an error in the
+    // document, never another exception.
+    throw ScenarioError(source, line_of(e.mark), "(document)", e.msg);
+  } catch (const std::bad_alloc&) {
+    throw ScenarioError(source, 0, "(document)", "out of memory while reading the document");
+  } catch (const std::exception& e) {
+    throw ScenarioError(source, 0, "(document)", e.what());
   }
 }
 
-Scenario load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path, 0, "(file)", "cannot open file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  return parse_scenario(buf.str(), path, dir.empty() ? "." : dir.string());
+namespace {
+
+// A document from disk: a regular file of at most `max_bytes`.
+std::string read_document(const std::string& path, size_t max_bytes) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw ScenarioError(path, 0, "(file)", "cannot open file: no such file");
+  try {
+    return read_regular_file(path, max_bytes);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(path, 0, "(file)", e.what());
+  }
 }
 
-Scenario load_workspace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path, 0, "(file)", "cannot open file");
-  std::stringstream buf;
-  buf << in.rdbuf();
+std::string folder_of(const std::string& path) {
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  return parse_scenario(buf.str(), path, dir.empty() ? "." : dir.string(), false);
+  return dir.empty() ? "." : dir.string();
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const FileLimits& limits) {
+  const std::string text = read_document(path, limits.max_scenario_bytes);
+  return parse_scenario(text, path, FileAccess::unconfined(folder_of(path), limits));
+}
+
+Scenario load_workspace(const std::string& path, const FileLimits& limits) {
+  const std::string text = read_document(path, limits.max_scenario_bytes);
+  return parse_scenario(text, path, FileAccess::unconfined(folder_of(path), limits), false);
 }
 
 Scenario load_workspace_confined(const std::string& path,
                                  const std::vector<std::string>& extra_roots,
                                  const FileLimits& limits) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw ScenarioError(path, 0, "(file)", "cannot open file");
-  if (size > kMaxDocumentBytes) {
-    throw ScenarioError(path, 0, "(file)",
-                        "the document is " + std::to_string(size) + " bytes, over the limit of " +
-                            std::to_string(kMaxDocumentBytes));
-  }
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path, 0, "(file)", "cannot open file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  return parse_scenario(buf.str(), path,
-                        FileAccess::confined(dir.empty() ? "." : dir.string(), extra_roots, limits),
+  const std::string text =
+      read_document(path, std::min(limits.max_scenario_bytes, kMaxDocumentBytes));
+  return parse_scenario(text, path, FileAccess::confined(folder_of(path), extra_roots, limits),
                         false);
 }
 

@@ -1,9 +1,15 @@
 #include "mrmp/io/urdf_loader.h"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "mrmp/io/mesh_loader.h"
@@ -11,6 +17,29 @@
 namespace mrmp::io {
 
 namespace {
+
+std::string shown(const std::string& s) {
+  constexpr size_t kShown = 64;
+  return "'" + (s.size() <= kShown ? s : s.substr(0, kShown) + "...") + "'";
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool finite(const urdf::Vector3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+bool finite(const urdf::Pose& p) {
+  return finite(p.position) && std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) &&
+         std::isfinite(p.rotation.z) && std::isfinite(p.rotation.w);
+}
+bool bounded(const urdf::Vector3& v) {
+  return std::abs(v.x) <= kMaxCoordinate && std::abs(v.y) <= kMaxCoordinate &&
+         std::abs(v.z) <= kMaxCoordinate;
+}
 
 Transform to_transform(const urdf::Pose& p) {
   Transform t = Transform::Identity();
@@ -28,11 +57,187 @@ Pose to_pose(const Transform& t) {
   return p;
 }
 
+// The <NAME ...> elements of a document's text: counted before the parser
+// builds them, an upper bound (a <joint> inside a <transmission> or a comment
+// counts too).
+size_t count_elements(const std::string& xml, const std::string& name) {
+  const std::string open = "<" + name;
+  size_t n = 0;
+  for (size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
+    const size_t next = at + open.size();
+    if (next >= xml.size()) break;
+    const char c = xml[next];
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '>' || c == '/') ++n;
+  }
+  return n;
+}
+
+// urdfdom reports why a document does not parse through console_bridge, on
+// stderr; this keeps the errors for the message instead. console_bridge's
+// handler is process-wide, so parses take turns.
+class CaptureErrors : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (!text_.empty()) text_ += "; ";
+    text_ += text;
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+std::mutex& parse_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+// urdf::parseURDF, quietly: null and urdfdom's reason when it fails.
+urdf::ModelInterfaceSharedPtr parse_quietly(const std::string& xml, std::string* why) {
+  std::lock_guard<std::mutex> lock(parse_mutex());
+  CaptureErrors capture;
+  console_bridge::useOutputHandler(&capture);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    model.reset();
+    if (why) *why = e.what();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model && why && why->empty()) *why = capture.text();
+  return model;
+}
+
+// The joint graph of a parsed model, checked before any walk along it: no
+// joint whose parent is its own child, no link with two parent joints, no
+// cycle, every number finite, and no limits with lower above upper.
+struct JointGraph {
+  std::map<std::string, urdf::JointSharedPtr> parent_joint;  // child link -> its joint
+};
+
+JointGraph check_graph(const urdf::ModelInterface& model, const std::string& path) {
+  const std::string at = "URDF " + path + ": ";
+  JointGraph g;
+  for (const auto& [name, j] : model.joints_) {
+    if (!j) continue;
+    if (j->parent_link_name == j->child_link_name) {
+      throw std::runtime_error(at + "joint " + shown(name) + " has link " +
+                               shown(j->child_link_name) +
+                               " as both its parent and its child (a self-loop)");
+    }
+    auto [it, fresh] = g.parent_joint.emplace(j->child_link_name, j);
+    if (!fresh) {
+      throw std::runtime_error(at + "link " + shown(j->child_link_name) +
+                               " is the child of two joints, " + shown(it->second->name) + " and " +
+                               shown(name) + " (the joints of a URDF form a tree)");
+    }
+    if (!finite(j->parent_to_joint_origin_transform))
+      throw std::runtime_error(at + "joint " + shown(name) + " has a non-finite origin");
+    if (!bounded(j->parent_to_joint_origin_transform.position)) {
+      throw std::runtime_error(
+          at + "joint " + shown(name) +
+          " has an origin beyond the bound |coordinate| <= " + kMaxCoordinateText);
+    }
+    if (!finite(j->axis))
+      throw std::runtime_error(at + "joint " + shown(name) + " has a non-finite axis");
+    if (j->limits) {
+      const urdf::JointLimits& l = *j->limits;
+      if (!std::isfinite(l.lower) || !std::isfinite(l.upper) || !std::isfinite(l.velocity))
+        throw std::runtime_error(at + "joint " + shown(name) + " has a non-finite limit");
+      if ((j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC) &&
+          l.lower > l.upper) {
+        throw std::runtime_error(at + "joint " + shown(name) + " has its lower limit " +
+                                 number(l.lower) + " above its upper limit " + number(l.upper));
+      }
+    }
+  }
+  // Cycles: walk up from every link; a link met twice on one walk closes a
+  // cycle. Each link is walked from at most once (done), so this is linear.
+  std::set<std::string> done;
+  for (const auto& start : g.parent_joint) {
+    std::vector<std::string> walk;
+    std::set<std::string> on_walk;
+    std::string link = start.first;
+    while (!done.count(link)) {
+      if (!on_walk.insert(link).second) {
+        // The cycle: from the first visit of `link` on this walk to here.
+        auto first = std::find(walk.begin(), walk.end(), link);
+        std::vector<std::string> cycle;
+        for (auto w = first; w != walk.end(); ++w) cycle.push_back(g.parent_joint.at(*w)->name);
+        // From the smallest name on, so that the message does not depend on
+        // where the walk began.
+        std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
+        std::string names;
+        for (const std::string& c : cycle) names += (names.empty() ? "" : ", ") + shown(c);
+        throw std::runtime_error(at + "the joints " + names +
+                                 " form a cycle (the joints of a URDF form a tree)");
+      }
+      walk.push_back(link);
+      auto up = g.parent_joint.find(link);
+      if (up == g.parent_joint.end()) break;
+      link = up->second->parent_link_name;
+    }
+    done.insert(walk.begin(), walk.end());
+  }
+  return g;
+}
+
+// A document that urdfdom refuses: when every link has a parent, urdfdom
+// finds no root and says only that. Parsed again with one more link, which
+// is then the root, the joint graph tells which joints close the cycle.
+[[noreturn]] void explain_parse_failure(const std::string& xml, const std::string& path,
+                                        const std::string& why) {
+  const size_t robot = xml.find("<robot");
+  const size_t close = robot == std::string::npos ? robot : xml.find('>', robot);
+  if (close != std::string::npos && xml[close - 1] != '/') {
+    std::string probe = xml;
+    probe.insert(close + 1, "<link name=\"mrmp-probe-root\"/>");
+    urdf::ModelInterfaceSharedPtr model = parse_quietly(probe, nullptr);
+    if (model) check_graph(*model, path);  // throws for a cycle
+  }
+  throw std::runtime_error("cannot parse URDF " + path + (why.empty() ? "" : ": " + why));
+}
+
+urdf::ModelInterfaceSharedPtr parse_model(const std::string& xml, const std::string& path,
+                                          const FileLimits& limits) {
+  const size_t joints = count_elements(xml, "joint");
+  if (joints > limits.max_urdf_joints) {
+    throw std::runtime_error("URDF " + path + " has " + std::to_string(joints) +
+                             " joint elements, over the cap of " +
+                             std::to_string(limits.max_urdf_joints) + " (max_urdf_joints)");
+  }
+  const size_t links = count_elements(xml, "link");
+  if (links > limits.max_urdf_links) {
+    throw std::runtime_error("URDF " + path + " has " + std::to_string(links) +
+                             " link elements, over the cap of " +
+                             std::to_string(limits.max_urdf_links) + " (max_urdf_links)");
+  }
+  std::string why;
+  urdf::ModelInterfaceSharedPtr model = parse_quietly(xml, &why);
+  if (!model) explain_parse_failure(xml, path, why);
+  return model;
+}
+
+void check_length(double v, const std::string& what, const std::string& link) {
+  if (!std::isfinite(v) || v <= 0 || v > kMaxCoordinate) {
+    throw std::runtime_error("link " + shown(link) + ": " + what + " " + number(v) +
+                             " must be positive, finite and at most " + kMaxCoordinateText);
+  }
+}
+
 std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame,
                                const FileAccess& files, const std::string& urdf_key) {
   std::vector<Shape> shapes;
   for (const urdf::CollisionSharedPtr& c : link.collision_array) {
     if (!c || !c->geometry) continue;
+    if (!finite(c->origin) || !bounded(c->origin.position)) {
+      throw std::runtime_error("link " + shown(link.name) +
+                               ": a collision origin that is not finite or beyond |coordinate| "
+                               "<= " +
+                               kMaxCoordinateText);
+    }
     Shape s;
     const urdf::Geometry& g = *c->geometry;
     switch (g.type) {
@@ -40,17 +245,21 @@ std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame,
         const auto& b = static_cast<const urdf::Box&>(g);
         s.kind = ShapeKind::kBox;
         s.size = Vec3(b.dim.x, b.dim.y, b.dim.z);
+        for (int i = 0; i < 3; ++i) check_length(s.size[i], "box size", link.name);
         break;
       }
       case urdf::Geometry::SPHERE:
         s.kind = ShapeKind::kSphere;
         s.radius = static_cast<const urdf::Sphere&>(g).radius;
+        check_length(s.radius, "sphere radius", link.name);
         break;
       case urdf::Geometry::CYLINDER: {
         const auto& cy = static_cast<const urdf::Cylinder&>(g);
         s.kind = ShapeKind::kCylinder;
         s.radius = cy.radius;
         s.length = cy.length;
+        check_length(s.radius, "cylinder radius", link.name);
+        check_length(s.length, "cylinder length", link.name);
         break;
       }
       case urdf::Geometry::MESH: {
@@ -59,22 +268,33 @@ std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame,
         try {
           key = files.resolve(urdf_key, m.filename);
         } catch (const std::runtime_error& e) {
-          throw std::runtime_error("link '" + link.name + "': mesh " + e.what());
+          throw std::runtime_error("link " + shown(link.name) + ": mesh " + e.what());
         }
         s.kind = ShapeKind::kMesh;
         s.mesh_file = key;
         s.scale = Vec3(m.scale.x, m.scale.y, m.scale.z);
+        for (int i = 0; i < 3; ++i) check_length(s.scale[i], "mesh scale", link.name);
         std::string bytes;
         try {
           bytes = files.read(key);
         } catch (const std::runtime_error& e) {
-          throw std::runtime_error("link '" + link.name + "': mesh " + e.what());
+          throw std::runtime_error("link " + shown(link.name) + ": mesh " + e.what());
         }
         s.mesh = parse_mesh(bytes, key, files.limits());
         break;
       }
     }
     s.pose = to_pose(frame * to_transform(c->origin));
+    if (!all_finite(s.pose.xyz) || !all_finite(s.pose.rpy))
+      throw std::runtime_error("link " + shown(link.name) + ": a collision pose is not finite");
+    if (s.kind == ShapeKind::kMesh) {
+      try {
+        check_placed_mesh(*s.mesh, s.scale, Pose(), s.mesh_file);
+        check_placed_mesh(*s.mesh, s.scale, s.pose, s.mesh_file);
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error("link " + shown(link.name) + ": " + e.what());
+      }
+    }
     shapes.push_back(std::move(s));
   }
   return shapes;
@@ -90,7 +310,11 @@ UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
 
 std::vector<std::string> urdf_mesh_files(const std::string& xml) {
   std::vector<std::string> out;
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  const FileLimits limits;
+  if (count_elements(xml, "joint") > limits.max_urdf_joints ||
+      count_elements(xml, "link") > limits.max_urdf_links)
+    return out;  // the loader says why
+  urdf::ModelInterfaceSharedPtr model = parse_quietly(xml, nullptr);
   if (!model) return out;
   std::vector<urdf::LinkSharedPtr> links;
   model->getLinks(links);
@@ -116,52 +340,78 @@ UrdfChain load_urdf_chain(const FileAccess& files, const std::string& path,
     throw std::runtime_error(what.rfind("file not found", 0) == 0 ? "URDF " + what
                                                                   : "URDF " + path + ": " + what);
   }
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model) throw std::runtime_error("cannot parse URDF " + path);
+  urdf::ModelInterfaceSharedPtr model = parse_model(xml, path, files.limits());
+  const JointGraph graph = check_graph(*model, path);
   urdf::LinkConstSharedPtr base = model->getLink(base_link);
   urdf::LinkConstSharedPtr tip = model->getLink(tip_link);
-  if (!base) throw std::runtime_error("URDF " + path + ": no link named '" + base_link + "'");
-  if (!tip) throw std::runtime_error("URDF " + path + ": no link named '" + tip_link + "'");
+  if (!base) throw std::runtime_error("URDF " + path + ": no link named " + shown(base_link));
+  if (!tip) throw std::runtime_error("URDF " + path + ": no link named " + shown(tip_link));
 
-  std::vector<urdf::LinkConstSharedPtr> chain;  // tip back to the base
-  for (urdf::LinkConstSharedPtr l = tip; l && l->name != base_link; l = l->getParent())
+  // Tip back to the base, by the checked graph (acyclic, so this ends, and
+  // within the number of links).
+  std::vector<urdf::LinkConstSharedPtr> chain;
+  std::string link = tip_link;
+  while (link != base_link) {
+    auto up = graph.parent_joint.find(link);
+    if (up == graph.parent_joint.end()) {
+      throw std::runtime_error("URDF " + path + ": tip link " + shown(tip_link) +
+                               " is not below base link " + shown(base_link) +
+                               " (it does not "
+                               "descend from it: walking up from the tip reaches the root " +
+                               shown(link) + ")");
+    }
+    urdf::LinkConstSharedPtr l = model->getLink(link);
+    if (!l || !l->parent_joint)
+      throw std::runtime_error("URDF " + path + ": link " + shown(link) + " has no parent joint");
     chain.push_back(l);
-  if (chain.empty() && base_link != tip_link)
-    throw std::runtime_error("URDF " + path + ": empty chain");
-  if (!chain.empty() &&
-      (!chain.back()->getParent() || chain.back()->getParent()->name != base_link)) {
-    throw std::runtime_error("URDF " + path + ": '" + tip_link + "' does not descend from '" +
-                             base_link + "'");
+    link = up->second->parent_link_name;
   }
   std::reverse(chain.begin(), chain.end());
 
   UrdfChain out;
   out.base_shapes = link_shapes(*base, Transform::Identity(), files, path);
   Transform pending = Transform::Identity();  // from the last moving frame to the current link
-  for (const urdf::LinkConstSharedPtr& link : chain) {
-    const urdf::Joint& j = *link->parent_joint;
+  for (const urdf::LinkConstSharedPtr& l : chain) {
+    const urdf::Joint& j = *l->parent_joint;
     pending = pending * to_transform(j.parent_to_joint_origin_transform);
+    if (!all_finite(pending) || !(pending.translation().cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      throw std::runtime_error(
+          "URDF " + path + ": joint " + shown(j.name) +
+          ": the fixed joints up to it place it beyond |coordinate| <= " + kMaxCoordinateText);
+    }
     if (j.type == urdf::Joint::FIXED) {
-      auto shapes = link_shapes(*link, pending, files, path);
+      auto shapes = link_shapes(*l, pending, files, path);
       auto& target = out.joints.empty() ? out.base_shapes : out.joints.back().link;
       target.insert(target.end(), shapes.begin(), shapes.end());
       continue;
     }
     if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS) {
       throw std::runtime_error(
-          "URDF " + path + ": joint '" + j.name +
-          "' is not revolute (only revolute and continuous joints are supported)");
+          "URDF " + path + ": joint " + shown(j.name) +
+          " is not revolute (only revolute and continuous joints are supported)");
+    }
+    if (out.joints.size() >= kMaxChainJoints) {
+      throw std::runtime_error("URDF " + path + ": the chain from " + shown(base_link) + " to " +
+                               shown(tip_link) + " has more than " +
+                               std::to_string(kMaxChainJoints) + " moving joints (the cap)");
     }
     Joint joint;
     joint.name = j.name;
     joint.origin = to_pose(pending);
     joint.axis = Vec3(j.axis.x, j.axis.y, j.axis.z);
+    if (!(joint.axis.norm() >= 1e-9))
+      throw std::runtime_error("URDF " + path + ": joint " + shown(j.name) + " has a zero axis");
     if (j.type == urdf::Joint::REVOLUTE && j.limits) {
       joint.lower = j.limits->lower;
       joint.upper = j.limits->upper;
+      if (!(joint.lower < joint.upper)) {
+        throw std::runtime_error("URDF " + path + ": joint " + shown(j.name) +
+                                 ": lower limit must be below upper, got lower " +
+                                 number(joint.lower) + " and upper " + number(joint.upper));
+      }
     }
     joint.max_velocity = j.limits && j.limits->velocity > 0 ? j.limits->velocity : 0.0;
-    joint.link = link_shapes(*link, Transform::Identity(), files, path);
+    joint.link = link_shapes(*l, Transform::Identity(), files, path);
     out.joints.push_back(std::move(joint));
     pending = Transform::Identity();
   }

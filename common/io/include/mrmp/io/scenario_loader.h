@@ -28,8 +28,10 @@ class ScenarioError : public std::runtime_error {
 };
 
 // Loads and checks a scenario file; relative mesh and URDF paths resolve
-// against the file's directory. Throws ScenarioError.
-Scenario load_scenario(const std::string& path);
+// against the file's directory. The file must be a regular file of at most
+// limits.max_scenario_bytes. Throws ScenarioError, and nothing else: no
+// yaml-cpp exception escapes.
+Scenario load_scenario(const std::string& path, const FileLimits& limits = {});
 
 // Same, from text. `source` names it in messages; `base_dir` resolves files.
 // With require_agents false, `agents` may be absent or empty (a workspace
@@ -43,13 +45,14 @@ Scenario parse_scenario(const std::string& text, const std::string& source, cons
                         bool require_agents = true);
 
 // A workspace document: a scenario whose agents are optional.
-Scenario load_workspace(const std::string& path);
+Scenario load_workspace(const std::string& path, const FileLimits& limits = {});
 
 // The largest workspace or scenario document (the wire's bound).
 constexpr size_t kMaxDocumentBytes = 1u << 20;
 
 // A workspace file of the daemon's: the files it names must lie under its own
-// folder or one of `extra_roots` (symbolic links resolved).
+// folder or one of `extra_roots` (symbolic links resolved); the document
+// itself at most kMaxDocumentBytes.
 Scenario load_workspace_confined(const std::string& path,
                                  const std::vector<std::string>& extra_roots = {},
                                  const FileLimits& limits = {});
