@@ -1,8 +1,11 @@
 #include "mrmp/io/plan_json.h"
 
+#include <cmath>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <stdexcept>
+#include <vector>
 
 namespace mrmp::io {
 
@@ -45,106 +48,294 @@ json plan_to_json(const Plan& plan) {
   return j;
 }
 
+PlanFileError::PlanFileError(std::string file, std::string field, std::string problem)
+    : std::runtime_error((file.empty() ? "" : file + ": ") + field + ": " + problem),
+      file_(std::move(file)),
+      field_(std::move(field)),
+      problem_(std::move(problem)) {}
+
 namespace {
 
-// An integer field of `j`: absent gives `fallback`; anything but an integer
-// that fits T is an error (nlohmann would cast a huge number, parsed as a
-// double, to T: undefined behaviour).
+std::string shown(const std::string& s) {
+  constexpr size_t kShown = 64;
+  return "'" + (s.size() <= kShown ? s : s.substr(0, kShown) + "...") + "'";
+}
+
+std::string join(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+std::string index(const std::string& path, size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+[[noreturn]] void fail(const std::string& field, const std::string& problem) {
+  throw PlanFileError("", field.empty() ? "(document)" : field, problem);
+}
+
+std::string got(const json& v) {
+  return std::string("got ") + v.type_name();
+}
+
+// Reads a json value with its field path at hand, so that every error names
+// the field and what was found there.
+const json* optional_field(const json& obj, const char* key) {
+  auto it = obj.find(key);
+  return it == obj.end() ? nullptr : &*it;
+}
+
+const json& required_field(const json& obj, const char* key, const std::string& path) {
+  const json* v = optional_field(obj, key);
+  if (!v) fail(join(path, key), "missing required field");
+  return *v;
+}
+
+void expect_object(const json& v, const std::string& path) {
+  if (!v.is_object()) fail(path, "expected an object, " + got(v));
+}
+
+void expect_array(const json& v, const std::string& path) {
+  if (!v.is_array()) fail(path, "expected a list, " + got(v));
+}
+
+std::string text(const json& v, const std::string& path) {
+  if (!v.is_string()) fail(path, "expected a string, " + got(v));
+  return v.get_ref<const std::string&>();
+}
+
+double number(const json& v, const std::string& path) {
+  if (!v.is_number()) fail(path, "expected a number, " + got(v));
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) fail(path, "must be finite");
+  return d;
+}
+
+bool boolean(const json& v, const std::string& path) {
+  if (!v.is_boolean()) fail(path, "expected true or false, " + got(v));
+  return v.get<bool>();
+}
+
+// An integer that fits T: nlohmann would cast a huge number, parsed as a
+// double, to T (undefined behaviour).
 template <class T>
-T count(const json& j, const char* key, T fallback) {
-  if (!j.contains(key)) return fallback;
-  const json& v = j[key];
-  if (v.is_number_integer()) {
-    if (v.is_number_unsigned()) {
-      const auto u = v.get<uint64_t>();
-      if (u <= static_cast<uint64_t>(std::numeric_limits<T>::max())) return static_cast<T>(u);
-    } else {
-      const auto i = v.get<int64_t>();
-      if (i >= std::numeric_limits<T>::min() && i <= std::numeric_limits<T>::max())
-        return static_cast<T>(i);
-    }
+T integer(const json& v, const std::string& path) {
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<uint64_t>();
+    if (u <= static_cast<uint64_t>(std::numeric_limits<T>::max())) return static_cast<T>(u);
+  } else if (v.is_number_integer()) {
+    const auto i = v.get<int64_t>();
+    if (i >= std::numeric_limits<T>::min() && i <= std::numeric_limits<T>::max())
+      return static_cast<T>(i);
+  } else {
+    fail(path, "expected a whole number, " + got(v));
   }
-  throw std::runtime_error(std::string("stats.") + key + ": expected an integer within range");
+  fail(path, "expected an integer within range");
 }
 
-const json& field(const json& j, const char* name, const std::string& where) {
-  if (!j.is_object() || !j.contains(name))
-    throw std::runtime_error(where + ": missing field '" + name + "'");
-  return j.at(name);
+template <class T>
+T count(const json& stats, const char* key, T fallback) {
+  const json* v = optional_field(stats, key);
+  return v ? integer<T>(*v, join("stats", key)) : fallback;
 }
 
-double number(const json& j, const char* name, const std::string& where) {
-  const json& v = field(j, name, where);
-  if (!v.is_number()) throw std::runtime_error(where + "." + name + ": expected a number");
-  return v.get<double>();
+double seconds(const json& stats, const char* key) {
+  const json* v = optional_field(stats, key);
+  return v ? number(*v, join("stats", key)) : 0.0;
 }
 
-}  // namespace
-
-Plan plan_from_json(const json& j) {
+Plan read_plan(const json& j) {
+  expect_object(j, "");
   Plan p;
-  const std::string status = field(j, "status", "plan").get<std::string>();
+  const std::string status = text(required_field(j, "status", ""), "status");
   auto st = status_from_string(status);
-  if (!st) throw std::runtime_error("plan.status: unknown status '" + status + "'");
+  if (!st) fail("status", "unknown status " + shown(status));
   p.status = *st;
-  const std::string alg = j.value("algorithm", "cbs-mp");
-  for (Algorithm a : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
-    if (alg == to_string(a)) p.algorithm = a;
-  }
-  p.objective = j.value("objective", "sum_of_costs") == "makespan" ? Objective::kMakespan
-                                                                   : Objective::kSumOfCosts;
-  p.time_step = number(j, "time_step", "plan");
-  p.cost = j.contains("cost") ? number(j, "cost", "plan") : 0.0;
-  p.lower_bound = j.contains("lower_bound") ? number(j, "lower_bound", "plan") : 0.0;
-  if (j.contains("error") && j["error"].is_object()) {
-    p.error = PlanError{j["error"].value("code", ""), j["error"].value("message", ""),
-                        j["error"].value("agent", "")};
-  }
-  const json& agents = j.contains("agents") ? j.at("agents") : json::array();
-  if (!agents.is_array()) throw std::runtime_error("plan.agents: expected a list");
-  for (size_t i = 0; i < agents.size(); ++i) {
-    const std::string where = "plan.agents[" + std::to_string(i) + "]";
-    AgentPath ap;
-    ap.id = field(agents[i], "id", where).get<std::string>();
-    const json& wps = field(agents[i], "waypoints", where);
-    if (!wps.is_array()) throw std::runtime_error(where + ".waypoints: expected a list");
-    for (size_t k = 0; k < wps.size(); ++k) {
-      const std::string w = where + ".waypoints[" + std::to_string(k) + "]";
-      Waypoint wp;
-      wp.t = number(wps[k], "t", w);
-      const json& q = field(wps[k], "q", w);
-      if (!q.is_array()) throw std::runtime_error(w + ".q: expected a list of numbers");
-      wp.q.resize(static_cast<Eigen::Index>(q.size()));
-      for (size_t d = 0; d < q.size(); ++d) {
-        // JSON has no NaN: nlohmann writes null for it, which we read back as NaN for the validator
-        // to report.
-        wp.q[static_cast<Eigen::Index>(d)] = q[d].is_number() ? q[d].get<double>() : std::nan("");
+  if (const json* a = optional_field(j, "algorithm")) {
+    const std::string alg = text(*a, "algorithm");
+    bool found = false;
+    for (Algorithm x : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
+      if (alg == to_string(x)) {
+        p.algorithm = x;
+        found = true;
       }
-      ap.waypoints.push_back(std::move(wp));
     }
-    p.agents.push_back(std::move(ap));
+    if (!found)
+      fail("algorithm", "unknown algorithm " + shown(alg) +
+                            " (expected cbs-mp, composite-prm or decoupled-prm)");
   }
-  if (j.contains("stats") && j["stats"].is_object()) {
-    const json& s = j["stats"];
-    p.stats.planning_time_s = s.value("planning_time_s", 0.0);
+  if (const json* o = optional_field(j, "objective")) {
+    const std::string ob = text(*o, "objective");
+    if (ob == "makespan") {
+      p.objective = Objective::kMakespan;
+    } else if (ob == "sum_of_costs") {
+      p.objective = Objective::kSumOfCosts;
+    } else {
+      fail("objective", "unknown objective " + shown(ob) + " (expected sum_of_costs or makespan)");
+    }
+  }
+  p.time_step = number(required_field(j, "time_step", ""), "time_step");
+  if (p.time_step <= 0) fail("time_step", "must be positive");
+  if (p.time_step < kMinTimeStep)
+    fail("time_step", "below the floor of " + std::string(kMinTimeStepText));
+  if (const json* c = optional_field(j, "cost")) p.cost = number(*c, "cost");
+  if (const json* lb = optional_field(j, "lower_bound")) p.lower_bound = number(*lb, "lower_bound");
+  if (const json* e = optional_field(j, "error")) {
+    expect_object(*e, "error");
+    PlanError err;
+    if (const json* v = optional_field(*e, "code")) err.code = text(*v, "error.code");
+    if (const json* v = optional_field(*e, "message")) err.message = text(*v, "error.message");
+    if (const json* v = optional_field(*e, "agent")) err.agent = text(*v, "error.agent");
+    p.error = std::move(err);
+  }
+  size_t waypoints = 0;
+  if (const json* agents = optional_field(j, "agents")) {
+    expect_array(*agents, "agents");
+    if (agents->size() > kMaxPlanAgents)
+      fail("agents", std::to_string(agents->size()) + " agents, over the cap of " +
+                         std::to_string(kMaxPlanAgents));
+    for (size_t i = 0; i < agents->size(); ++i) {
+      const std::string where = index("agents", i);
+      const json& a = (*agents)[i];
+      expect_object(a, where);
+      AgentPath ap;
+      ap.id = text(required_field(a, "id", where), join(where, "id"));
+      const json& wps = required_field(a, "waypoints", where);
+      expect_array(wps, join(where, "waypoints"));
+      waypoints += wps.size();
+      if (waypoints > kMaxPlanWaypoints)
+        fail(join(where, "waypoints"), "the plan has more than " +
+                                           std::to_string(kMaxPlanWaypoints) +
+                                           " waypoints (the cap, all agents together)");
+      ap.waypoints.reserve(wps.size());
+      for (size_t k = 0; k < wps.size(); ++k) {
+        const std::string w = index(join(where, "waypoints"), k);
+        const json& wj = wps[k];
+        expect_object(wj, w);
+        Waypoint wp;
+        wp.t = number(required_field(wj, "t", w), join(w, "t"));
+        if (std::abs(wp.t) / p.time_step > kMaxPlanHorizonSteps) {
+          fail(join(w, "t"), "t / time_step is over the cap of " +
+                                 std::to_string(static_cast<long>(kMaxPlanHorizonSteps)) +
+                                 " time steps (the plan's horizon)");
+        }
+        const json& q = required_field(wj, "q", w);
+        expect_array(q, join(w, "q"));
+        if (q.size() > kMaxConfigurationSize)
+          fail(join(w, "q"), std::to_string(q.size()) + " numbers, over the cap of " +
+                                 std::to_string(kMaxConfigurationSize));
+        wp.q.resize(static_cast<Eigen::Index>(q.size()));
+        for (size_t d = 0; d < q.size(); ++d)
+          wp.q[static_cast<Eigen::Index>(d)] = number(q[d], index(join(w, "q"), d));
+        ap.waypoints.push_back(std::move(wp));
+      }
+      p.agents.push_back(std::move(ap));
+    }
+  }
+  if (const json* sj = optional_field(j, "stats")) {
+    const json& s = *sj;
+    expect_object(s, "stats");
+    p.stats.planning_time_s = seconds(s, "planning_time_s");
     p.stats.conflict_tree_nodes = count<long>(s, "conflict_tree_nodes", 0);
     p.stats.roadmap_growths = count<int>(s, "roadmap_growths", 0);
     p.stats.conflict_tree_generated = count<long>(s, "conflict_tree_generated", 0);
     p.stats.low_level_expansions = count<long>(s, "low_level_expansions", 0);
-    p.stats.low_level_s = s.value("low_level_s", 0.0);
-    p.stats.conflict_detection_s = s.value("conflict_detection_s", 0.0);
-    p.stats.roadmap_growth_s = s.value("roadmap_growth_s", 0.0);
-    p.stats.improve_s = s.value("improve_s", 0.0);
+    p.stats.low_level_s = seconds(s, "low_level_s");
+    p.stats.conflict_detection_s = seconds(s, "conflict_detection_s");
+    p.stats.roadmap_growth_s = seconds(s, "roadmap_growth_s");
+    p.stats.improve_s = seconds(s, "improve_s");
     p.stats.portfolio_member = count<int>(s, "portfolio_member", -1);
-    p.stats.reused = s.value("reused", false);
-    if (s.contains("roadmap_vertices")) {
-      const json& v = s["roadmap_vertices"];
-      if (!v.is_object()) throw std::runtime_error("stats.roadmap_vertices: expected an object");
-      for (const auto& [id, n] : v.items())
-        p.stats.roadmap_vertices[id] = count<long>(v, id.c_str(), 0);
+    if (const json* r = optional_field(s, "reused")) p.stats.reused = boolean(*r, "stats.reused");
+    if (const json* v = optional_field(s, "roadmap_vertices")) {
+      expect_object(*v, "stats.roadmap_vertices");
+      for (const auto& [id, n] : v->items())
+        p.stats.roadmap_vertices[id] = integer<long>(n, "stats.roadmap_vertices." + id);
     }
   }
   return p;
+}
+
+// The parser's callback: refuses a key given twice in one object and
+// nesting deeper than kMaxJsonDepth, with the key path, while parsing.
+class StrictJson {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start: {
+        const std::string path = element_path();
+        if (stack_.size() >= kMaxJsonDepth)
+          fail(path, "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+        stack_.push_back(Frame{event == E::object_start, path, 0, {}, ""});
+        break;
+      }
+      case E::object_end:
+      case E::array_end:
+        if (!stack_.empty()) stack_.pop_back();
+        break;
+      case E::key: {
+        Frame& top = stack_.back();
+        const std::string key = parsed.is_string() ? parsed.get<std::string>() : "";
+        if (!top.keys.insert(key).second) fail(join(top.path, key), "duplicate key " + shown(key));
+        top.key = key;
+        break;
+      }
+      case E::value:
+        if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool object = false;
+    std::string path;
+    size_t index = 0;  // an array: the next element's
+    std::set<std::string> keys;
+    std::string key;  // an object: the last key
+  };
+
+  // The path of the element beginning now.
+  std::string element_path() {
+    if (stack_.empty()) return "";
+    Frame& top = stack_.back();
+    if (top.object) return join(top.path, top.key);
+    return index(top.path, top.index++);
+  }
+
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
+Plan plan_from_json(const json& j) {
+  try {
+    return read_plan(j);
+  } catch (const PlanFileError&) {
+    throw;
+  } catch (const json::exception& e) {
+    throw PlanFileError("", "(document)", e.what());
+  }
+}
+
+Plan parse_plan(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text, StrictJson());
+  } catch (const PlanFileError& e) {
+    throw PlanFileError(source, e.field(), e.problem());
+  } catch (const json::exception& e) {
+    throw PlanFileError(source, "(document)", std::string("invalid JSON: ") + e.what());
+  }
+  try {
+    return plan_from_json(j);
+  } catch (const PlanFileError& e) {
+    throw PlanFileError(source, e.field(), e.problem());
+  } catch (const std::bad_alloc&) {
+    throw PlanFileError(source, "(document)", "out of memory while reading the plan");
+  } catch (const std::exception& e) {
+    throw PlanFileError(source, "(document)", e.what());
+  }
 }
 
 void save_plan(const Plan& plan, const std::string& path) {
@@ -154,22 +345,14 @@ void save_plan(const Plan& plan, const std::string& path) {
   if (!out) throw std::runtime_error("error writing plan file " + path);
 }
 
-Plan load_plan(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read plan file " + path);
-  json j;
+Plan load_plan(const std::string& path, const FileLimits& limits) {
+  std::string text;
   try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": invalid JSON: " + e.what());
-  }
-  try {
-    return plan_from_json(j);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    text = read_regular_file(path, limits.max_plan_bytes);
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw PlanFileError(path, "(file)", std::string("cannot read plan file: ") + e.what());
   }
+  return parse_plan(text, path);
 }
 
 }  // namespace mrmp::io
