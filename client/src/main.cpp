@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <new>
 
 #include "commands.h"
 #include "mrmp/client/dds.h"
@@ -29,6 +30,19 @@ int main(int argc, char** argv) {
     spdlog::error("DDS: {}", e.what());
     std::fprintf(stderr, "mrmp: DDS: %s\n", e.what());
     return 3;
+  } catch (const std::bad_alloc&) {
+    // The top-level guard (issue 32): no exception ends in std::terminate.
+    spdlog::error("out_of_memory: out of memory");
+    std::fprintf(stderr, "mrmp: out_of_memory: out of memory\n");
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("internal_error: {}", e.what());
+    std::fprintf(stderr, "mrmp: internal_error: %s\n", e.what());
+    return 2;
+  } catch (...) {
+    spdlog::error("internal_error: unknown exception");
+    std::fprintf(stderr, "mrmp: internal_error: unknown exception\n");
+    return 2;
   }
   return exit_code;
 }

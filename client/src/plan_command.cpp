@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include "commands.h"
@@ -20,7 +21,7 @@ struct PlanArgs {
   std::string scenario;
   std::string out;
   bool local = false;
-  std::optional<uint64_t> seed;
+  std::string seed;  // checked in run_plan: CLI11 would wrap -1 into a uint64
   std::optional<double> time_limit;
   std::string algorithm;
   double server_timeout = 5.0;
@@ -124,6 +125,8 @@ int run_remote(const PlanArgs& args, const Scenario& sc, Plan* out) {
 }
 
 int run_plan(const PlanArgs& args) {
+  // The deadline covers loading too (issue 32): the planner gets what is left.
+  const auto started = std::chrono::steady_clock::now();
   Scenario sc;
   try {
     sc = io::load_scenario(args.scenario);
@@ -132,7 +135,22 @@ int run_plan(const PlanArgs& args) {
     spdlog::error("{}", e.what());
     return 2;
   }
-  if (args.seed) sc.planner.seed = *args.seed;
+  if (!args.seed.empty()) {
+    // The same range as planner.seed in a scenario: a whole number in [0, 2^63 - 1].
+    const std::string& v = args.seed;
+    bool ok = v.size() <= 19 && v.find_first_not_of("0123456789") == std::string::npos;
+    uint64_t seed = 0;
+    if (ok) {
+      seed = std::stoull(v);
+      ok = seed <= static_cast<uint64_t>(std::numeric_limits<int64_t>::max());
+    }
+    if (!ok) {
+      std::cerr << "mrmp plan: --seed: expected a whole number in [0, 9223372036854775807], got '"
+                << v << "'\n";
+      return 2;
+    }
+    sc.planner.seed = seed;
+  }
   if (args.time_limit) sc.planner.time_limit = *args.time_limit;
   if (!args.algorithm.empty()) {
     bool known = false;
@@ -152,7 +170,22 @@ int run_plan(const PlanArgs& args) {
                to_string(sc.planner.algorithm), sc.planner.seed);
   Plan plan;
   if (args.local) {
-    plan = plan_team(sc);
+    const double loading =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (loading >= sc.planner.time_limit) {
+      plan = failed_plan(
+          Status::kTimeout,
+          PlanError{"timeout",
+                    "loading the scenario took " + std::to_string(loading) +
+                        " s of its time_limit of " + std::to_string(sc.planner.time_limit) + " s",
+                    ""});
+      plan.algorithm = sc.planner.algorithm;
+      plan.objective = sc.planner.objective;
+      plan.time_step = sc.planner.time_step;
+    } else {
+      sc.planner.time_limit -= loading;
+      plan = plan_team(sc);
+    }
   } else if (int rc = run_remote(args, sc, &plan); rc != kExitOk) {
     return rc;
   }

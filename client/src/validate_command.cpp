@@ -34,6 +34,14 @@ int run_validate(const ValidateArgs& args) {
   const ValidationReport report = validate_plan(sc, plan, options);
   if (report.violation) {
     const Violation& v = *report.violation;
+    // Unusable options or input, or more work than the validator's cap: bad
+    // input (exit 2), not a verdict on the plan.
+    if (v.kind == "invalid_options" || v.kind == "invalid_scenario" ||
+        v.kind == "too_many_samples") {
+      std::cerr << "mrmp validate: " << v.kind << ": " << v.message << "\n";
+      spdlog::error("{}: {}", v.kind, v.message);
+      return 2;
+    }
     std::printf("VIOLATION %s at t=%.4f agent=%s%s%s: %s\n", v.kind.c_str(), v.t, v.agent.c_str(),
                 v.other.empty() ? "" : " other=", v.other.c_str(), v.message.c_str());
     return 1;

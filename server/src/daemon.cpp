@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -403,8 +404,13 @@ void Daemon::Impl::on_workspace(const msg::WorkspaceSpec& spec, bool from_disk) 
                                   " workspaces already (max_workspaces)");
     }
     publish_server_status();
+  } catch (const std::bad_alloc&) {
+    workspace_failed(spec.workspace, spec.revision, "out_of_memory",
+                     "out of memory while parsing the workspace");
   } catch (const std::exception& e) {
     workspace_failed(spec.workspace, spec.revision, "internal_error", e.what());
+  } catch (...) {
+    workspace_failed(spec.workspace, spec.revision, "internal_error", "unknown exception");
   }
 }
 
@@ -675,9 +681,17 @@ void Daemon::Impl::run_job(Job& job) {
     std::vector<msg::RoadmapInfo> info = roadmap_info_of(job.workspace->roadmaps);
     std::lock_guard<std::mutex> lock(job.workspace->info_mutex);
     job.workspace->roadmap_info = std::move(info);
+  } catch (const std::bad_alloc&) {
+    spdlog::error("request {}: out of memory", job.request_id);
+    plan = failed_plan(Status::kInternalError,
+                       PlanError{"out_of_memory", "out of memory while planning", ""});
   } catch (const std::exception& e) {
     spdlog::error("request {}: internal error: {}", job.request_id, e.what());
     plan = failed_plan(Status::kInternalError, PlanError{"internal_error", e.what(), ""});
+  } catch (...) {
+    spdlog::error("request {}: internal error: unknown exception", job.request_id);
+    plan =
+        failed_plan(Status::kInternalError, PlanError{"internal_error", "unknown exception", ""});
   }
   if (plan.stats.planning_time_s == 0.0)
     plan.stats.planning_time_s = seconds_between(job.received, Clock::now());
@@ -889,6 +903,46 @@ void Daemon::Impl::shutdown() {
                seconds_between(started, Clock::now()), served.load());
 }
 
+namespace {
+
+// A wire string cut to an identifier's length, for logs and statuses.
+std::string bounded(const char* s) {
+  std::string v = s ? s : "";
+  if (v.size() > kMaxIdentifierLength) v.resize(kMaxIdentifierLength);
+  return v;
+}
+
+// The daemon's top-level guard (issue 32): whatever a sample makes a handler
+// throw ends as a typed error for its sender, never in std::terminate, and the
+// daemon keeps serving.
+template <class Handle, class Refuse>
+void guarded(const char* what, Handle&& handle, Refuse&& refuse) {
+  std::string code, message;
+  try {
+    handle();
+    return;
+  } catch (const std::bad_alloc&) {
+    code = "out_of_memory";
+    message = std::string("out of memory while handling a ") + what;
+  } catch (const std::exception& e) {
+    code = "internal_error";
+    message = std::string("handling a ") + what + ": " + e.what();
+  } catch (...) {
+    code = "internal_error";
+    message = std::string("handling a ") + what + ": unknown exception";
+  }
+  spdlog::error("{}: {}", code, message);
+  try {
+    refuse(code, message);
+  } catch (const std::exception& e) {
+    spdlog::error("{}: the error status could not be sent: {}", what, e.what());
+  } catch (...) {
+    spdlog::error("{}: the error status could not be sent", what);
+  }
+}
+
+}  // namespace
+
 Daemon::Daemon(DaemonConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
 
 Daemon::~Daemon() = default;
@@ -917,18 +971,45 @@ void Daemon::run(const std::atomic<bool>& stop) {
       dds_write(d.pong_writer.get(), &p);
     });
     d.workspace_reader.take([&](const mrmp_msg_WorkspaceSpec& m, const dds_sample_info_t&) {
-      d.on_workspace_sample(m);
+      guarded(
+          "workspace sample", [&] { d.on_workspace_sample(m); },
+          [&](const std::string& code, const std::string& message) {
+            d.workspace_failed(bounded(m.workspace), m.revision, code, message);
+          });
     });
     d.goal_reader.take([&](const mrmp_msg_RobotGoal& m, const dds_sample_info_t&) {
-      d.on_goal(msg::from_msg(m));
+      guarded(
+          "robot goal", [&] { d.on_goal(msg::from_msg(m)); },
+          [&](const std::string& code, const std::string& message) {
+            spdlog::error("robot goal {}/{} dropped: {}: {}", bounded(m.workspace),
+                          bounded(m.robot), code, message);
+          });
     });
     d.cancel_reader.take([&](const mrmp_msg_CancelRequest& m, const dds_sample_info_t& info) {
-      d.on_cancel(m.request_id, m.client_id,
-                  writer_participant(d.cancel_reader.get(), info.publication_handle));
+      guarded(
+          "cancel",
+          [&] {
+            d.on_cancel(m.request_id, m.client_id,
+                        writer_participant(d.cancel_reader.get(), info.publication_handle));
+          },
+          [&](const std::string& code, const std::string& message) {
+            spdlog::error("cancel of {} dropped: {}: {}", bounded(m.request_id), code, message);
+          });
     });
     d.request_reader.take([&](const mrmp_msg_TeamRequest& m, const dds_sample_info_t& info) {
-      d.on_request(msg::from_msg(m),
-                   writer_participant(d.request_reader.get(), info.publication_handle));
+      guarded(
+          "team request",
+          [&] {
+            d.on_request(msg::from_msg(m),
+                         writer_participant(d.request_reader.get(), info.publication_handle));
+          },
+          [&](const std::string& code, const std::string& message) {
+            msg::TeamRequest r;
+            r.request_id = bounded(m.request_id);
+            r.client_id = bounded(m.client_id);
+            r.workspace = bounded(m.workspace);
+            d.reject(r, mrmp_msg_STATUS_INTERNAL_ERROR, RequestError{code, message, ""});
+          });
     });
     d.flush_batches(false);
     const auto now = Clock::now();

@@ -3,6 +3,7 @@
 // real mrmpd processes over loopback DDS.
 #include <sys/stat.h>
 
+#include <array>
 #include <regex>
 
 #include "mrmp/io/workspace_bundle.h"
@@ -400,6 +401,88 @@ TEST_F(Trust, ACancelFromAnotherParticipantIsRefused) {
   auto status = owner.wait(id, 10s);
   ASSERT_TRUE(status);
   EXPECT_EQ(status->state, mrmp_msg_STATE_CANCELLED);
+}
+
+// An ASCII STL of a box of `size` centred on the origin (12 triangles).
+std::string box_stl(const Vec3& size) {
+  std::ostringstream s;
+  s << "solid box\n";
+  const Vec3 h = size / 2;
+  auto corner = [&](int i) {
+    return Vec3((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+  };
+  // Each face as two triangles of corner indices (outward winding).
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    for (const auto& tri : {std::array<int, 3>{f[0], f[1], f[2]}, {f[0], f[2], f[3]}}) {
+      const Vec3 a = corner(tri[0]), b = corner(tri[1]), c = corner(tri[2]);
+      const Vec3 n = (b - a).cross(c - a).normalized();
+      s << " facet normal " << n.x() << " " << n.y() << " " << n.z() << "\n  outer loop\n";
+      for (const Vec3& v : {a, b, c})
+        s << "   vertex " << v.x() << " " << v.y() << " " << v.z() << "\n";
+      s << "  endloop\n endfacet\n";
+    }
+  }
+  s << "endsolid box\n";
+  return s.str();
+}
+
+// A URDF whose links collide as meshes works over DDS: `mrmp plan` ships the
+// meshes the URDF names with the workspace, the daemon parses them from the
+// bundle (it opens no path of the client's), and the plan validates against the
+// same files read locally.
+TEST_F(Trust, UrdfWithMeshCollisionsIsPlannedOverDds) {
+  const fs::path ws = dir_ / "ws";
+  fs::create_directories(ws / "urdf");
+  fs::create_directories(ws / "meshes");
+  std::string urdf;
+  {
+    std::ifstream in(example("urdf/planar_arm.urdf"));
+    std::stringstream b;
+    b << in.rdbuf();
+    urdf = b.str();
+  }
+  // Both arm links collide as meshes, named relative to the URDF's folder.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"<box size=\"1.0 0.15 0.15\"/>", "<mesh filename=\"../meshes/upper_arm.stl\"/>"},
+           {"<box size=\"0.8 0.12 0.12\"/>", "<mesh filename=\"../meshes/forearm.stl\"/>"}}) {
+    const size_t at = urdf.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    urdf.replace(at, from.size(), to);
+  }
+  std::ofstream(ws / "urdf" / "mesh_arm.urdf") << urdf;
+  std::ofstream(ws / "meshes" / "upper_arm.stl") << box_stl(Vec3(1.0, 0.15, 0.15));
+  std::ofstream(ws / "meshes" / "forearm.stl") << box_stl(Vec3(0.8, 0.12, 0.12));
+  std::string doc;
+  {
+    std::ifstream in(example("two-arms.yaml"));
+    std::stringstream b;
+    b << in.rdbuf();
+    doc = b.str();
+  }
+  doc.replace(doc.find("urdf/planar_arm.urdf"), 20, "urdf/mesh_arm.urdf");
+  doc.replace(doc.find("two-arms-cell"), 13, "mesh-arms");
+  doc.replace(doc.find("time_limit: 60"), 14, "time_limit: 30");
+  const fs::path scenario = ws / "mesh-arms.yaml";
+  std::ofstream(scenario) << doc;
+  // The scenario really collides through the meshes.
+  const Scenario sc = io::load_scenario(scenario.string());
+  ASSERT_EQ(sc.robot_models.count("arm"), 1u);
+
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s));
+  const fs::path out = dir_ / "mesh-arms.plan.json";
+  std::string log;
+  ASSERT_EQ(cli({"plan", scenario.string(), "-o", out.string(), "--no-progress"}, &log), 0) << log;
+  expect_valid(sc, io::load_plan(out.string()));
+  // The daemon kept the bundle, meshes included, in its own state dir.
+  const fs::path saved = dir_ / "state" / "workspaces" / "mesh-arms" / "files";
+  EXPECT_TRUE(fs::is_regular_file(saved / "meshes" / "forearm.stl")) << daemon->log();
+  EXPECT_TRUE(fs::is_regular_file(saved / "meshes" / "upper_arm.stl"));
+  EXPECT_TRUE(fs::is_regular_file(saved / "urdf" / "mesh_arm.urdf"));
+  EXPECT_TRUE(daemon->running());
 }
 
 }  // namespace
