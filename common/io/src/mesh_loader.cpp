@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -53,7 +54,7 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 
 std::string point(const Vec3& p) {
   std::ostringstream s;
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  s << std::setprecision(10) << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
   return s.str();
 }
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -59,6 +60,12 @@ namespace {
 std::string shown(const std::string& s) {
   constexpr size_t kShown = 64;
   return "'" + (s.size() <= kShown ? s : s.substr(0, kShown) + "...") + "'";
+}
+
+std::string shown_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 std::string join(const std::string& path, const std::string& key) {
@@ -173,9 +180,11 @@ Plan read_plan(const json& j) {
     }
   }
   p.time_step = number(required_field(j, "time_step", ""), "time_step");
-  if (p.time_step <= 0) fail("time_step", "must be positive");
-  if (p.time_step < kMinTimeStep)
-    fail("time_step", "below the floor of " + std::string(kMinTimeStepText));
+  if (p.time_step <= 0) fail("time_step", "must be positive, got " + shown_number(p.time_step));
+  if (p.time_step < kMinTimeStep) {
+    fail("time_step", "got " + shown_number(p.time_step) + ", below the floor of " +
+                          std::string(kMinTimeStepText));
+  }
   if (const json* c = optional_field(j, "cost")) p.cost = number(*c, "cost");
   if (const json* lb = optional_field(j, "lower_bound")) p.lower_bound = number(*lb, "lower_bound");
   if (const json* e = optional_field(j, "error")) {

@@ -813,23 +813,42 @@ std::string folder_of(const std::string& path) {
 
 }  // namespace
 
+// Whatever a loader meets on its way to the parser (a folder that cannot be
+// made absolute, say) is a ScenarioError about the file too.
+template <class F>
+Scenario file_errors(const std::string& path, F&& load) {
+  try {
+    return load();
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ScenarioError(path, 0, "(file)", e.what());
+  }
+}
+
 Scenario load_scenario(const std::string& path, const FileLimits& limits) {
-  const std::string text = read_document(path, limits.max_scenario_bytes);
-  return parse_scenario(text, path, FileAccess::unconfined(folder_of(path), limits));
+  return file_errors(path, [&] {
+    const std::string text = read_document(path, limits.max_scenario_bytes);
+    return parse_scenario(text, path, FileAccess::unconfined(folder_of(path), limits));
+  });
 }
 
 Scenario load_workspace(const std::string& path, const FileLimits& limits) {
-  const std::string text = read_document(path, limits.max_scenario_bytes);
-  return parse_scenario(text, path, FileAccess::unconfined(folder_of(path), limits), false);
+  return file_errors(path, [&] {
+    const std::string text = read_document(path, limits.max_scenario_bytes);
+    return parse_scenario(text, path, FileAccess::unconfined(folder_of(path), limits), false);
+  });
 }
 
 Scenario load_workspace_confined(const std::string& path,
                                  const std::vector<std::string>& extra_roots,
                                  const FileLimits& limits) {
-  const std::string text =
-      read_document(path, std::min(limits.max_scenario_bytes, kMaxDocumentBytes));
-  return parse_scenario(text, path, FileAccess::confined(folder_of(path), extra_roots, limits),
-                        false);
+  return file_errors(path, [&] {
+    const std::string text =
+        read_document(path, std::min(limits.max_scenario_bytes, kMaxDocumentBytes));
+    return parse_scenario(text, path, FileAccess::confined(folder_of(path), extra_roots, limits),
+                          false);
+  });
 }
 
 }  // namespace mrmp::io

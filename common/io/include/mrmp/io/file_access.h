@@ -37,12 +37,12 @@ struct FileLimits {
 };
 
 // Caps on what a document describes (docs/formats.md, "Limits").
-constexpr size_t kMaxYamlDepth = 32;       // nesting of mappings and sequences
-constexpr size_t kMaxYamlNodes = 2000000;  // nodes of a document, its aliases expanded
-constexpr size_t kMaxObstacles = 100000;   // workspace.obstacles
-constexpr size_t kMaxRobotModels = 1000;   // robot_models
-constexpr size_t kMaxAgents = 10000;       // agents
-constexpr size_t kMaxChainJoints = 64;     // moving joints of one serial chain
+constexpr size_t kMaxYamlDepth = 32;      // nesting of mappings and sequences
+constexpr size_t kMaxYamlNodes = 500000;  // nodes of a document, its aliases expanded
+constexpr size_t kMaxObstacles = 20000;   // workspace.obstacles
+constexpr size_t kMaxRobotModels = 1000;  // robot_models
+constexpr size_t kMaxAgents = 10000;      // agents
+constexpr size_t kMaxChainJoints = 64;    // moving joints of one serial chain
 // |coordinate|, length and angle in a document, and every mesh vertex once
 // scaled and placed: the core's own bound (kMaxCoordinate, kMaxAngle).
 constexpr double kMaxCoordinate = 1e6;

@@ -15,7 +15,12 @@ struct UrdfChain {
 };
 
 // Throws std::runtime_error with a clear message (missing file, unknown link,
-// no path between the links, a prismatic joint, a missing mesh).
+// no path between the links, a prismatic joint, a missing mesh). Before any
+// walk along the chain, the URDF's joint graph is checked, naming the joint:
+// no self-loop, no link with two parent joints, no cycle, no lower limit
+// above its upper one, every number finite and within kMaxCoordinate; and
+// the document has at most FileLimits::max_urdf_joints / max_urdf_links
+// elements, counted before urdfdom parses it.
 UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
                           const std::string& tip_link);
 
