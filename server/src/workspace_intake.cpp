@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mrmp/core/identifier.h"
+#include "mrmp/core/input_checks.h"
 #include "mrmp/io/scenario_loader.h"
 #include "mrmp/io/workspace_bundle.h"
 #include "state_dir.h"
@@ -55,6 +56,13 @@ std::optional<IntakeError> check_identifiers(const Scenario& sc) {
   for (const auto& [name, model] : sc.robot_models) {
     if (auto p = identifier_problem("robot model", name))
       return IntakeError{"invalid_identifier", *p};
+  }
+  // Numbers in range after every transform, before the workspace's collision
+  // world or a roadmap is built from it (NaN transforms crash FCL).
+  if (auto e = check_workspace(sc.workspace)) return IntakeError{e->code, e->message};
+  for (const auto& [name, model] : sc.robot_models) {
+    if (!model) return IntakeError{"invalid_workspace", "robot model '" + name + "' is empty"};
+    if (auto e = check_model(*model, name)) return IntakeError{e->code, e->message};
   }
   return std::nullopt;
 }

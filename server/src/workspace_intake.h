@@ -32,7 +32,8 @@ struct IntakeError {
 size_t sample_bytes(const mrmp_msg_WorkspaceSpec& m);
 
 // The workspace name and every robot model name of a loaded workspace are
-// identifiers (they name files, roadmaps and DDS instances).
+// identifiers (they name files, roadmaps and DDS instances), and its numbers
+// are in range after every transform (core/input_checks.h).
 std::optional<IntakeError> check_identifiers(const Scenario& sc);
 
 // Checks a workspace received over DDS and parses it with only the files
