@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -46,6 +47,20 @@ const std::string kBase =
     "  - {id: a1, model: agv, start: [1, 1, 0], goal: [9, 9, 1.57]}\n"  // 12
     "planner:\n"                                                        // 13
     "  time_step: 0.2\n";                                               // 14
+
+const std::string kTriangle =
+    "solid t\n"
+    " facet normal 0 0 1\n  outer loop\n"
+    "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+    "  endloop\n endfacet\n"
+    "endsolid t\n";
+
+const std::string kDegenerate =
+    "solid d\n"
+    " facet normal 0 0 1\n  outer loop\n"
+    "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 2 0 0\n"
+    "  endloop\n endfacet\n"
+    "endsolid d\n";
 
 std::string edit(const std::string& base, const std::string& from, const std::string& to) {
   const size_t at = base.find(from);
@@ -219,6 +234,37 @@ TEST(HostileYaml, AliasBombsAreRefusedByTheirExpandedSize) {
 TEST(HostileYaml, AnAliasInsideItsOwnNodeIsRefused) {
   expect_error(edit(kBase, "  obstacles:\n", "  obstacles: &o\n    - *o\n"),
                "workspace.obstacles[0]", "an alias inside the node it names (a cycle)", 5);
+}
+
+TEST(HostileYaml, InvalidUtf8AndNulAreRefusedWithTheLine) {
+  // Before: taken into names and ids, then JSON output threw type_error 316.
+  expect_error(edit(kBase, "name: cell", "name: ce\xffll"), "(document)",
+               "invalid UTF-8 (byte 0xFF)", 2);
+  expect_error(edit(kBase, "id: a1", "id: a\xc0\xb1"), "(document)", "invalid UTF-8 (byte 0xC0)",
+               12);  // an overlong '1'
+  expect_error(edit(kBase, "id: a1", "id: a\xed\xa0\x80"), "(document)",
+               "invalid UTF-8 (byte 0xED)",
+               12);  // a surrogate
+  expect_error(edit(kBase, "  time_step: 0.2\n", "  time_step: 0.2\n  # \xe2\x82\n"), "(document)",
+               "invalid UTF-8", 15);  // cut short, in a comment
+  expect_error(kBase + std::string("  seed: 1") + '\0' + "2\n", "(document)", "a NUL byte", 15);
+  // Valid UTF-8 and a byte order mark are fine.
+  EXPECT_NO_THROW(parse_scenario(
+      "\xEF\xBB\xBF" + edit(kBase, "name: cell", "name: \xc3\xa9t\xc3\xa9"), kSource, kExamples));
+}
+
+TEST(HostileYaml, AnUnclosedQuoteIsASyntaxError) {
+  // Before: yaml-cpp took the rest of the file as the name.
+  expect_error(edit(kBase, "name: cell", "name: \"cell"), "(document)",
+               "YAML syntax error: a quoted string is not closed", 2);
+  expect_error(edit(kBase, "name: cell", "name: 'it''s"), "(document)",
+               "a quoted string is not closed", 2);
+  EXPECT_NO_THROW(
+      parse_scenario(edit(kBase, "name: cell", "name: 'it''s \\ \"a\" cell'"), kSource, kExamples));
+  EXPECT_NO_THROW(
+      parse_scenario(edit(kBase, "name: cell", "name: \"a \\\" \\\\ cell\""), kSource, kExamples));
+  EXPECT_NO_THROW(parse_scenario("\xEF\xBB\xBF" + edit(kBase, "name: cell", "name: \"cell\""),
+                                 kSource, kExamples));
 }
 
 // ------------------------------------------------------------ caps
@@ -405,6 +451,43 @@ TEST_F(HostileFiles, MeshAndUrdfPathsThatAreDevicesAreRefused) {
   EXPECT_THROW(load_mesh("/dev/zero.stl"), std::runtime_error);
 }
 
+TEST_F(HostileFiles, AMeshOpensNoOtherFile) {
+  // Before: an OBJ's mtllib was opened through assimp's own file system (it
+  // read /etc/shadow, run as root, as a material library).
+  write("secret.mtl", "newmtl leak\nKd 1 0 0\n");
+  write("meshes/m.obj", "mtllib " + (dir_ / "secret.mtl").string() +
+                            "\nusemtl leak\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  write("meshes/etc.obj", "mtllib /etc/passwd\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  for (const char* mesh : {"meshes/m.obj", "meshes/etc.obj"}) {
+    const std::string text = edit(kBase, "{shape: box, size: [1, 1, 1], pose: {xyz: [5, 5, 0.5]}}",
+                                  std::string("{shape: mesh, file: ") + mesh + "}");
+    const Scenario sc = parse_scenario(text, kSource, FileAccess::unconfined(dir_.string()));
+    EXPECT_EQ(sc.workspace.obstacles.at(0).mesh->triangles.size(), 1u) << mesh;
+  }
+}
+
+TEST_F(HostileFiles, BundleRefusalsNameTheFieldAndLine) {
+  write("meshes/tri.stl", kTriangle);
+  const std::string text = edit(kBase, "{shape: box, size: [1, 1, 1], pose: {xyz: [5, 5, 0.5]}}",
+                                "{shape: mesh, file: " + (dir_ / "meshes/tri.stl").string() + "}");
+  const std::string path = write("abs.yaml", text);
+  try {
+    read_bundle(path);
+    ADD_FAILURE() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.field(), "workspace.obstacles[0].file") << e.what();
+    EXPECT_EQ(e.line(), 5) << e.what();
+    EXPECT_NE(e.problem().find("relative paths inside the document's directory"), std::string::npos)
+        << e.what();
+  }
+  fs::create_symlink("/dev/zero", dir_ / "meshes/zero.stl");
+  const std::string zero =
+      write("zero.yaml",
+            edit(kBase, "{shape: box, size: [1, 1, 1], pose: {xyz: [5, 5, 0.5]}}",
+                 "{shape: box, size: [1, 1, 1]}\n    - {shape: mesh, file: meshes/tri.stl}"));
+  EXPECT_EQ(read_bundle(zero).files.size(), 1u);
+}
+
 TEST_F(HostileFiles, PlanFilesThatAreDevicesOrTooLargeAreRefused) {
   try {
     load_plan("/dev/zero");
@@ -423,20 +506,6 @@ TEST_F(HostileFiles, PlanFilesThatAreDevicesOrTooLargeAreRefused) {
 }
 
 // ------------------------------------------------------------ meshes after scale and pose
-
-const std::string kTriangle =
-    "solid t\n"
-    " facet normal 0 0 1\n  outer loop\n"
-    "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
-    "  endloop\n endfacet\n"
-    "endsolid t\n";
-
-const std::string kDegenerate =
-    "solid d\n"
-    " facet normal 0 0 1\n  outer loop\n"
-    "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 2 0 0\n"
-    "  endloop\n endfacet\n"
-    "endsolid d\n";
 
 TEST_F(HostileFiles, MeshScaledToOverflowNamesTheScale) {
   write("meshes/tri.stl", kTriangle);
@@ -650,6 +719,23 @@ TEST_F(HostileUrdf, UrdfNumbersAreCheckedAfterTheTransform) {
       "a", "b", "link 'b': sphere radius 1e+300 must be positive, finite and at most 1e6 m");
 }
 
+TEST_F(HostileUrdf, WhatUrdfdomDropsIsRefused) {
+  // Before: urdfdom dropped a collision element it could not parse (a
+  // radius or scale of "nan") and the arm planned without it.
+  expect_urdf_error(
+      robot("<link name=\"a\"><collision><geometry><sphere radius=\"nan\"/></geometry>"
+            "</collision></link>\n" +
+            link("b") + joint("j1", "a", "b")),
+      "a", "b", "radius [nan] is not a valid float");
+  write("meshes/tri.stl", kTriangle);
+  expect_urdf_error(robot(link("a") +
+                          "<link name=\"b\"><collision><geometry><mesh "
+                          "filename=\"../meshes/tri.stl\" scale=\"nan 1 1\"/></geometry>"
+                          "</collision></link>\n" +
+                          joint("j1", "a", "b")),
+                    "a", "b", "Could not parse collision element for Link [b]");
+}
+
 TEST_F(HostileUrdf, UnparsableUrdfSaysWhy) {
   expect_urdf_error("<robot name=\"r\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\">", "a",
                     "a", "cannot parse URDF");
@@ -795,6 +881,23 @@ TEST(HostileJson, NoNlohmannExceptionEscapes) {
       ADD_FAILURE() << "escaped: " << e.what() << " for\n" << t;
     }
   }
+}
+
+TEST(HostileJson, LargePlansReadQuickly) {
+  // nlohmann's parser callback took 20 s on 200,000 waypoints; the strict
+  // pass is a SAX pass before a plain parse.
+  std::string text =
+      R"({"status": "solved", "time_step": 0.1, "agents": [{"id": "a", "waypoints": [)";
+  for (int k = 0; k < 200000; ++k) {
+    if (k) text += ", ";
+    text += "{\"t\": " + std::to_string(k * 0.1) + ", \"q\": [0.5, 0.5]}";
+  }
+  text += "]}]}";
+  const auto t0 = std::chrono::steady_clock::now();
+  const Plan p = parse_plan(text, "big.json");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(p.agents[0].waypoints.size(), 200000u);
+  EXPECT_LT(s, 5.0);
 }
 
 TEST(HostileJson, WrittenPlansReadBack) {

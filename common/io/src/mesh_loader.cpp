@@ -3,6 +3,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
@@ -58,6 +60,19 @@ std::string point(const Vec3& p) {
   return s.str();
 }
 
+// The file system assimp sees: empty. A mesh is parsed from the bytes in
+// memory (ReadFileFromMemory serves those itself), and any other file the
+// format would name (an OBJ's mtllib, a DAE's images) cannot be opened: with
+// assimp's default file system, an OBJ whose mtllib named /etc/shadow had it
+// read and parsed as a material library.
+class NoFiles : public Assimp::IOSystem {
+ public:
+  bool Exists(const char*) const override { return false; }
+  char getOsSeparator() const override { return '/'; }
+  Assimp::IOStream* Open(const char*, const char*) override { return nullptr; }
+  void Close(Assimp::IOStream* stream) override { delete stream; }
+};
+
 }  // namespace
 
 void check_placed_mesh(const MeshData& mesh, const Vec3& scale, const Pose& pose,
@@ -101,6 +116,7 @@ std::shared_ptr<const MeshData> parse_mesh(const std::string& bytes, const std::
   }
   const std::string ext = std::filesystem::path(name).extension().string().substr(1);
   Assimp::Importer importer;
+  importer.SetIOHandler(new NoFiles);  // the importer owns and deletes it
   // From memory, with the extension as the format hint: assimp opens no file
   // (an OBJ's material library, say, is not read).
   const aiScene* scene =

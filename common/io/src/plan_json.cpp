@@ -262,38 +262,35 @@ Plan read_plan(const json& j) {
   return p;
 }
 
-// The parser's callback: refuses a key given twice in one object and
-// nesting deeper than kMaxJsonDepth, with the key path, while parsing.
-class StrictJson {
+// A first pass over the JSON text, on nlohmann's SAX interface and before
+// the value is built: refuses a key given twice in one object and nesting
+// deeper than kMaxJsonDepth, with the key path. (The parser callback of
+// json::parse would do it while building, but took 20 s instead of 0.4 s on
+// a plan of 200,000 waypoints.)
+class StrictJson : public nlohmann::json_sax<json> {
  public:
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-    using E = json::parse_event_t;
-    switch (event) {
-      case E::object_start:
-      case E::array_start: {
-        const std::string path = element_path();
-        if (stack_.size() >= kMaxJsonDepth)
-          fail(path, "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
-        stack_.push_back(Frame{event == E::object_start, path, 0, {}, ""});
-        break;
-      }
-      case E::object_end:
-      case E::array_end:
-        if (!stack_.empty()) stack_.pop_back();
-        break;
-      case E::key: {
-        Frame& top = stack_.back();
-        const std::string key = parsed.is_string() ? parsed.get<std::string>() : "";
-        if (!top.keys.insert(key).second) fail(join(top.path, key), "duplicate key " + shown(key));
-        top.key = key;
-        break;
-      }
-      case E::value:
-        if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
-        break;
-    }
+  bool null() override { return scalar(); }
+  bool boolean(bool) override { return scalar(); }
+  bool number_integer(number_integer_t) override { return scalar(); }
+  bool number_unsigned(number_unsigned_t) override { return scalar(); }
+  bool number_float(number_float_t, const string_t&) override { return scalar(); }
+  bool string(string_t&) override { return scalar(); }
+  bool binary(binary_t&) override { return scalar(); }
+  bool start_object(std::size_t) override { return open(true); }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(false); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    Frame& top = stack_.back();
+    if (!top.keys.insert(k).second) fail(join(top.path, k), "duplicate key " + shown(k));
+    top.key = k;
     return true;
   }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    error_ = e.what();
+    return false;
+  }
+  const std::string& error() const { return error_; }
 
  private:
   struct Frame {
@@ -304,15 +301,28 @@ class StrictJson {
     std::string key;  // an object: the last key
   };
 
-  // The path of the element beginning now.
-  std::string element_path() {
-    if (stack_.empty()) return "";
-    Frame& top = stack_.back();
-    if (top.object) return join(top.path, top.key);
-    return index(top.path, top.index++);
+  bool scalar() {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return true;
+  }
+  bool open(bool object) {
+    std::string path;
+    if (!stack_.empty()) {
+      Frame& top = stack_.back();
+      path = top.object ? join(top.path, top.key) : index(top.path, top.index++);
+    }
+    if (stack_.size() >= kMaxJsonDepth)
+      fail(path, "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+    stack_.push_back(Frame{object, std::move(path), 0, {}, ""});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
   }
 
   std::vector<Frame> stack_;
+  std::string error_;
 };
 
 }  // namespace
@@ -330,7 +340,10 @@ Plan plan_from_json(const json& j) {
 Plan parse_plan(const std::string& text, const std::string& source) {
   json j;
   try {
-    j = json::parse(text, StrictJson());
+    StrictJson strict;
+    if (!json::sax_parse(text, &strict))
+      throw PlanFileError(source, "(document)", "invalid JSON: " + strict.error());
+    j = json::parse(text);
   } catch (const PlanFileError& e) {
     throw PlanFileError(source, e.field(), e.problem());
   } catch (const json::exception& e) {

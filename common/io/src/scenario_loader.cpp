@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -57,7 +59,7 @@ int line_of(const YAML::Mark& m) {
 // it names (a cycle), and a second document in the file.
 class StrictPass : public YAML::EventHandler {
  public:
-  explicit StrictPass(std::string file) : file_(std::move(file)) {}
+  StrictPass(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {}
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     // A second document ("---") would be ignored by YAML::Load: refuse it.
@@ -79,6 +81,7 @@ class StrictPass : public YAML::EventHandler {
   }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                 const std::string& value) override {
+    closed_quote(mark);
     leaf(mark, &value, "a scalar", anchor, 1);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
@@ -109,6 +112,31 @@ class StrictPass : public YAML::EventHandler {
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& field,
                          const std::string& problem) const {
     throw ScenarioError(file_, line_of(mark), field.empty() ? "(document)" : field, problem);
+  }
+
+  // yaml-cpp takes a quoted scalar that is never closed as running to the
+  // end of the document, the rest of the file as its text: refused.
+  void closed_quote(const YAML::Mark& mark) const {
+    if (mark.pos < 0) return;
+    // yaml-cpp counts positions after a UTF-8 byte order mark.
+    const size_t bom = text_.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+    const size_t at = static_cast<size_t>(mark.pos) + bom;
+    if (at >= text_.size() || (text_[at] != '"' && text_[at] != '\'')) return;
+    const char quote = text_[at];
+    for (size_t i = at + 1; i < text_.size(); ++i) {
+      if (quote == '"' && text_[i] == '\\') {
+        ++i;  // an escape: the next character is not the end
+      } else if (text_[i] == quote) {
+        if (quote == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
+          ++i;  // '' is a quote inside a single-quoted string
+        } else {
+          return;
+        }
+      }
+    }
+    fail(mark, "",
+         "YAML syntax error: a quoted string is not closed (it would run to the end of the "
+         "file)");
   }
 
   // The caps of the lists the format has, by field path.
@@ -223,16 +251,64 @@ class StrictPass : public YAML::EventHandler {
   }
 
   std::string file_;
+  const std::string& text_;
   std::vector<Frame> stack_;
   int documents_ = 0;
   size_t nodes_ = 0;                               // so far, aliases expanded
   std::map<YAML::anchor_t, size_t> anchor_nodes_;  // closed anchors: their subtree's nodes
 };
 
+// The text as UTF-8, and no NUL byte: yaml-cpp passes invalid bytes through
+// into names and ids (which then broke JSON output), and reads a NUL as the
+// end of a scalar. An overlong form, a surrogate or a code point past
+// U+10FFFF is invalid too. Refused with the line.
+void check_utf8(const std::string& text, const std::string& source) {
+  int line = 1;
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const size_t n = text.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    if (c == '\n') ++line;
+    if (c == 0) throw ScenarioError(source, line, "(document)", "a NUL byte in the text");
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    size_t len = 0;
+    uint32_t cp = 0;
+    if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+      cp = c & 0x1Fu;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      cp = c & 0x0Fu;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      cp = c & 0x07u;
+    }
+    bool ok = len > 0 && i + len <= n;
+    for (size_t k = 1; ok && k < len; ++k) {
+      ok = (p[i + k] & 0xC0u) == 0x80u;
+      cp = (cp << 6) | (p[i + k] & 0x3Fu);
+    }
+    if (ok && len == 3) ok = cp >= 0x800 && (cp < 0xD800 || cp > 0xDFFF);
+    if (ok && len == 4) ok = cp >= 0x10000 && cp <= 0x10FFFF;
+    if (!ok) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      throw ScenarioError(
+          source, line, "(document)",
+          std::string("invalid UTF-8 (byte ") + hex + "); a document is UTF-8 text");
+    }
+    i += len;
+  }
+}
+
 void strict_pass(const std::string& text, const std::string& source) {
+  check_utf8(text, source);
   std::istringstream in(text);
   YAML::Parser parser(in);
-  StrictPass pass(source);
+  StrictPass pass(source, text);
   while (parser.HandleNextDocument(pass)) {
   }
 }

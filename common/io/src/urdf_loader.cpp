@@ -106,7 +106,7 @@ urdf::ModelInterfaceSharedPtr parse_quietly(const std::string& xml, std::string*
     if (why) *why = e.what();
   }
   console_bridge::restorePreviousOutputHandler();
-  if (!model && why && why->empty()) *why = capture.text();
+  if (why && why->empty()) *why = capture.text();
   return model;
 }
 
@@ -217,6 +217,9 @@ urdf::ModelInterfaceSharedPtr parse_model(const std::string& xml, const std::str
   std::string why;
   urdf::ModelInterfaceSharedPtr model = parse_quietly(xml, &why);
   if (!model) explain_parse_failure(xml, path, why);
+  // urdfdom drops what it cannot parse (a collision element with a radius of
+  // "nan", say), says so, and returns the rest: refused, with its words.
+  if (!why.empty()) throw std::runtime_error("URDF " + path + ": " + why);
   return model;
 }
 

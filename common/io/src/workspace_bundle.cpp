@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "mrmp/core/hash.h"
@@ -15,53 +16,66 @@ namespace mrmp::io {
 
 namespace {
 
-// The scalars under `file:` and `urdf:` keys; URDFs also into *urdfs. Visits
-// at most kMaxYamlNodes nodes (*budget), so that aliases nested in a document
-// the loader has not checked cannot make it walk billions.
-void collect(const YAML::Node& n, std::set<std::string>* out, std::set<std::string>* urdfs,
-             size_t* budget, int depth = 0) {
+// Where a document names a file: the field path and the line.
+struct Ref {
+  std::string field;
+  int line = 0;
+};
+
+// The scalars under `file:` and `urdf:` keys, each with where it is first
+// named; URDFs also into *urdfs. Visits at most kMaxYamlNodes nodes
+// (*budget), so that aliases nested in a document the loader has not checked
+// cannot make it walk billions.
+void collect(const YAML::Node& n, const std::string& path, std::map<std::string, Ref>* out,
+             std::set<std::string>* urdfs, size_t* budget, int depth = 0) {
   if (depth > 64 || *budget == 0) return;  // the scenario parser reports what it makes of it
   --*budget;
   if (n.IsMap()) {
     for (const auto& kv : n) {
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+      const std::string field = path.empty() ? key : path + "." + key;
       if ((key == "file" || key == "urdf") && kv.second.IsScalar()) {
-        out->insert(kv.second.Scalar());
+        const int line = kv.second.Mark().line >= 0 ? kv.second.Mark().line + 1 : 0;
+        out->emplace(kv.second.Scalar(), Ref{field, line});
         if (key == "urdf") urdfs->insert(kv.second.Scalar());
       } else {
-        collect(kv.second, out, urdfs, budget, depth + 1);
+        collect(kv.second, field, out, urdfs, budget, depth + 1);
       }
     }
   } else if (n.IsSequence()) {
-    for (const auto& v : n) collect(v, out, urdfs, budget, depth + 1);
+    for (size_t i = 0; i < n.size(); ++i)
+      collect(n[i], path + "[" + std::to_string(i) + "]", out, urdfs, budget, depth + 1);
   }
 }
 
-void collect(const YAML::Node& n, std::set<std::string>* out, std::set<std::string>* urdfs) {
+void collect(const YAML::Node& n, std::map<std::string, Ref>* out, std::set<std::string>* urdfs) {
   size_t budget = kMaxYamlNodes;
-  collect(n, out, urdfs, &budget);
+  collect(n, "", out, urdfs, &budget);
 }
 
 // A file of the bundle: a regular file within its size cap, read with a bound.
-std::string read_all(const std::string& path, const std::string& source, const std::string& field,
+std::string read_all(const std::string& path, const std::string& source, const Ref& ref,
                      size_t max_bytes) {
   try {
     return read_regular_file(path, max_bytes);
   } catch (const std::runtime_error& e) {
-    throw ScenarioError(source, 0, field, std::string("cannot read file: ") + e.what());
+    throw ScenarioError(source, ref.line, ref.field, std::string("cannot read file: ") + e.what());
   }
 }
 
 }  // namespace
 
 std::vector<std::string> referenced_files(const std::string& document) {
-  std::set<std::string> paths, urdfs;
+  std::map<std::string, Ref> refs;
+  std::set<std::string> urdfs;
   try {
-    collect(YAML::Load(document), &paths, &urdfs);
+    collect(YAML::Load(document), &refs, &urdfs);
   } catch (const YAML::Exception&) {
     return {};  // the scenario parser reports syntax errors with their line
   }
-  return {paths.begin(), paths.end()};
+  std::vector<std::string> out;
+  for (const auto& r : refs) out.push_back(r.first);
+  return out;
 }
 
 bool safe_relative_path(const std::string& path) {
@@ -100,27 +114,31 @@ WorkspaceBundle read_bundle(const std::string& path, bool relative_only) {
   WorkspaceBundle b;
   b.name = sc.workspace.name;
   const FileLimits limits;
-  b.document = read_all(path, path, "(file)", limits.max_scenario_bytes);
+  b.document = read_all(path, path, Ref{"(file)", 0}, limits.max_scenario_bytes);
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  std::set<std::string> paths, urdfs;
-  collect(YAML::Load(b.document), &paths, &urdfs);
-  auto add = [&](const std::string& rel, const std::string& field) {
+  std::map<std::string, Ref> refs;
+  std::set<std::string> urdfs;
+  collect(YAML::Load(b.document), &refs, &urdfs);
+  auto add = [&](const std::string& rel, const Ref& ref, const std::string& what) {
     if (relative_only && !safe_relative_path(rel)) {
-      throw ScenarioError(path, 0, field,
-                          "files sent to the daemon must be relative paths inside the "
-                          "document's directory, not '" +
-                              rel + "'");
+      throw ScenarioError(path, ref.line, ref.field,
+                          what +
+                              "files sent to the daemon must be relative paths inside the "
+                              "document's directory, not '" +
+                              rel + "'" +
+                              (rel.find("..") != std::string::npos ? " (it climbs out with ..)"
+                                                                   : " (an absolute path)"));
     }
     const std::string key = std::filesystem::path(rel).lexically_normal().generic_string();
     for (const BundleFile& f : b.files) {
       if (f.path == key) return f.data;
     }
     b.files.push_back(
-        BundleFile{key, read_all((dir / key).string(), path, field, limits.max_file_bytes)});
+        BundleFile{key, read_all((dir / key).string(), path, ref, limits.max_file_bytes)});
     return b.files.back().data;
   };
-  for (const std::string& rel : paths) {
-    const std::string data = add(rel, rel);
+  for (const auto& [rel, ref] : refs) {
+    const std::string data = add(rel, ref, "");
     if (!urdfs.count(rel)) continue;
     // The meshes a URDF names travel with it, by their paths relative to the
     // document (a mesh name resolves against the URDF's folder).
@@ -129,12 +147,12 @@ WorkspaceBundle read_bundle(const std::string& path, bool relative_only) {
       if (mesh.rfind("file://", 0) == 0) mesh = mesh.substr(7);
       if (relative_only &&
           (mesh.find("://") != std::string::npos || std::filesystem::path(mesh).is_absolute())) {
-        throw ScenarioError(path, 0, rel,
+        throw ScenarioError(path, ref.line, ref.field,
                             "URDF mesh '" + mesh +
                                 "' must be a path relative to the URDF file to be sent to the "
                                 "daemon");
       }
-      add((urdf_dir / mesh).lexically_normal().generic_string(), rel + ": mesh " + mesh);
+      add((urdf_dir / mesh).lexically_normal().generic_string(), ref, "URDF mesh " + mesh + ": ");
     }
   }
   b.revision = bundle_revision(b.document, b.files);
