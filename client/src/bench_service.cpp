@@ -31,7 +31,6 @@ struct ServiceBenchArgs {
   double server_timeout = 5.0;
 };
 
-
 int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
       .count();

@@ -77,7 +77,6 @@ double now_s(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-
 uint64_t mix(uint64_t a, uint64_t b) {
   uint64_t h = 1469598103934665603ULL;
   for (uint64_t x : {a, b}) {

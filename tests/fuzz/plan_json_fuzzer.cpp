@@ -1,7 +1,8 @@
-// (d) Plan JSON (common/io plan_json.h): the JSON text, as load_plan parses
-// it, through mrmp::io::plan_from_json; then what `mrmp validate` and the
-// tools do with a plan that reads: validate_plan against fuzz_util.h's
-// scenario, and plan_to_json, whose output must read back to the same plan.
+// (d) Plan JSON (common/io plan_json.h): the JSON text through
+// mrmp::io::parse_plan, as load_plan reads it (strict: duplicate keys and
+// depth too); anything but its PlanFileError escaping is a finding. Then what `mrmp validate` and
+// the tools do with a plan that reads: validate_plan against fuzz_util.h's scenario, and
+// plan_to_json, whose output must read back to the same plan.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -16,11 +17,9 @@
 namespace {
 
 using namespace mrmp;
-using nlohmann::json;
 
-// JSON has no infinity: plan_to_json writes null for an infinite time, time
-// step or cost, which plan_from_json refuses (a NaN or infinite q reads back
-// as NaN, by design).
+// JSON has no infinity: plan_to_json writes null for an infinite or NaN
+// number, which parse_plan refuses.
 bool finite_scalars(const Plan& p) {
   if (!std::isfinite(p.time_step) || !std::isfinite(p.cost) || !std::isfinite(p.lower_bound))
     return false;
@@ -33,14 +32,10 @@ bool finite_scalars(const Plan& p) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const json j = json::parse(data, data + size, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return 0;
   Plan plan;
   try {
-    plan = io::plan_from_json(j);
-  } catch (const json::exception&) {  // load_plan's two catches
-    return 0;
-  } catch (const std::runtime_error&) {
+    plan = io::parse_plan(std::string(reinterpret_cast<const char*>(data), size), "fuzz");
+  } catch (const io::PlanFileError&) {  // the reader's one typed error
     return 0;
   }
 
@@ -48,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!finite_scalars(plan)) return 0;
   Plan again;
   try {
-    again = io::plan_from_json(json::parse(text));
+    again = io::parse_plan(text, "written");
   } catch (const std::exception& e) {
     fuzz::fail("plan_to_json wrote what plan_from_json refuses",
                std::string(e.what()) + "\n" + text);
@@ -58,10 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fuzz::fail("a plan written and read back differs", why + "\n" + text);
 
   if (fuzz::validation_samples(plan) > 2000) return 0;  // keep an input within milliseconds
-  try {
-    validate_plan(fuzz::scenario(), plan);
-  } catch (const std::invalid_argument&) {
-    // Documented: a time step that gives no sampling step.
-  }
+  // Never throws (issue 32): unusable input is a typed violation.
+  validate_plan(fuzz::scenario(), plan);
   return 0;
 }

@@ -25,6 +25,10 @@ namespace mrmp {
 // 1.2e-10 m apart at the cap.
 constexpr double kMaxCoordinate = 1e6;
 
+// The smallest planner.time_step (s), and of a plan read from a file: the
+// default of RequestLimits::min_time_step.
+constexpr double kMinTimeStep = 1e-3;
+
 // The most time instants validate_plan samples (plan horizon / sample_dt + 1):
 // 2^20, a plan of 29 h at the default tenth of a 0.1 s step. Past it the plan
 // is refused (`too_many_samples`) before any sampling.

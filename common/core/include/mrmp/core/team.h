@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mrmp/core/collision.h"
+#include "mrmp/core/input_checks.h"
 #include "mrmp/core/plan.h"
 #include "mrmp/core/plan_memo.h"
 #include "mrmp/core/roadmap.h"
@@ -32,7 +33,7 @@ Plan failed_plan(Status status, PlanError error);
 struct RequestLimits {
   int max_agents = 128;
   double max_time_limit = 3600.0;
-  double min_time_step = 1e-3;
+  double min_time_step = kMinTimeStep;
   // What one request's conflict trees may hold (MiB), so that a hard
   // request ends with `memory_limit` instead of exhausting the machine.
   double max_tree_memory_mb = 2048.0;

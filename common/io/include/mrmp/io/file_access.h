@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "mrmp/core/input_checks.h"
+
 namespace mrmp::io {
 
 // How much a document and the files it names may ask of the reader; each is
@@ -44,18 +46,19 @@ constexpr size_t kMaxRobotModels = 1000;  // robot_models
 constexpr size_t kMaxAgents = 10000;      // agents
 constexpr size_t kMaxChainJoints = 64;    // moving joints of one serial chain
 // |coordinate|, length and angle in a document, and every mesh vertex once
-// scaled and placed: the core's own bound (kMaxCoordinate, kMaxAngle).
-constexpr double kMaxCoordinate = 1e6;
+// scaled and placed: the core's own bound (mrmp::kMaxCoordinate, kMaxAngle,
+// core/input_checks.h); planner.time_step and a plan's time_step: the
+// planner's own floor (mrmp::kMinTimeStep), so that no file asks for what it
+// refuses. One value each, in core.
 constexpr const char* kMaxCoordinateText = "1e6 m";
-// planner.time_step and a plan's time_step (s): the planner's own floor
-// (RequestLimits::min_time_step), so that no file asks for what it refuses.
-constexpr double kMinTimeStep = 1e-3;
+static_assert(kMaxCoordinate == 1e6, "kMaxCoordinateText names the core's value");
 constexpr const char* kMinTimeStepText = "1e-3 s";
-constexpr size_t kMaxJsonDepth = 32;              // nesting of a plan's objects and arrays
-constexpr size_t kMaxPlanAgents = 10000;          // a plan's agents
-constexpr size_t kMaxPlanWaypoints = 1000000;     // a plan's waypoints, all agents together
-constexpr double kMaxPlanHorizonSteps = 1 << 18;  // |t| / time_step: the planner's horizon cap
-constexpr size_t kMaxConfigurationSize = 64;      // numbers in one q
+static_assert(kMinTimeStep == 1e-3, "kMinTimeStepText names the core's value");
+constexpr size_t kMaxJsonDepth = 32;                    // nesting of a plan's objects and arrays
+constexpr size_t kMaxPlanAgents = 10000;                // a plan's agents
+constexpr size_t kMaxPlanWaypoints = 1000000;           // a plan's waypoints, all agents together
+constexpr double kMaxPlanHorizonSteps = kMaxPlanSteps;  // |t| / time_step: the planner's cap
+constexpr size_t kMaxConfigurationSize = 64;            // numbers in one q
 
 // The bytes of the regular file `path`, reading at most max_bytes + 1 of
 // them. Throws std::runtime_error, before any read, naming the path: "file
