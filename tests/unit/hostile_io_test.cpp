@@ -806,6 +806,9 @@ TEST(HostileJson, DuplicateKeysAreRefusedWithTheKeyPath) {
                     "agents[1].waypoints[2].t", "duplicate key 't'");
   expect_plan_error(edit(kPlan, R"("id": "b")", R"("id": "b", "id": "c")"), "agents[1].id",
                     "duplicate key 'id'");
+  // Both lines are named.
+  expect_plan_error(edit(kPlan, R"("time_step": 0.1,)", "\"time_step\": 0.1,\n  \"time_step\": 5,"),
+                    "time_step", "duplicate key 'time_step' at line 4 (first at line 3)");
 }
 
 std::string zeros(int n) {

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -267,8 +269,39 @@ Plan read_plan(const json& j) {
 // deeper than kMaxJsonDepth, with the key path. (The parser callback of
 // json::parse would do it while building, but took 20 s instead of 0.4 s on
 // a plan of 200,000 waypoints.)
+// Reads a text for the SAX pass, counting the lines it has consumed, so that
+// a duplicate key can name its line (nlohmann reports no position to SAX).
+class LineCountingIterator {
+ public:
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+  LineCountingIterator(const char* p, size_t* line) : p_(p), line_(line) {}
+  reference operator*() const { return *p_; }
+  LineCountingIterator& operator++() {
+    if (*p_ == '\n') ++*line_;
+    ++p_;
+    return *this;
+  }
+  LineCountingIterator operator++(int) {
+    LineCountingIterator before = *this;
+    ++*this;
+    return before;
+  }
+  bool operator==(const LineCountingIterator& o) const { return p_ == o.p_; }
+  bool operator!=(const LineCountingIterator& o) const { return p_ != o.p_; }
+
+ private:
+  const char* p_;
+  size_t* line_;
+};
+
 class StrictJson : public nlohmann::json_sax<json> {
  public:
+  // *line: the line the reader is on (1-based), kept by LineCountingIterator.
+  explicit StrictJson(const size_t* line) : line_(line) {}
   bool null() override { return scalar(); }
   bool boolean(bool) override { return scalar(); }
   bool number_integer(number_integer_t) override { return scalar(); }
@@ -282,7 +315,12 @@ class StrictJson : public nlohmann::json_sax<json> {
   bool end_array() override { return close(); }
   bool key(string_t& k) override {
     Frame& top = stack_.back();
-    if (!top.keys.insert(k).second) fail(join(top.path, k), "duplicate key " + shown(k));
+    // The key's closing quote has just been read: *line_ is the key's line.
+    auto [at, added] = top.keys.emplace(k, *line_);
+    if (!added) {
+      fail(join(top.path, k), "duplicate key " + shown(k) + " at line " + std::to_string(*line_) +
+                                  " (first at line " + std::to_string(at->second) + ")");
+    }
     top.key = k;
     return true;
   }
@@ -296,9 +334,9 @@ class StrictJson : public nlohmann::json_sax<json> {
   struct Frame {
     bool object = false;
     std::string path;
-    size_t index = 0;  // an array: the next element's
-    std::set<std::string> keys;
-    std::string key;  // an object: the last key
+    size_t index = 0;                    // an array: the next element's
+    std::map<std::string, size_t> keys;  // an object: each key and its line
+    std::string key;                     // an object: the last key
   };
 
   bool scalar() {
@@ -321,6 +359,7 @@ class StrictJson : public nlohmann::json_sax<json> {
     return true;
   }
 
+  const size_t* line_;
   std::vector<Frame> stack_;
   std::string error_;
 };
@@ -340,8 +379,10 @@ Plan plan_from_json(const json& j) {
 Plan parse_plan(const std::string& text, const std::string& source) {
   json j;
   try {
-    StrictJson strict;
-    if (!json::sax_parse(text, &strict))
+    size_t line = 1;
+    StrictJson strict(&line);
+    const LineCountingIterator first(text.data(), &line), last(text.data() + text.size(), &line);
+    if (!json::sax_parse(first, last, &strict))
       throw PlanFileError(source, "(document)", "invalid JSON: " + strict.error());
     j = json::parse(text);
   } catch (const PlanFileError& e) {
