@@ -74,6 +74,13 @@ DaemonConfig load_config(const std::string& path) {
         c.intake.files.max_file_bytes = positive<size_t>(v);
       } else if (key == "max_mesh_triangles") {
         c.intake.files.max_mesh_triangles = positive<size_t>(v);
+      } else if (key == "max_document_triangles") {
+        c.intake.files.max_document_triangles = positive<size_t>(v);
+      } else if (key == "max_urdf_joints") {
+        c.intake.files.max_urdf_joints = positive<size_t>(v);
+      } else if (key == "max_urdf_links") {
+        c.intake.files.max_urdf_links = positive<size_t>(v);
+
       } else if (key == "allow_paths") {
         if (!v.IsSequence()) throw std::runtime_error("expected a list of folders");
         for (const auto& f : v) {
