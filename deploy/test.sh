@@ -22,8 +22,10 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 # idle core), so it fails whenever the machine is busy. The planner end-to-end
 # suites run here again since the sanitizer build stopped instrumenting
 # use-after-scope (see MRMP_SANITIZE in CMakeLists.txt), which had made them
-# too slow for their own time limits.
-asan_exclude='^cli\.|^service\.|_NOT_BUILT$|3agents|Property|TinyInstancesSolveAndValidate'
+# too slow for their own time limits. HostileCoreDeadline checks that
+# 200,000 obstacles end within time_limit + 1 s: a wall-clock outcome that the
+# plain build checks and the sanitizers' slowdown would only blur.
+asan_exclude='^cli\.|^service\.|^hostile\.|_NOT_BUILT$|3agents|Property|TinyInstancesSolveAndValidate|HostileCoreDeadline'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF

@@ -886,9 +886,11 @@ TEST(HostileJson, NoNlohmannExceptionEscapes) {
   }
 }
 
-TEST(HostileJson, LargePlansReadQuickly) {
-  // nlohmann's parser callback took 20 s on 200,000 waypoints; the strict
-  // pass is a SAX pass before a plain parse.
+TEST(HostileJson, LargePlansReadWhole) {
+  // A plan at the size the strict pass was slow on (nlohmann's parser
+  // callback took 20 s on 200,000 waypoints, the SAX pass 0.6 s): it reads
+  // whole. Its speed is the hostile suite's plan-200k-waypoints case (under
+  // a time cap), not a timed unit test.
   std::string text =
       R"({"status": "solved", "time_step": 0.1, "agents": [{"id": "a", "waypoints": [)";
   for (int k = 0; k < 200000; ++k) {
@@ -896,11 +898,10 @@ TEST(HostileJson, LargePlansReadQuickly) {
     text += "{\"t\": " + std::to_string(k * 0.1) + ", \"q\": [0.5, 0.5]}";
   }
   text += "]}]}";
-  const auto t0 = std::chrono::steady_clock::now();
   const Plan p = parse_plan(text, "big.json");
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(p.agents.size(), 1u);
   EXPECT_EQ(p.agents[0].waypoints.size(), 200000u);
-  EXPECT_LT(s, 5.0);
+  EXPECT_NEAR(p.agents[0].waypoints.back().t, 19999.9, 1e-6);
 }
 
 TEST(HostileJson, WrittenPlansReadBack) {
