@@ -54,6 +54,10 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
+# tinyxml, the XML parser urdfdom uses: mrmp_io reads a URDF's joint graph
+# with it before urdfdom builds (and, on a cyclic one, leaks) its links.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(Threads REQUIRED)
 find_package(CycloneDDS REQUIRED)
 # OMPL is a benchmark baseline only (`mrmp bench prm`), never used by the planner.

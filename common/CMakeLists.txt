@@ -11,6 +11,6 @@ file(GLOB MRMP_IO_SOURCES CONFIGURE_DEPENDS io/src/*.cpp)
 add_library(mrmp_io ${MRMP_IO_SOURCES})
 target_include_directories(mrmp_io PUBLIC io/include)
 target_link_libraries(mrmp_io PUBLIC mrmp_core nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp assimp::assimp ${urdfdom_LIBRARIES})
+  PRIVATE yaml-cpp assimp::assimp ${urdfdom_LIBRARIES} PkgConfig::TINYXML)
 target_include_directories(mrmp_io SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_options(mrmp_io PRIVATE ${MRMP_WARNINGS})

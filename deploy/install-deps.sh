@@ -11,7 +11,7 @@ packages=(
   # planning core
   libeigen3-dev libfcl-dev libccd-dev libnanoflann-dev
   # robot descriptions and meshes
-  liburdfdom-dev liburdfdom-headers-dev libassimp-dev
+  liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libassimp-dev
   # formats, CLI, logging
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   # storage and transport; openssl makes the DDS Security identities

@@ -1,6 +1,7 @@
 #include "mrmp/io/urdf_loader.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -110,6 +111,84 @@ urdf::ModelInterfaceSharedPtr parse_quietly(const std::string& xml, std::string*
   return model;
 }
 
+// One joint of a URDF as its text names it: the links it joins.
+struct JointEdge {
+  std::string name, parent, child;
+};
+
+// The joints' topology, checked on the text before urdfdom builds its links:
+// no joint whose parent is its own child, no link with two parent joints, no
+// cycle. (urdfdom's links own their children: on a cyclic document it builds
+// a ring of links that owns itself, and leaks it when it then finds no root.)
+// Returns each child link's joint.
+std::map<std::string, const JointEdge*> check_topology(const std::vector<JointEdge>& joints,
+                                                       const std::string& path) {
+  const std::string at = "URDF " + path + ": ";
+  std::map<std::string, const JointEdge*> parent_joint;  // child link -> its joint
+  for (const JointEdge& j : joints) {
+    if (j.parent == j.child) {
+      throw std::runtime_error(at + "joint " + shown(j.name) + " has link " + shown(j.child) +
+                               " as both its parent and its child (a self-loop)");
+    }
+    auto [it, fresh] = parent_joint.emplace(j.child, &j);
+    if (!fresh) {
+      throw std::runtime_error(at + "link " + shown(j.child) + " is the child of two joints, " +
+                               shown(it->second->name) + " and " + shown(j.name) +
+                               " (the joints of a URDF form a tree)");
+    }
+  }
+  // Cycles: walk up from every link; a link met twice on one walk closes a
+  // cycle. Each link is walked from at most once (done), so this is linear.
+  std::set<std::string> done;
+  for (const auto& start : parent_joint) {
+    std::vector<std::string> walk;
+    std::set<std::string> on_walk;
+    std::string link = start.first;
+    while (!done.count(link)) {
+      if (!on_walk.insert(link).second) {
+        // The cycle: from the first visit of `link` on this walk to here.
+        auto first = std::find(walk.begin(), walk.end(), link);
+        std::vector<std::string> cycle;
+        for (auto w = first; w != walk.end(); ++w) cycle.push_back(parent_joint.at(*w)->name);
+        // From the smallest name on, so that the message does not depend on
+        // where the walk began.
+        std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
+        std::string names;
+        for (const std::string& c : cycle) names += (names.empty() ? "" : ", ") + shown(c);
+        throw std::runtime_error(at + "the joints " + names +
+                                 " form a cycle (the joints of a URDF form a tree)");
+      }
+      walk.push_back(link);
+      auto up = parent_joint.find(link);
+      if (up == parent_joint.end()) break;
+      link = up->second->parent;
+    }
+    done.insert(walk.begin(), walk.end());
+  }
+  return parent_joint;
+}
+
+// The joints of a URDF's text (tinyxml, the XML parser urdfdom itself uses);
+// empty when the text is not XML with a <robot>, which urdfdom then reports.
+std::vector<JointEdge> joint_edges(const std::string& xml) {
+  std::vector<JointEdge> out;
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) return out;
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return out;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* name = j->Attribute("name");
+    const char* p = parent ? parent->Attribute("link") : nullptr;
+    const char* c = child ? child->Attribute("link") : nullptr;
+    if (name && p && c) out.push_back(JointEdge{name, p, c});  // else urdfdom says what is missing
+  }
+  return out;
+}
+
 // The joint graph of a parsed model, checked before any walk along it: no
 // joint whose parent is its own child, no link with two parent joints, no
 // cycle, every number finite, and no limits with lower above upper.
@@ -119,20 +198,15 @@ struct JointGraph {
 
 JointGraph check_graph(const urdf::ModelInterface& model, const std::string& path) {
   const std::string at = "URDF " + path + ": ";
+  std::vector<JointEdge> edges;
+  for (const auto& [name, j] : model.joints_) {
+    if (j) edges.push_back(JointEdge{name, j->parent_link_name, j->child_link_name});
+  }
+  check_topology(edges, path);
   JointGraph g;
   for (const auto& [name, j] : model.joints_) {
     if (!j) continue;
-    if (j->parent_link_name == j->child_link_name) {
-      throw std::runtime_error(at + "joint " + shown(name) + " has link " +
-                               shown(j->child_link_name) +
-                               " as both its parent and its child (a self-loop)");
-    }
-    auto [it, fresh] = g.parent_joint.emplace(j->child_link_name, j);
-    if (!fresh) {
-      throw std::runtime_error(at + "link " + shown(j->child_link_name) +
-                               " is the child of two joints, " + shown(it->second->name) + " and " +
-                               shown(name) + " (the joints of a URDF form a tree)");
-    }
+    g.parent_joint.emplace(j->child_link_name, j);
     if (!finite(j->parent_to_joint_origin_transform))
       throw std::runtime_error(at + "joint " + shown(name) + " has a non-finite origin");
     if (!bounded(j->parent_to_joint_origin_transform.position)) {
@@ -153,51 +227,7 @@ JointGraph check_graph(const urdf::ModelInterface& model, const std::string& pat
       }
     }
   }
-  // Cycles: walk up from every link; a link met twice on one walk closes a
-  // cycle. Each link is walked from at most once (done), so this is linear.
-  std::set<std::string> done;
-  for (const auto& start : g.parent_joint) {
-    std::vector<std::string> walk;
-    std::set<std::string> on_walk;
-    std::string link = start.first;
-    while (!done.count(link)) {
-      if (!on_walk.insert(link).second) {
-        // The cycle: from the first visit of `link` on this walk to here.
-        auto first = std::find(walk.begin(), walk.end(), link);
-        std::vector<std::string> cycle;
-        for (auto w = first; w != walk.end(); ++w) cycle.push_back(g.parent_joint.at(*w)->name);
-        // From the smallest name on, so that the message does not depend on
-        // where the walk began.
-        std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
-        std::string names;
-        for (const std::string& c : cycle) names += (names.empty() ? "" : ", ") + shown(c);
-        throw std::runtime_error(at + "the joints " + names +
-                                 " form a cycle (the joints of a URDF form a tree)");
-      }
-      walk.push_back(link);
-      auto up = g.parent_joint.find(link);
-      if (up == g.parent_joint.end()) break;
-      link = up->second->parent_link_name;
-    }
-    done.insert(walk.begin(), walk.end());
-  }
   return g;
-}
-
-// A document that urdfdom refuses: when every link has a parent, urdfdom
-// finds no root and says only that. Parsed again with one more link, which
-// is then the root, the joint graph tells which joints close the cycle.
-[[noreturn]] void explain_parse_failure(const std::string& xml, const std::string& path,
-                                        const std::string& why) {
-  const size_t robot = xml.find("<robot");
-  const size_t close = robot == std::string::npos ? robot : xml.find('>', robot);
-  if (close != std::string::npos && xml[close - 1] != '/') {
-    std::string probe = xml;
-    probe.insert(close + 1, "<link name=\"mrmp-probe-root\"/>");
-    urdf::ModelInterfaceSharedPtr model = parse_quietly(probe, nullptr);
-    if (model) check_graph(*model, path);  // throws for a cycle
-  }
-  throw std::runtime_error("cannot parse URDF " + path + (why.empty() ? "" : ": " + why));
 }
 
 urdf::ModelInterfaceSharedPtr parse_model(const std::string& xml, const std::string& path,
@@ -214,9 +244,13 @@ urdf::ModelInterfaceSharedPtr parse_model(const std::string& xml, const std::str
                              " link elements, over the cap of " +
                              std::to_string(limits.max_urdf_links) + " (max_urdf_links)");
   }
+  // Cycles and self-loops are refused before urdfdom builds its links (see
+  // check_topology); a document every link of which has a parent has one.
+  check_topology(joint_edges(xml), path);
   std::string why;
   urdf::ModelInterfaceSharedPtr model = parse_quietly(xml, &why);
-  if (!model) explain_parse_failure(xml, path, why);
+  if (!model)
+    throw std::runtime_error("cannot parse URDF " + path + (why.empty() ? "" : ": " + why));
   // urdfdom drops what it cannot parse (a collision element with a radius of
   // "nan", say), says so, and returns the rest: refused, with its words.
   if (!why.empty()) throw std::runtime_error("URDF " + path + ": " + why);
@@ -317,6 +351,11 @@ std::vector<std::string> urdf_mesh_files(const std::string& xml) {
   if (count_elements(xml, "joint") > limits.max_urdf_joints ||
       count_elements(xml, "link") > limits.max_urdf_links)
     return out;  // the loader says why
+  try {
+    check_topology(joint_edges(xml), "");
+  } catch (const std::runtime_error&) {
+    return out;  // the loader says why
+  }
   urdf::ModelInterfaceSharedPtr model = parse_quietly(xml, nullptr);
   if (!model) return out;
   std::vector<urdf::LinkSharedPtr> links;
