@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "field_text.h"
+
 namespace mrmp::io {
 
 using nlohmann::json;
@@ -59,23 +61,10 @@ PlanFileError::PlanFileError(std::string file, std::string field, std::string pr
 
 namespace {
 
-std::string shown(const std::string& s) {
-  constexpr size_t kShown = 64;
-  return "'" + (s.size() <= kShown ? s : s.substr(0, kShown) + "...") + "'";
-}
-
-std::string shown_number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-std::string join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-std::string index(const std::string& path, size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
+using field_text::shown;
+using field_text::shown_number;
+constexpr auto join = field_text::join_path;
+constexpr auto index = field_text::index_path;
 
 [[noreturn]] void fail(const std::string& field, const std::string& problem) {
   throw PlanFileError("", field.empty() ? "(document)" : field, problem);

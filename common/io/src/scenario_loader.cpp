@@ -14,6 +14,7 @@
 #include <sstream>
 #include <vector>
 
+#include "field_text.h"
 #include "mrmp/io/mesh_loader.h"
 #include "mrmp/io/urdf_loader.h"
 
@@ -30,18 +31,9 @@ std::string describe(const std::string& file, int line, const std::string& field
   return s.str();
 }
 
-// A key or a string as it appears in a message: quoted, and cut short.
-std::string shown(const std::string& s) {
-  constexpr size_t kShown = 64;
-  return "'" + (s.size() <= kShown ? s : s.substr(0, kShown) + "...") + "'";
-}
-
-std::string join_path(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-std::string index_path(const std::string& path, size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
+using field_text::index_path;
+using field_text::join_path;
+using field_text::shown;
 
 int line_of(const YAML::Mark& m) {
   return m.line >= 0 ? m.line + 1 : 0;

@@ -13,22 +13,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "field_text.h"
 #include "mrmp/io/mesh_loader.h"
 
 namespace mrmp::io {
 
 namespace {
 
-std::string shown(const std::string& s) {
-  constexpr size_t kShown = 64;
-  return "'" + (s.size() <= kShown ? s : s.substr(0, kShown) + "...") + "'";
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using field_text::shown;
+constexpr auto number = field_text::shown_number;
 
 bool finite(const urdf::Vector3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
