@@ -1,6 +1,6 @@
 # mrmp_core: the planning core. Geometry, robots, roadmaps, planners, plan
 # validation. It knows nothing of DDS, files or formats.
-file(GLOB MRMP_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp)
+file(GLOB_RECURSE MRMP_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp)
 add_library(mrmp_core ${MRMP_CORE_SOURCES})
 target_include_directories(mrmp_core PUBLIC core/include)
 target_link_libraries(mrmp_core PUBLIC mrmp_thirdparty)
