@@ -1,0 +1,147 @@
+#!/usr/bin/env bash
+# Compares what two builds of mrmp compute for the same explicit settings:
+# plans (every waypoint), costs, lower bounds and statuses of the bundled
+# examples planned in-process; the roadmaps the daemon stores for them; and
+# `mrmp bench paper --scenario 1..4 --seeds 3` (saved plans and result rows).
+# Timing fields (`*_s`, `time_s`, ...) are left out; everything else must be
+# equal. Used to show that a restructuring changed no output.
+#
+#   tests/bench/compare_outputs.sh OLD_DIR NEW_DIR [WORK_DIR]
+#
+# OLD_DIR and NEW_DIR each hold an `mrmp` and an `mrmpd` binary (copy them out
+# of a build before the change). Exit 0 when every output is equal.
+# QUICK=1 runs only the examples (a minute instead of about fifteen).
+set -euo pipefail
+here="$(cd "$(dirname "$0")/../.." && pwd)"
+old="$(cd "$1" && pwd)"
+new="$(cd "$2" && pwd)"
+work="${3:-$(mktemp -d)}"
+mkdir -p "$work"
+export CYCLONEDDS_URI="file://$here/deploy/cyclonedds-loopback.xml"
+examples=(demo crossing-8 heterogeneous two-arms four-arms)
+
+strip_json() {  # a plan JSON without wall-clock fields, keys sorted
+  python3 - "$1" <<'EOF'
+import json, sys
+def strip(v):
+    if isinstance(v, dict):
+        return {k: strip(x) for k, x in sorted(v.items())
+                if not (k.endswith("_s") or k.endswith("_ms") or k in ("seconds",))}
+    if isinstance(v, list):
+        return [strip(x) for x in v]
+    return v
+print(json.dumps(strip(json.load(open(sys.argv[1]))), indent=1, sort_keys=True))
+EOF
+}
+
+strip_csv() {  # a results CSV without its time columns
+  python3 - "$1" <<'EOF'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+keep = [i for i, h in enumerate(rows[0])
+        if not (h.endswith("_s") or "time" in h or h.endswith("_ms"))]
+for r in rows:
+    print(",".join(r[i] for i in keep if i < len(r)))
+EOF
+}
+
+failures=0
+same() {  # label, file a, file b
+  if cmp -s "$2" "$3"; then
+    echo "same       $1"
+  else
+    echo "DIFFERENT  $1"
+    diff "$2" "$3" | head -20 || true
+    failures=$((failures + 1))
+  fi
+}
+
+run_examples() {  # side (old|new)
+  local bin="${!1}" out="$work/$1/examples"
+  mkdir -p "$out"
+  for e in "${examples[@]}"; do
+    "$bin/mrmp" plan "$here/examples/$e.yaml" --local --no-progress --out "$out/$e.json" \
+      >/dev/null 2>&1 || true  # an unsolved plan is compared like any other
+    strip_json "$out/$e.json" >"$out/$e.stripped"
+  done
+}
+
+run_daemon_roadmaps() {  # side: plans the demo through mrmpd, exports its roadmaps
+  local bin="${!1}" out="$work/$1/daemon"
+  rm -rf "$out" && mkdir -p "$out/state"
+  export MRMP_DDS_DOMAIN=$((150 + RANDOM % 50)) MRMP_DDS_TAG="compare-$1-$$"
+  "$bin/mrmpd" --workspace "$here/examples/demo.yaml" --state-dir "$out/state" \
+    --log-level warn --workers 1 &
+  local pid=$!
+  "$bin/mrmp" health --timeout 20 >/dev/null
+  "$bin/mrmp" plan "$here/examples/demo.yaml" --no-progress --out "$out/demo.json" >/dev/null
+  kill -TERM "$pid" && wait "$pid" || true
+  strip_json "$out/demo.json" >"$out/demo.stripped"
+  "$bin/mrmp" roadmap stats --state-dir "$out/state" | awk 'NR > 1 {print $1 "." $2}' >"$out/keys" || true
+  while read -r key; do
+    [ -n "$key" ] || continue
+    "$bin/mrmp" roadmap export --state-dir "$out/state" --key "$key" --out "$out/$key.json"
+    strip_json "$out/$key.json" >"$out/$key.stripped"
+  done <"$out/keys"
+}
+
+run_paper() {  # side
+  local bin="${!1}" out="$work/$1/paper"
+  mkdir -p "$out"
+  local -A sizes=([1]="2 4 8" [2]="2 4" [3]="" [4]="25 50 100")
+  for s in 1 2 3 4; do
+    # shellcheck disable=SC2086
+    "$bin/mrmp" bench paper --scenario "$s" ${sizes[$s]:+--sizes ${sizes[$s]}} --seeds 3 \
+      --time-limit 60 --save-plans --out "$out/s$s" >"$out/s$s.log" 2>&1 || true
+  done
+}
+
+for side in old new; do
+  # The old side is computed once per work dir: run it before the change,
+  # then again after with the same WORK_DIR.
+  if [ "$side" = old ] && [ -f "$work/old/.done" ]; then
+    echo "== old: reusing $work/old"
+    continue
+  fi
+  echo "== $side: ${!side}"
+  run_examples "$side"
+  run_daemon_roadmaps "$side"
+  [ "${QUICK:-0}" = "1" ] || run_paper "$side"
+  [ "$side" = new ] || [ "${QUICK:-0}" = "1" ] || touch "$work/old/.done"
+done
+
+for e in "${examples[@]}"; do
+  same "plan --local examples/$e.yaml" "$work/old/examples/$e.stripped" "$work/new/examples/$e.stripped"
+done
+same "daemon plan examples/demo.yaml" "$work/old/daemon/demo.stripped" "$work/new/daemon/demo.stripped"
+same "daemon roadmap keys" "$work/old/daemon/keys" "$work/new/daemon/keys"
+while read -r key; do
+  [ -n "$key" ] || continue
+  same "daemon roadmap $key" "$work/old/daemon/$key.stripped" "$work/new/daemon/$key.stripped"
+done <"$work/old/daemon/keys"
+if [ "${QUICK:-0}" != "1" ]; then
+  for s in 1 2 3 4; do
+    for f in $(cd "$work/old/paper/s$s" && find . -name '*.csv' | sort); do
+      strip_csv "$work/old/paper/s$s/$f" >"$work/old/paper/s$s/$f.stripped"
+      strip_csv "$work/new/paper/s$s/$f" >"$work/new/paper/s$s/$f.stripped" 2>/dev/null || true
+      same "bench paper --scenario $s $f" "$work/old/paper/s$s/$f.stripped" "$work/new/paper/s$s/$f.stripped"
+    done
+    n=0
+    for f in $(cd "$work/old/paper/s$s" && find . -path '*plans*' -name '*.json' | sort); do
+      strip_json "$work/old/paper/s$s/$f" >"$work/old/paper/s$s/$f.stripped"
+      strip_json "$work/new/paper/s$s/$f" >"$work/new/paper/s$s/$f.stripped" 2>/dev/null || true
+      if cmp -s "$work/old/paper/s$s/$f.stripped" "$work/new/paper/s$s/$f.stripped"; then
+        n=$((n + 1))
+      else
+        same "bench paper --scenario $s $f" "$work/old/paper/s$s/$f.stripped" "$work/new/paper/s$s/$f.stripped"
+      fi
+    done
+    echo "same       bench paper --scenario $s: $n saved plans equal"
+  done
+fi
+echo "work dir: $work"
+if [ "$failures" -ne 0 ]; then
+  echo "$failures outputs differ"
+  exit 1
+fi
+echo "every output equal"
