@@ -14,7 +14,7 @@ option(MRMP_WERROR "Treat warnings as errors" OFF)
 option(MRMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MRMP_TSAN "Build with ThreadSanitizer (not with MRMP_SANITIZE)" OFF)
 option(MRMP_BUILD_TESTS "Build unit tests" ON)
-option(MRMP_BUILD_BENCH "Build Google Benchmarks" ON)
+option(MRMP_BUILD_BENCH "Build mrmp-bench (needs OMPL) and the Google Benchmarks" ON)
 option(MRMP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 set(MRMP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-unused-parameter)
@@ -60,8 +60,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 find_package(Threads REQUIRED)
 find_package(CycloneDDS REQUIRED)
-# OMPL is a benchmark baseline only (`mrmp bench prm`), never used by the planner.
-find_package(ompl REQUIRED)
+# OMPL is a benchmark baseline only (`mrmp bench prm`): client/bench finds it.
 
 # Third-party headers are SYSTEM so that warnings-as-errors applies to our code only.
 add_library(mrmp_thirdparty INTERFACE)

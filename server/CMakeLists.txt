@@ -1,6 +1,4 @@
 # mrmpd: the planning daemon.
-# mrmp_store: the crash-safe roadmap snapshot store (and its tests).
-add_subdirectory(store)
 # mrmp_daemon: the daemon without its main(), so that tests and fuzz targets
 # can drive its parts (workspace intake, request mapping, wire checks).
 file(GLOB MRMPD_SOURCES CONFIGURE_DEPENDS src/*.cpp)

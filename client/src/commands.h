@@ -9,17 +9,11 @@ namespace mrmp::cli {
 
 void add_plan_command(CLI::App& app, int* exit_code);
 void add_validate_command(CLI::App& app, int* exit_code);
-void add_bench_command(CLI::App& app, int* exit_code);
+// `mrmp bench ...`: runs mrmp-bench, the benchmark program, when it is built.
+void add_bench_forwarding(CLI::App& app, int* exit_code, int argc, char** argv);
 // status, health, watch, cancel, workspace apply: the daemon over DDS.
 void add_service_commands(CLI::App& app, int* exit_code);
 void add_robot_command(CLI::App& app, int* exit_code);
 void add_roadmap_command(CLI::App& app, int* exit_code);
-
-// Sub-commands of `mrmp bench`, one file each (bench_<name>.cpp).
-void add_bench_mapf(CLI::App& bench, int* exit_code);
-void add_bench_paper(CLI::App& bench, int* exit_code);
-void add_bench_prm(CLI::App& bench, int* exit_code);
-void add_bench_service(CLI::App& bench, int* exit_code);
-void add_bench_warm(CLI::App& bench, int* exit_code);
 
 }  // namespace mrmp::cli

@@ -8,7 +8,8 @@
 #
 #   tests/bench/compare_outputs.sh OLD_DIR NEW_DIR [WORK_DIR]
 #
-# OLD_DIR and NEW_DIR each hold an `mrmp` and an `mrmpd` binary (copy them out
+# OLD_DIR and NEW_DIR each hold `mrmp`, `mrmpd` (and `mrmp-bench`, which
+# `mrmp bench` runs, once it exists) binaries (copy them out
 # of a build before the change). Exit 0 when every output is equal.
 # QUICK=1 runs only the examples (a minute instead of about fifteen).
 set -euo pipefail
@@ -39,7 +40,7 @@ strip_csv() {  # a results CSV without its time columns
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1])))
 keep = [i for i, h in enumerate(rows[0])
-        if not (h.endswith("_s") or "time" in h or h.endswith("_ms"))]
+        if not (h.endswith("_s") or "time" in h or h.endswith("_ms") or "speedup" in h)]
 for r in rows:
     print(",".join(r[i] for i in keep if i < len(r)))
 EOF
@@ -85,29 +86,46 @@ run_daemon_roadmaps() {  # side: plans the demo through mrmpd, exports its roadm
   done <"$out/keys"
 }
 
-run_paper() {  # side
+# Runs that end well within their time limit on a busy 2-core machine, so
+# that no outcome depends on the clock: Scenario II N = 4 in the focal mode
+# (the exact mode times out there), CompositePRM only up to N = 4 in
+# Scenario I (it times out at 8).
+paper_cases=(
+  "s1|--scenario 1 --sizes 2 4 8 --algorithms cbs-mp decoupled-prm"
+  "s1-composite|--scenario 1 --sizes 2 4 --algorithms composite-prm"
+  "s2|--scenario 2 --sizes 2 4 --algorithms decoupled-prm composite-prm"
+  "s2-cbs-mp|--scenario 2 --sizes 2 --algorithms cbs-mp"
+  "s2-focal|--scenario 2 --sizes 4 --algorithms cbs-mp --suboptimality 1.1 --low-level-suboptimality 1.1"
+  "s3|--scenario 3"
+  "s4|--scenario 4 --sizes 25 50 100"
+)
+
+run_paper() {  # side; the old side's cases are kept once computed
   local bin="${!1}" out="$work/$1/paper"
   mkdir -p "$out"
-  local -A sizes=([1]="2 4 8" [2]="2 4" [3]="" [4]="25 50 100")
-  for s in 1 2 3 4; do
+  for c in "${paper_cases[@]}"; do
+    local name="${c%%|*}" args="${c#*|}"
+    [ "$1" = old ] && [ -f "$out/$name/.done" ] && continue
+    rm -rf "${out:?}/$name"
     # shellcheck disable=SC2086
-    "$bin/mrmp" bench paper --scenario "$s" ${sizes[$s]:+--sizes ${sizes[$s]}} --seeds 3 \
-      --time-limit 60 --save-plans --out "$out/s$s" >"$out/s$s.log" 2>&1 || true
+    "$bin/mrmp" bench paper $args --seeds 3 --time-limit 60 --save-plans --out "$out/$name" \
+      >"$out/$name.log" 2>&1 || true
+    touch "$out/$name/.done"
   done
 }
 
 for side in old new; do
   # The old side is computed once per work dir: run it before the change,
   # then again after with the same WORK_DIR.
-  if [ "$side" = old ] && [ -f "$work/old/.done" ]; then
-    echo "== old: reusing $work/old"
-    continue
-  fi
   echo "== $side: ${!side}"
-  run_examples "$side"
-  run_daemon_roadmaps "$side"
+  if [ "$side" = old ] && [ -f "$work/old/.done" ]; then
+    echo "   (examples and daemon: reusing $work/old)"
+  else
+    run_examples "$side"
+    run_daemon_roadmaps "$side"
+    [ "$side" = new ] || touch "$work/old/.done"
+  fi
   [ "${QUICK:-0}" = "1" ] || run_paper "$side"
-  [ "$side" = new ] || [ "${QUICK:-0}" = "1" ] || touch "$work/old/.done"
 done
 
 for e in "${examples[@]}"; do
@@ -120,23 +138,25 @@ while read -r key; do
   same "daemon roadmap $key" "$work/old/daemon/$key.stripped" "$work/new/daemon/$key.stripped"
 done <"$work/old/daemon/keys"
 if [ "${QUICK:-0}" != "1" ]; then
-  for s in 1 2 3 4; do
-    for f in $(cd "$work/old/paper/s$s" && find . -name '*.csv' | sort); do
-      strip_csv "$work/old/paper/s$s/$f" >"$work/old/paper/s$s/$f.stripped"
-      strip_csv "$work/new/paper/s$s/$f" >"$work/new/paper/s$s/$f.stripped" 2>/dev/null || true
-      same "bench paper --scenario $s $f" "$work/old/paper/s$s/$f.stripped" "$work/new/paper/s$s/$f.stripped"
+  for c in "${paper_cases[@]}"; do
+    s="${c%%|*}"
+    o="$work/old/paper/$s" n_="$work/new/paper/$s"
+    for f in $(cd "$o" && find . -name '*.csv' | sort); do
+      strip_csv "$o/$f" >"$o/$f.stripped"
+      strip_csv "$n_/$f" >"$n_/$f.stripped" 2>/dev/null || true
+      same "bench paper $s $f" "$o/$f.stripped" "$n_/$f.stripped"
     done
     n=0
-    for f in $(cd "$work/old/paper/s$s" && find . -path '*plans*' -name '*.json' | sort); do
-      strip_json "$work/old/paper/s$s/$f" >"$work/old/paper/s$s/$f.stripped"
-      strip_json "$work/new/paper/s$s/$f" >"$work/new/paper/s$s/$f.stripped" 2>/dev/null || true
-      if cmp -s "$work/old/paper/s$s/$f.stripped" "$work/new/paper/s$s/$f.stripped"; then
+    for f in $(cd "$o" && find . -path '*plans*' -name '*.json' | sort); do
+      strip_json "$o/$f" >"$o/$f.stripped"
+      strip_json "$n_/$f" >"$n_/$f.stripped" 2>/dev/null || true
+      if cmp -s "$o/$f.stripped" "$n_/$f.stripped"; then
         n=$((n + 1))
       else
-        same "bench paper --scenario $s $f" "$work/old/paper/s$s/$f.stripped" "$work/new/paper/s$s/$f.stripped"
+        same "bench paper $s $f" "$o/$f.stripped" "$n_/$f.stripped"
       fi
     done
-    echo "same       bench paper --scenario $s: $n saved plans equal"
+    echo "same       bench paper $s (${c#*|}): $n saved plans equal"
   done
 fi
 echo "work dir: $work"

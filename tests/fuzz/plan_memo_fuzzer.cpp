@@ -1,4 +1,4 @@
-// (c) Plan memo files (server/store/src/plan_memo_file.cpp):
+// (c) Plan memo files (common/store/src/plan_memo_file.cpp):
 // mrmp::store::decode_plan_memo, what RoadmapPersistence::load_memo reads from
 // the state directory; then what the daemon does with the entries: put them
 // in a PlanMemo, write the memo again (encode_plan_memo, which must decode to

@@ -1,4 +1,4 @@
-// (b) Roadmap snapshot files (server/store: file_format, snapshot,
+// (b) Roadmap snapshot files (common/store: file_format, snapshot,
 // snapshot_store): mrmp::store::decode_file and decode_header, the bytes
 // SnapshotStore::load and list read from the state directory; then what the
 // daemon and `mrmp roadmap` do with a snapshot that decoded: re-encode it

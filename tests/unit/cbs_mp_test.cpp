@@ -10,11 +10,11 @@
 
 #include "mrmp/core/composite_prm.h"
 #include "mrmp/core/decoupled_prm.h"
-#include "mrmp/core/paper_scenarios.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/planner.h"
 #include "mrmp/io/plan_json.h"
 #include "mrmp/io/scenario_loader.h"
+#include "paper_fixtures.h"
 #include "test_util.h"
 
 namespace mrmp {
@@ -141,7 +141,7 @@ TEST(CbsMpThreads, FourArmsExamplePlansAlike) {
 }
 
 TEST(CbsMpThreads, FocalModeScenarioIIPlansAlike) {
-  Scenario sc = paper::arms(4);
+  Scenario sc = test::paper_fixture("arms-4");
   sc.planner.suboptimality = 20;
   sc.planner.low_level_suboptimality = 10;
   sc.planner.split_interval = 1000;
@@ -378,7 +378,7 @@ TEST(CbsMp, CancelFlagStopsThePlanner) {
 TEST(CbsMp, DeadlineGivesTimeout) {
   // Scenario II's eight arms: no seed has been solved within 30 s (crossing-16,
   // used here before, now solves within 0.05 s on a quiet machine).
-  Scenario sc = paper::arms(8);
+  Scenario sc = test::paper_fixture("arms-8");
   sc.planner.suboptimality = 1.5;
   sc.planner.time_limit = 0.2;
   const Plan plan = plan_cbs_mp(sc);
@@ -394,7 +394,7 @@ TEST(CbsMp, DeadlineGivesTimeout) {
 // split. Weaker splits (a shorter interval, then the conflict's sub-step)
 // keep the tree going instead.
 TEST(CbsMp, ADeadIntervalSplitIsWeakenedNotGrownAround) {
-  Scenario sc = paper::arms(8);
+  Scenario sc = test::paper_fixture("arms-8");
   sc.planner.roadmap_samples = 1000;
   sc.planner.seed = 1;
   sc.planner.suboptimality = 1.5;
@@ -456,7 +456,7 @@ planner: {time_limit: 30, seed: 4, allow_wait: false, suboptimality: 1.5,
 // validates, the same seed gives the same plan, and on the very same roadmaps
 // it costs no more than the prioritized planner's (which cost more before).
 TEST(CbsMp, ImprovementPhaseLowersTheFocalPlansCost) {
-  Scenario sc = paper::crossing(16);
+  Scenario sc = test::paper_fixture("crossing-16");
   sc.planner.seed = 3;
   sc.planner.roadmap_samples = 10;
   sc.planner.conflict_tree_limit = 1 << 20;

@@ -7,11 +7,11 @@
 
 #include <atomic>
 
-#include "mrmp/core/paper_scenarios.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/space_time_search.h"
 #include "mrmp/core/team.h"
 #include "mrmp/io/scenario_loader.h"
+#include "paper_fixtures.h"
 #include "test_util.h"
 
 namespace mrmp {
@@ -190,7 +190,7 @@ RobotModel point_model() {
 TEST(PlanAvoiding, WholeStepScreenNeverRulesOutAWalk) {
   int found = 0, screened_out = 0, let_through = 0;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    Scenario sc = paper::arms(4);
+    Scenario sc = test::paper_fixture("arms-4");
     sc.planner.seed = seed;
     Team team(sc);
     const Termination stop(60, nullptr, nullptr);

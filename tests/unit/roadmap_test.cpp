@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "mrmp/core/collision.h"
-#include "mrmp/core/paper_scenarios.h"
+#include "paper_fixtures.h"
 #include "test_util.h"
 
 namespace mrmp {
@@ -903,7 +903,7 @@ TEST(CheckEdge, SameVerdictForArmsReachingPastTheBounds) {
   // (the certificates leave that fixed shape out of the gap to the bounds).
   // The bounds are drawn in to 1.2 m around each base (the arm reaches
   // 1.8 m), so that they block often.
-  const Scenario sc = paper::arms(4);
+  const Scenario sc = test::paper_fixture("arms-4");
   for (const Agent& a : {sc.agents[0], sc.agents[1]}) {
     Workspace ws = sc.workspace;
     ws.bounds.min.head<2>() = a.base.xyz.head<2>() - Eigen::Vector2d(1.2, 1.2);

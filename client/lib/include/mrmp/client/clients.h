@@ -22,7 +22,7 @@
 #include <thread>
 #include <vector>
 
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 
 namespace mrmp::client {
 

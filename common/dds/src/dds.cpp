@@ -1,4 +1,4 @@
-#include "mrmp/client/dds.h"
+#include "mrmp/dds/dds.h"
 
 namespace mrmp::dds {
 

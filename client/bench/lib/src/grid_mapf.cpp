@@ -1,4 +1,4 @@
-#include "mrmp/core/grid_mapf.h"
+#include "mrmp/bench/grid_mapf.h"
 
 #include <algorithm>
 #include <cstdlib>

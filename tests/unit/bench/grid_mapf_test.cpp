@@ -2,7 +2,7 @@
 // solution check, and CBS (Cbs<GridMapfEnv>) against a second solver written
 // apart from it, a joint-state A* over the product grid, on many small
 // instances.
-#include "mrmp/core/grid_mapf.h"
+#include "mrmp/bench/grid_mapf.h"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mrmp/io/movingai.h"
+#include "mrmp/bench/movingai.h"
 
 namespace mrmp {
 namespace {

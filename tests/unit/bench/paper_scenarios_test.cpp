@@ -2,7 +2,7 @@
 // requests, the properties each experiment relies on, agreement with the
 // hand-written examples, and a tiny instance of each solved by CBS-MP and
 // passed by the independent validator.
-#include "mrmp/core/paper_scenarios.h"
+#include "mrmp/bench/paper_scenarios.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "mrmp/core/paper_scenarios.h"
+#include "mrmp/bench/paper_scenarios.h"
 
 #include <cmath>
 #include <memory>

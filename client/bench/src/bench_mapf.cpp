@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
-#include "mrmp/core/grid_mapf.h"
-#include "mrmp/io/movingai.h"
+#include "bench_commands.h"
+#include "mrmp/bench/grid_mapf.h"
+#include "mrmp/bench/movingai.h"
 
 namespace mrmp::cli {
 

@@ -1,4 +1,4 @@
-#include "mrmp/io/movingai.h"
+#include "mrmp/bench/movingai.h"
 
 #include <cerrno>
 #include <cstdlib>

@@ -24,9 +24,6 @@ target_link_libraries(mrmp_store
 target_compile_options(mrmp_store PRIVATE ${MRMP_WARNINGS})
 
 if(MRMP_BUILD_TESTS)
-  # server/ is added before the top level's enable_testing(): enable it here
-  # so that ctest sees these tests.
-  enable_testing()
   find_package(GTest REQUIRED)
   add_executable(mrmp_store_tests tests/snapshot_store_test.cpp)
   target_link_libraries(mrmp_store_tests PRIVATE mrmp_store GTest::gtest GTest::gtest_main)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "mrmp/core/grid_mapf.h"
+#include "mrmp/bench/grid_mapf.h"
 
 namespace mrmp::io {
 

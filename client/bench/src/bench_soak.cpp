@@ -33,7 +33,7 @@
 #include <thread>
 
 #include "bench_stats.h"
-#include "commands.h"
+#include "bench_commands.h"
 #include "daemon_link.h"
 #include "mrmp/client/clients.h"
 #include "mrmp/core/plan_validator.h"
@@ -1663,8 +1663,6 @@ int Soak::report() {
 }
 
 }  // namespace
-
-void add_bench_soak(CLI::App& bench, int* exit_code);
 
 void add_bench_soak(CLI::App& bench, int* exit_code) {
   auto a = std::make_shared<SoakArgs>();

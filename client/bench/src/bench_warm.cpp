@@ -10,7 +10,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "commands.h"
+#include "bench_commands.h"
 #include "daemon_link.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/planner.h"

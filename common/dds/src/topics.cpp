@@ -1,4 +1,4 @@
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 
 #include <cstring>
 

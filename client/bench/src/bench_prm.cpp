@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
+#include "bench_commands.h"
 #include "mrmp/core/collision.h"
 #include "mrmp/core/roadmap.h"
 

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "bench_stats.h"
-#include "commands.h"
+#include "bench_commands.h"
 #include "daemon_link.h"
 #include "mrmp/io/scenario_loader.h"
 

@@ -27,10 +27,10 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
+#include "bench_commands.h"
 #include "mrmp/core/cbs_mp.h"
 #include "mrmp/core/decoupled_prm.h"
-#include "mrmp/core/paper_scenarios.h"
+#include "mrmp/bench/paper_scenarios.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/planner.h"
 #include "mrmp/core/team.h"
