@@ -170,6 +170,7 @@ Plan plan_composite_prm(const Scenario& scenario, const std::atomic<bool>* cance
   return plan_composite_prm(scenario, context);
 }
 
+// Stays long: one linear pass (checks, roadmap, search, plan) whose steps share the plan's state.
 Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
   const auto t0 = std::chrono::steady_clock::now();
   const PlannerOptions& o = scenario.planner;

@@ -227,18 +227,15 @@ std::string shape_label(const std::vector<AttachedShape>& shapes, size_t i) {
   return "shape " + std::to_string(i) + " (" + to_string(shapes[i].shape.kind) + ")";
 }
 
-}  // namespace
-
-ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
-                               const ValidationOptions& options) {
+// A structural or unusable-input violation: the report, before any sampling.
+ValidationReport structural(const std::string& kind, const std::string& agent,
+                            const std::string& detail) {
   ValidationReport report;
-  auto structural = [&report](const std::string& kind, const std::string& agent,
-                              const std::string& detail) {
-    report.violation = make_violation(kind, 0.0, agent, "", detail);
-    return report;
-  };
+  report.violation = make_violation(kind, 0.0, agent, "", detail);
+  return report;
+}
 
-  // --- Unusable input: options, then the scenario, never an exception. ---
+std::optional<ValidationReport> check_options(const ValidationOptions& options) {
   const double tol = options.tolerance;
   if (!(tol >= 0.0) || !std::isfinite(tol)) {
     return structural("invalid_options", "", "tolerance must be finite and >= 0, got " + num(tol));
@@ -247,11 +244,16 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
     return structural("invalid_options", "",
                       "sample_dt must be finite and >= 0, got " + num(options.sample_dt));
   }
+  return std::nullopt;
+}
 
+// The scenario's numbers, ids and models; each agent's index by id into
+// `index_of`, its model into `models`.
+std::optional<ValidationReport> check_scenario(const Scenario& scenario,
+                                               std::map<std::string, size_t>* index_of,
+                                               std::vector<const RobotModel*>* models) {
   const std::vector<Agent>& agents = scenario.agents;
   const size_t n = agents.size();
-  std::map<std::string, size_t> index_of;
-  std::vector<const RobotModel*> models(n, nullptr);
   const std::string in_scenario = "scenario " + quoted(scenario.source) + ": ";
   if (auto e = check_workspace(scenario.workspace)) {
     return structural("invalid_scenario", "", in_scenario + e->message);
@@ -259,7 +261,7 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
   for (size_t i = 0; i < n; ++i) {
     const Agent& a = agents[i];
     const std::string field = "agents[" + std::to_string(i) + "]";
-    if (!index_of.emplace(a.id, i).second) {
+    if (!index_of->emplace(a.id, i).second) {
       return structural("invalid_scenario", a.id,
                         in_scenario + field + ".id: duplicate agent id " + quoted(a.id));
     }
@@ -269,11 +271,12 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
                         in_scenario + field + ".model: agent " + quoted(a.id) +
                             " names unknown model " + quoted(a.model));
     }
-    models[i] = it->second.get();
-    if (auto e = check_model(*models[i], a.model)) {
+    (*models)[i] = it->second.get();
+    const RobotModel& model = *(*models)[i];
+    if (auto e = check_model(model, a.model)) {
       return structural("invalid_scenario", a.id, in_scenario + e->message);
     }
-    const long dof = models[i]->dof();
+    const long dof = model.dof();
     if (a.start.size() != dof || a.goal.size() != dof) {
       return structural("invalid_scenario", a.id,
                         in_scenario + field + ".start/goal: agent " + quoted(a.id) +
@@ -282,7 +285,7 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
     }
     for (const char* which : {"start", "goal"}) {
       const Config& q = std::string(which) == "start" ? a.start : a.goal;
-      if (auto e = check_config(*models[i], q, i, which, a.id)) {
+      if (auto e = check_config(model, q, i, which, a.id)) {
         return structural("invalid_scenario", a.id, in_scenario + e->message);
       }
     }
@@ -293,8 +296,12 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
                             num(kMaxCoordinate) + " m and rpy within " + num(kMaxAngle) + " rad");
     }
   }
+  return std::nullopt;
+}
 
-  // --- Structural checks, in the documented order. ---
+// The plan's status and time step; the sampling step into `dt`.
+std::optional<ValidationReport> check_plan_header(const Plan& plan,
+                                                  const ValidationOptions& options, double* dt) {
   if (plan.status != Status::kSolved) {
     std::string detail =
         std::string("plan status is '") + to_string(plan.status) + "', not 'solved'";
@@ -306,13 +313,19 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
         "invalid_plan", "",
         "time_step must be a positive finite number of seconds, got " + num(plan.time_step));
   }
-  const double dt = options.sample_dt > 0.0 ? options.sample_dt : plan.time_step / 10.0;
-  if (!(dt > 0.0) || !std::isfinite(dt)) {
+  *dt = options.sample_dt > 0.0 ? options.sample_dt : plan.time_step / 10.0;
+  if (!(*dt > 0.0) || !std::isfinite(*dt)) {
     return structural("invalid_plan", "",
                       "time_step " + num(plan.time_step) + " gives no usable sampling step");
   }
+  return std::nullopt;
+}
 
-  std::vector<const AgentPath*> paths(n, nullptr);
+// Each agent's one path in the plan, into `paths` (by the agent's index).
+std::optional<ValidationReport> match_paths(const Plan& plan, const std::vector<Agent>& agents,
+                                            const std::map<std::string, size_t>& index_of,
+                                            std::vector<const AgentPath*>* paths) {
+  const size_t n = agents.size();
   std::optional<std::pair<std::string, std::string>> unknown;  // id, detail
   for (size_t p = 0; p < plan.agents.size(); ++p) {
     const AgentPath& path = plan.agents[p];
@@ -322,23 +335,31 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
         unknown.emplace(path.id, "plan path " + std::to_string(p) + " is for agent " +
                                      quoted(path.id) + ", which the scenario does not have");
       }
-    } else if (paths[it->second]) {
+    } else if ((*paths)[it->second]) {
       if (!unknown) {
         unknown.emplace(path.id, "agent " + quoted(path.id) + " has a second path (plan path " +
                                      std::to_string(p) + ")");
       }
     } else {
-      paths[it->second] = &path;
+      (*paths)[it->second] = &path;
     }
   }
   for (size_t i = 0; i < n; ++i) {
-    if (!paths[i]) {
+    if (!(*paths)[i]) {
       return structural("missing_agent", agents[i].id,
                         "agent " + quoted(agents[i].id) + " has no path in the plan");
     }
   }
   if (unknown) return structural("unknown_agent", unknown->first, unknown->second);
+  return std::nullopt;
+}
 
+// The waypoints' dimensions, finiteness and angles, and that there are some.
+std::optional<ValidationReport> check_waypoint_values(const Plan& plan,
+                                                      const std::vector<Agent>& agents,
+                                                      const std::vector<const RobotModel*>& models,
+                                                      const std::vector<const AgentPath*>& paths) {
+  const size_t n = agents.size();
   for (size_t i = 0; i < n; ++i) {
     const auto& w = paths[i]->waypoints;
     for (size_t k = 0; k < w.size(); ++k) {
@@ -385,131 +406,155 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
                         "agent " + quoted(agents[i].id) + " has no waypoints");
     }
   }
+  return std::nullopt;
+}
 
-  // --- Per-waypoint checks; only the earliest candidate is kept. ---
-  std::optional<Candidate> best;
-  auto offer = [&](double t, Rank rank, size_t agent, const std::string& detail) {
-    if (best && std::make_tuple(best->t, best->rank, best->agent) <=
-                    std::make_tuple(t, static_cast<int>(rank), agent)) {
+// The per-waypoint violations found so far: only the earliest is kept.
+class Earliest {
+ public:
+  explicit Earliest(const std::vector<Agent>& agents) : agents_(agents) {}
+
+  void offer(double t, Rank rank, size_t agent, const std::string& detail) {
+    if (best_ && std::make_tuple(best_->t, best_->rank, best_->agent) <=
+                     std::make_tuple(t, static_cast<int>(rank), agent)) {
       return;
     }
-    best =
-        Candidate{t, rank, agent, make_violation(rank_kind(rank), t, agents[agent].id, "", detail)};
-  };
+    best_ = Candidate{t, rank, agent,
+                      make_violation(rank_kind(rank), t, agents_[agent].id, "", detail)};
+  }
+  const std::optional<Candidate>& best() const { return best_; }
 
-  std::vector<size_t> ends(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Agent& agent = agents[i];
-    const RobotModel& model = *models[i];
-    const std::string who = "agent " + quoted(agent.id);
-    const auto& w = paths[i]->waypoints;
+ private:
+  const std::vector<Agent>& agents_;
+  std::optional<Candidate> best_;
+};
 
-    // A path that starts late or elsewhere is wrong from the very beginning.
-    const double t_start = std::min(0.0, w[0].t);
-    if (std::abs(w[0].t) > tol) {
-      offer(t_start, kStartTime, i, who + " path starts at t=" + num(w[0].t) + ", not 0");
-    }
-    if (int d = first_difference(model, agent.start, w[0].q, tol); d >= 0) {
-      offer(t_start, kStartMismatch, i,
-            who + " first waypoint q=" + vec(w[0].q) + " is not the start " + vec(agent.start) +
-                " (dimension " + std::to_string(d) + ")");
-    }
+// Agent i's start, goal and time order. Returns the end of its waypoints
+// with non-decreasing times.
+size_t check_ends_and_order(size_t i, const Agent& agent, const RobotModel& model,
+                            const std::vector<Waypoint>& w, double tol, Earliest* earliest) {
+  const std::string who = "agent " + quoted(agent.id);
+  // A path that starts late or elsewhere is wrong from the very beginning.
+  const double t_start = std::min(0.0, w[0].t);
+  if (std::abs(w[0].t) > tol) {
+    earliest->offer(t_start, kStartTime, i, who + " path starts at t=" + num(w[0].t) + ", not 0");
+  }
+  if (int d = first_difference(model, agent.start, w[0].q, tol); d >= 0) {
+    earliest->offer(t_start, kStartMismatch, i,
+                    who + " first waypoint q=" + vec(w[0].q) + " is not the start " +
+                        vec(agent.start) + " (dimension " + std::to_string(d) + ")");
+  }
 
-    size_t end = w.size();
-    for (size_t k = 1; k < w.size(); ++k) {
-      if (w[k].t < w[k - 1].t) {
-        end = k;
-        break;
-      }
-    }
-    ends[i] = end;
-
-    double t_last = w[0].t;
-    for (const Waypoint& p : w) t_last = std::max(t_last, p.t);
-    if (int d = first_difference(model, agent.goal, w.back().q, tol); d >= 0) {
-      offer(t_last, kGoalMismatch, i,
-            who + " last waypoint q=" + vec(w.back().q) + " is not the goal " + vec(agent.goal) +
-                " (dimension " + std::to_string(d) + ")");
-    }
-    if (end < w.size()) {
-      offer(w[end - 1].t, kTimeDecreasing, i,
-            who + " waypoint " + std::to_string(end) + " at t=" + num(w[end].t) +
-                " comes after waypoint " + std::to_string(end - 1) + " at t=" + num(w[end - 1].t));
-    }
-
-    const Eigen::VectorXd& vmax = model.max_velocity();
-    bool too_fast = false;
-    for (size_t k = 1; k < end && !too_fast; ++k) {
-      const double span = w[k].t - w[k - 1].t;
-      const Config d = config_delta(model, w[k - 1].q, w[k].q);
-      for (int j = 0; j < d.size(); ++j) {
-        const double step = std::abs(d[j]);
-        const std::string seg = who + " segment " + std::to_string(k - 1) + "->" +
-                                std::to_string(k) + " (t=" + num(w[k - 1].t) + ".." + num(w[k].t) +
-                                ") dimension " + std::to_string(j);
-        if (span == 0.0) {
-          if (step > tol) {
-            offer(w[k - 1].t, kVelocity, i, seg + " jumps by " + num(step) + " in zero time");
-            too_fast = true;
-            break;
-          }
-        } else if (step / span > vmax[j] * (1.0 + tol) + tol) {
-          offer(w[k - 1].t, kVelocity, i,
-                seg + " moves at " + num(step / span) + ", above max_velocity " + num(vmax[j]));
-          too_fast = true;
-          break;
-        }
-      }
-    }
-
-    if (model.kind() == RobotKind::kSerialChain) {
-      const auto& joints = model.joints();
-      for (size_t k = 0; k < end; ++k) {
-        // Earliest crossing along the segment into waypoint k; joints do not
-        // wrap, so a segment between in-limit waypoints stays in limits.
-        double s_best = 2.0;
-        int j_best = -1;
-        for (size_t j = 0; j < joints.size(); ++j) {
-          const auto jj = static_cast<Eigen::Index>(j);
-          const double q = w[k].q[jj];
-          double limit = 0.0;
-          if (q > joints[j].upper + tol) {
-            limit = joints[j].upper;
-          } else if (q < joints[j].lower - tol) {
-            limit = joints[j].lower;
-          } else {
-            continue;
-          }
-          double s = 0.0;
-          if (k > 0) {
-            const double q0 = w[k - 1].q[jj];
-            s = std::clamp((limit - q0) / (q - q0), 0.0, 1.0);
-          }
-          if (s < s_best) {
-            s_best = s;
-            j_best = static_cast<int>(j);
-          }
-        }
-        if (j_best >= 0) {
-          const Joint& joint = joints[static_cast<size_t>(j_best)];
-          const double t = k == 0 ? w[0].t : w[k - 1].t + s_best * (w[k].t - w[k - 1].t);
-          offer(t, kJointLimit, i,
-                who + " joint " + std::to_string(j_best) +
-                    (joint.name.empty() ? "" : " " + quoted(joint.name)) + " reaches " +
-                    num(w[k].q[j_best]) + " at waypoint " + std::to_string(k) +
-                    ", outside its limits [" + num(joint.lower) + ", " + num(joint.upper) + "]");
-          break;
-        }
-      }
+  size_t end = w.size();
+  for (size_t k = 1; k < w.size(); ++k) {
+    if (w[k].t < w[k - 1].t) {
+      end = k;
+      break;
     }
   }
 
-  // --- Geometry at every sample instant, up to the earliest waypoint problem. ---
-  const double t_limit = best ? best->t : std::numeric_limits<double>::infinity();
+  double t_last = w[0].t;
+  for (const Waypoint& p : w) t_last = std::max(t_last, p.t);
+  if (int d = first_difference(model, agent.goal, w.back().q, tol); d >= 0) {
+    earliest->offer(t_last, kGoalMismatch, i,
+                    who + " last waypoint q=" + vec(w.back().q) + " is not the goal " +
+                        vec(agent.goal) + " (dimension " + std::to_string(d) + ")");
+  }
+  if (end < w.size()) {
+    earliest->offer(w[end - 1].t, kTimeDecreasing, i,
+                    who + " waypoint " + std::to_string(end) + " at t=" + num(w[end].t) +
+                        " comes after waypoint " + std::to_string(end - 1) +
+                        " at t=" + num(w[end - 1].t));
+  }
+  return end;
+}
 
-  std::map<const RobotModel*, std::vector<FclGeometry>> geometry_cache;
+// Agent i's speed on its segments up to `end`: the first too fast.
+void check_velocity(size_t i, const std::string& who, const RobotModel& model,
+                    const std::vector<Waypoint>& w, size_t end, double tol, Earliest* earliest) {
+  const Eigen::VectorXd& vmax = model.max_velocity();
+  bool too_fast = false;
+  for (size_t k = 1; k < end && !too_fast; ++k) {
+    const double span = w[k].t - w[k - 1].t;
+    const Config d = config_delta(model, w[k - 1].q, w[k].q);
+    for (int j = 0; j < d.size(); ++j) {
+      const double step = std::abs(d[j]);
+      const std::string seg = who + " segment " + std::to_string(k - 1) + "->" + std::to_string(k) +
+                              " (t=" + num(w[k - 1].t) + ".." + num(w[k].t) + ") dimension " +
+                              std::to_string(j);
+      if (span == 0.0) {
+        if (step > tol) {
+          earliest->offer(w[k - 1].t, kVelocity, i,
+                          seg + " jumps by " + num(step) + " in zero time");
+          too_fast = true;
+          break;
+        }
+      } else if (step / span > vmax[j] * (1.0 + tol) + tol) {
+        earliest->offer(
+            w[k - 1].t, kVelocity, i,
+            seg + " moves at " + num(step / span) + ", above max_velocity " + num(vmax[j]));
+        too_fast = true;
+        break;
+      }
+    }
+  }
+}
+
+// A serial chain's joint limits on its waypoints up to `end`: the first
+// waypoint beyond them, at the earliest crossing into it.
+void check_joint_limits(size_t i, const std::string& who, const RobotModel& model,
+                        const std::vector<Waypoint>& w, size_t end, double tol,
+                        Earliest* earliest) {
+  const auto& joints = model.joints();
+  for (size_t k = 0; k < end; ++k) {
+    // Earliest crossing along the segment into waypoint k; joints do not
+    // wrap, so a segment between in-limit waypoints stays in limits.
+    double s_best = 2.0;
+    int j_best = -1;
+    for (size_t j = 0; j < joints.size(); ++j) {
+      const auto jj = static_cast<Eigen::Index>(j);
+      const double q = w[k].q[jj];
+      double limit = 0.0;
+      if (q > joints[j].upper + tol) {
+        limit = joints[j].upper;
+      } else if (q < joints[j].lower - tol) {
+        limit = joints[j].lower;
+      } else {
+        continue;
+      }
+      double s = 0.0;
+      if (k > 0) {
+        const double q0 = w[k - 1].q[jj];
+        s = std::clamp((limit - q0) / (q - q0), 0.0, 1.0);
+      }
+      if (s < s_best) {
+        s_best = s;
+        j_best = static_cast<int>(j);
+      }
+    }
+    if (j_best >= 0) {
+      const Joint& joint = joints[static_cast<size_t>(j_best)];
+      const double t = k == 0 ? w[0].t : w[k - 1].t + s_best * (w[k].t - w[k - 1].t);
+      earliest->offer(t, kJointLimit, i,
+                      who + " joint " + std::to_string(j_best) +
+                          (joint.name.empty() ? "" : " " + quoted(joint.name)) + " reaches " +
+                          num(w[k].q[j_best]) + " at waypoint " + std::to_string(k) +
+                          ", outside its limits [" + num(joint.lower) + ", " + num(joint.upper) +
+                          "]");
+      break;
+    }
+  }
+}
+
+// The team for sampling, each agent's geometries made once per model (in
+// `geometry_cache`, which must outlive the team); the latest consistent
+// waypoint time over the team into `horizon`.
+std::vector<Traveller> make_travellers(
+    const std::vector<Agent>& agents, const std::vector<const RobotModel*>& models,
+    const std::vector<const AgentPath*>& paths, const std::vector<size_t>& ends,
+    std::map<const RobotModel*, std::vector<FclGeometry>>* geometry_cache, double* horizon) {
+  const size_t n = agents.size();
   std::vector<Traveller> team(n);
-  double horizon = 0.0;
   for (size_t i = 0; i < n; ++i) {
     Traveller& tr = team[i];
     tr.agent = &agents[i];
@@ -517,20 +562,115 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
     tr.waypoints = &paths[i]->waypoints;
     tr.end = ends[i];
     tr.base = agents[i].base.transform();
-    auto [it, fresh] = geometry_cache.try_emplace(models[i]);
+    auto [it, fresh] = geometry_cache->try_emplace(models[i]);
     if (fresh) {
       for (const AttachedShape& a : models[i]->shapes())
         it->second.push_back(make_fcl_geometry(a.shape));
     }
     tr.geometries = &it->second;
-    horizon = std::max(horizon, (*tr.waypoints)[tr.end - 1].t);
+    *horizon = std::max(*horizon, (*tr.waypoints)[tr.end - 1].t);
   }
+  return team;
+}
 
+std::vector<Obstacle> make_obstacles(const Workspace& workspace) {
   std::vector<Obstacle> obstacles;
-  for (const Shape& s : scenario.workspace.obstacles) {
+  for (const Shape& s : workspace.obstacles) {
     const Transform pose = s.pose.transform();
     obstacles.push_back({&s, make_fcl_geometry(s), to_fcl(pose), placed_bounds(s, pose)});
   }
+  return obstacles;
+}
+
+// At one sample instant t: the first shape outside the workspace bounds.
+std::optional<Violation> bounds_violation(double t, const std::vector<Traveller>& team,
+                                          const Aabb& bounds, double tol) {
+  for (size_t a = 0; a < team.size(); ++a) {
+    const Traveller& tr = team[a];
+    const auto& shapes = tr.model->shapes();
+    for (size_t s = 0; s < shapes.size(); ++s) {
+      if (inside(bounds, tr.boxes[s], tol)) continue;
+      return make_violation(rank_kind(kBounds), t, tr.agent->id, "",
+                            "agent " + quoted(tr.agent->id) + " at q=" + vec(tr.q) + ": " +
+                                shape_label(shapes, s) + " spans " + vec(tr.boxes[s].min) + ".." +
+                                vec(tr.boxes[s].max) + ", outside the workspace " +
+                                vec(bounds.min) + ".." + vec(bounds.max));
+    }
+  }
+  return std::nullopt;
+}
+
+// At one sample instant t: the first shape touching an obstacle.
+std::optional<Violation> obstacle_violation(double t, const std::vector<Traveller>& team,
+                                            const std::vector<Obstacle>& obstacles) {
+  for (size_t a = 0; a < team.size(); ++a) {
+    const Traveller& tr = team[a];
+    if (obstacles.empty()) break;
+    const auto& shapes = tr.model->shapes();
+    for (size_t s = 0; s < shapes.size(); ++s) {
+      for (size_t o = 0; o < obstacles.size(); ++o) {
+        const Obstacle& ob = obstacles[o];
+        if (!boxes_overlap(tr.boxes[s], ob.box)) continue;
+        if (!narrow_phase((*tr.geometries)[s], tr.transforms[s], ob.geometry, ob.transform)) {
+          continue;
+        }
+        return make_violation(rank_kind(kObstacle), t, tr.agent->id, "",
+                              "agent " + quoted(tr.agent->id) + " at q=" + vec(tr.q) + ": " +
+                                  shape_label(shapes, s) + " touches obstacle " +
+                                  std::to_string(o) + " (" + to_string(ob.shape->kind) + " at " +
+                                  vec(ob.shape->pose.xyz) + ")");
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// At one sample instant t: the first pair of agents that touch, the pairs
+// tested counted in `pair_checks`.
+std::optional<Violation> robot_collision(double t, const std::vector<Traveller>& team,
+                                         long* pair_checks) {
+  const size_t n = team.size();
+  for (size_t a = 0; a < n; ++a) {
+    const Traveller& ta = team[a];
+    const auto& sa = ta.model->shapes();
+    for (size_t b = a + 1; b < n; ++b) {
+      const Traveller& tb = team[b];
+      ++*pair_checks;
+      if (!boxes_overlap(ta.box, tb.box)) continue;
+      const auto& sb = tb.model->shapes();
+      for (size_t i = 0; i < sa.size(); ++i) {
+        for (size_t j = 0; j < sb.size(); ++j) {
+          if (!boxes_overlap(ta.boxes[i], tb.boxes[j])) continue;
+          if (!narrow_phase((*ta.geometries)[i], ta.transforms[i], (*tb.geometries)[j],
+                            to_fcl(tb.transforms[j]))) {
+            continue;
+          }
+          return make_violation(rank_kind(kRobotCollision), t, ta.agent->id, tb.agent->id,
+                                "agents " + quoted(ta.agent->id) + " at q=" + vec(ta.q) + " and " +
+                                    quoted(tb.agent->id) + " at q=" + vec(tb.q) + " touch (" +
+                                    shape_label(sa, i) + " of " + quoted(ta.agent->id) + ", " +
+                                    shape_label(sb, j) + " of " + quoted(tb.agent->id) + ")");
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// Geometry at every sample instant, up to the earliest waypoint problem
+// `best` (which is the answer when the geometry finds nothing before it).
+ValidationReport check_geometry(const Scenario& scenario, const ValidationOptions& options,
+                                double dt, const std::vector<const RobotModel*>& models,
+                                const std::vector<const AgentPath*>& paths,
+                                const std::vector<size_t>& ends,
+                                const std::optional<Candidate>& best) {
+  ValidationReport report;
+  const double t_limit = best ? best->t : std::numeric_limits<double>::infinity();
+  std::map<const RobotModel*, std::vector<FclGeometry>> geometry_cache;
+  double horizon = 0.0;
+  std::vector<Traveller> team =
+      make_travellers(scenario.agents, models, paths, ends, &geometry_cache, &horizon);
+  const std::vector<Obstacle> obstacles = make_obstacles(scenario.workspace);
   const Aabb& bounds = scenario.workspace.bounds;
 
   // The small slack keeps T/dt = 300.0000000001 from adding a sample that would
@@ -549,80 +689,58 @@ ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
   }
   const long last = static_cast<long>(std::min(steps, static_cast<double>(kMaxValidationSamples)));
 
-  auto finish = [&](Rank rank, double t, size_t a, const std::string& other,
-                    const std::string& detail) {
-    report.violation = make_violation(rank_kind(rank), t, agents[a].id, other, detail);
-    return report;
-  };
-
   for (long k = 0; k <= last; ++k) {
     const double t = k == last ? horizon : static_cast<double>(k) * dt;
     // At equal times the per-waypoint kinds rank first.
     if (t >= t_limit) break;
     ++report.samples;
     for (Traveller& tr : team) tr.place(t);
-
-    for (size_t a = 0; a < n; ++a) {
-      const Traveller& tr = team[a];
-      const auto& shapes = tr.model->shapes();
-      for (size_t s = 0; s < shapes.size(); ++s) {
-        if (inside(bounds, tr.boxes[s], tol)) continue;
-        return finish(kBounds, t, a, "",
-                      "agent " + quoted(tr.agent->id) + " at q=" + vec(tr.q) + ": " +
-                          shape_label(shapes, s) + " spans " + vec(tr.boxes[s].min) + ".." +
-                          vec(tr.boxes[s].max) + ", outside the workspace " + vec(bounds.min) +
-                          ".." + vec(bounds.max));
-      }
-    }
-
-    for (size_t a = 0; a < n; ++a) {
-      const Traveller& tr = team[a];
-      if (obstacles.empty()) break;
-      const auto& shapes = tr.model->shapes();
-      for (size_t s = 0; s < shapes.size(); ++s) {
-        for (size_t o = 0; o < obstacles.size(); ++o) {
-          const Obstacle& ob = obstacles[o];
-          if (!boxes_overlap(tr.boxes[s], ob.box)) continue;
-          if (!narrow_phase((*tr.geometries)[s], tr.transforms[s], ob.geometry, ob.transform)) {
-            continue;
-          }
-          return finish(kObstacle, t, a, "",
-                        "agent " + quoted(tr.agent->id) + " at q=" + vec(tr.q) + ": " +
-                            shape_label(shapes, s) + " touches obstacle " + std::to_string(o) +
-                            " (" + to_string(ob.shape->kind) + " at " + vec(ob.shape->pose.xyz) +
-                            ")");
-        }
-      }
-    }
-
-    for (size_t a = 0; a < n; ++a) {
-      const Traveller& ta = team[a];
-      const auto& sa = ta.model->shapes();
-      for (size_t b = a + 1; b < n; ++b) {
-        const Traveller& tb = team[b];
-        ++report.pair_checks;
-        if (!boxes_overlap(ta.box, tb.box)) continue;
-        const auto& sb = tb.model->shapes();
-        for (size_t i = 0; i < sa.size(); ++i) {
-          for (size_t j = 0; j < sb.size(); ++j) {
-            if (!boxes_overlap(ta.boxes[i], tb.boxes[j])) continue;
-            if (!narrow_phase((*ta.geometries)[i], ta.transforms[i], (*tb.geometries)[j],
-                              to_fcl(tb.transforms[j]))) {
-              continue;
-            }
-            return finish(kRobotCollision, t, a, tb.agent->id,
-                          "agents " + quoted(ta.agent->id) + " at q=" + vec(ta.q) + " and " +
-                              quoted(tb.agent->id) + " at q=" + vec(tb.q) + " touch (" +
-                              shape_label(sa, i) + " of " + quoted(ta.agent->id) + ", " +
-                              shape_label(sb, j) + " of " + quoted(tb.agent->id) + ")");
-          }
-        }
-      }
-    }
+    report.violation = bounds_violation(t, team, bounds, options.tolerance);
+    if (!report.violation) report.violation = obstacle_violation(t, team, obstacles);
+    if (!report.violation) report.violation = robot_collision(t, team, &report.pair_checks);
+    if (report.violation) return report;
   }
 
   if (best) report.violation = best->violation;
   return report;
+}
+
+}  // namespace
+
+ValidationReport validate_plan(const Scenario& scenario, const Plan& plan,
+                               const ValidationOptions& options) {
+  // --- Unusable input: options, then the scenario, never an exception. ---
+  if (auto r = check_options(options)) return *r;
+  const std::vector<Agent>& agents = scenario.agents;
+  const size_t n = agents.size();
+  std::map<std::string, size_t> index_of;
+  std::vector<const RobotModel*> models(n, nullptr);
+  if (auto r = check_scenario(scenario, &index_of, &models)) return *r;
+
+  // --- Structural checks, in the documented order. ---
+  double dt = 0.0;
+  if (auto r = check_plan_header(plan, options, &dt)) return *r;
+  std::vector<const AgentPath*> paths(n, nullptr);
+  if (auto r = match_paths(plan, agents, index_of, &paths)) return *r;
+  if (auto r = check_waypoint_values(plan, agents, models, paths)) return *r;
+
+  // --- Per-waypoint checks; only the earliest candidate is kept. ---
+  const double tol = options.tolerance;
+  Earliest earliest(agents);
+  std::vector<size_t> ends(n);
+  for (size_t i = 0; i < n; ++i) {
+    const RobotModel& model = *models[i];
+    const std::string who = "agent " + quoted(agents[i].id);
+    const auto& w = paths[i]->waypoints;
+    ends[i] = check_ends_and_order(i, agents[i], model, w, tol, &earliest);
+    check_velocity(i, who, model, w, ends[i], tol, &earliest);
+    if (model.kind() == RobotKind::kSerialChain) {
+      check_joint_limits(i, who, model, w, ends[i], tol, &earliest);
+    }
+  }
+
+  // --- Geometry at every sample instant, up to the earliest waypoint problem. ---
+  return check_geometry(scenario, options, dt, models, paths, ends, earliest.best());
 }
 
 }  // namespace mrmp

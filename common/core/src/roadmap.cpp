@@ -253,6 +253,7 @@ double unit(uint64_t& state) {
 // (the edge grazes an obstacle there), the midpoint is checked as check_motion
 // checks it, and so are the halves unless they are long. The verdict is the
 // same either way: a certificate only skips checks that would pass.
+// Stays long: the certified-range queue and its scratch share state that a split would thread.
 bool check_edge(const MotionValidator& motion, const Config& a, const Config& b, int steps,
                 bool certify) {
   // FCL's distances are exact up to its GJK tolerance (1e-6); a millimetre

@@ -107,6 +107,7 @@ namespace {
 // the others is the same), while most generated states, never reaching
 // either top, are never checked (Scenario II, N = 8: about 15 motions were
 // checked per expansion, and checking was a third of the low level).
+// Stays long: its heaps, state table and lazy checks share one loop whose order is the answer.
 SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
   SpaceTimeResult result;
   const std::vector<int>& h = *q.heuristic;
