@@ -37,4 +37,8 @@ struct DaemonConfig {
 // file, the field and the problem.
 DaemonConfig load_config(const std::string& path);
 
+// The config with an empty server_id and state_dir filled in with their
+// defaults (mrmpd-<hostname>-<pid>, default_state_dir()).
+DaemonConfig with_defaults(DaemonConfig c);
+
 }  // namespace mrmp::server
