@@ -140,6 +140,105 @@ double seconds(const json& stats, const char* key) {
   return v ? number(*v, join("stats", key)) : 0.0;
 }
 
+// "algorithm", by its name.
+Algorithm read_algorithm(const json& a) {
+  const std::string alg = text(a, "algorithm");
+  for (Algorithm x : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
+    if (alg == to_string(x)) return x;
+  }
+  fail("algorithm",
+       "unknown algorithm " + shown(alg) + " (expected cbs-mp, composite-prm or decoupled-prm)");
+}
+
+// "objective", by its name.
+Objective read_objective(const json& o) {
+  const std::string ob = text(o, "objective");
+  if (ob == "makespan") return Objective::kMakespan;
+  if (ob == "sum_of_costs") return Objective::kSumOfCosts;
+  fail("objective", "unknown objective " + shown(ob) + " (expected sum_of_costs or makespan)");
+}
+
+PlanError read_error(const json& e) {
+  expect_object(e, "error");
+  PlanError err;
+  if (const json* v = optional_field(e, "code")) err.code = text(*v, "error.code");
+  if (const json* v = optional_field(e, "message")) err.message = text(*v, "error.message");
+  if (const json* v = optional_field(e, "agent")) err.agent = text(*v, "error.agent");
+  return err;
+}
+
+// Waypoint `w` of a path, its time within the plan's horizon.
+Waypoint read_waypoint(const json& wj, const std::string& w, double time_step) {
+  expect_object(wj, w);
+  Waypoint wp;
+  wp.t = number(required_field(wj, "t", w), join(w, "t"));
+  if (std::abs(wp.t) / time_step > kMaxPlanHorizonSteps) {
+    fail(join(w, "t"), "t / time_step is over the cap of " +
+                           std::to_string(static_cast<long>(kMaxPlanHorizonSteps)) +
+                           " time steps (the plan's horizon)");
+  }
+  const json& q = required_field(wj, "q", w);
+  expect_array(q, join(w, "q"));
+  if (q.size() > kMaxConfigurationSize)
+    fail(join(w, "q"), std::to_string(q.size()) + " numbers, over the cap of " +
+                           std::to_string(kMaxConfigurationSize));
+  wp.q.resize(static_cast<Eigen::Index>(q.size()));
+  for (size_t d = 0; d < q.size(); ++d)
+    wp.q[static_cast<Eigen::Index>(d)] = number(q[d], index(join(w, "q"), d));
+  return wp;
+}
+
+// The path of agent `where`; *waypoints counts the plan's waypoints so far,
+// against kMaxPlanWaypoints.
+AgentPath read_agent_path(const json& a, const std::string& where, double time_step,
+                          size_t* waypoints) {
+  expect_object(a, where);
+  AgentPath ap;
+  ap.id = text(required_field(a, "id", where), join(where, "id"));
+  const json& wps = required_field(a, "waypoints", where);
+  expect_array(wps, join(where, "waypoints"));
+  *waypoints += wps.size();
+  if (*waypoints > kMaxPlanWaypoints)
+    fail(join(where, "waypoints"), "the plan has more than " + std::to_string(kMaxPlanWaypoints) +
+                                       " waypoints (the cap, all agents together)");
+  ap.waypoints.reserve(wps.size());
+  for (size_t k = 0; k < wps.size(); ++k)
+    ap.waypoints.push_back(read_waypoint(wps[k], index(join(where, "waypoints"), k), time_step));
+  return ap;
+}
+
+std::vector<AgentPath> read_agents(const json& agents, double time_step) {
+  expect_array(agents, "agents");
+  if (agents.size() > kMaxPlanAgents)
+    fail("agents", std::to_string(agents.size()) + " agents, over the cap of " +
+                       std::to_string(kMaxPlanAgents));
+  std::vector<AgentPath> out;
+  size_t waypoints = 0;
+  for (size_t i = 0; i < agents.size(); ++i)
+    out.push_back(read_agent_path(agents[i], index("agents", i), time_step, &waypoints));
+  return out;
+}
+
+void read_stats(const json& s, PlanStats* stats) {
+  expect_object(s, "stats");
+  stats->planning_time_s = seconds(s, "planning_time_s");
+  stats->conflict_tree_nodes = count<long>(s, "conflict_tree_nodes", 0);
+  stats->roadmap_growths = count<int>(s, "roadmap_growths", 0);
+  stats->conflict_tree_generated = count<long>(s, "conflict_tree_generated", 0);
+  stats->low_level_expansions = count<long>(s, "low_level_expansions", 0);
+  stats->low_level_s = seconds(s, "low_level_s");
+  stats->conflict_detection_s = seconds(s, "conflict_detection_s");
+  stats->roadmap_growth_s = seconds(s, "roadmap_growth_s");
+  stats->improve_s = seconds(s, "improve_s");
+  stats->portfolio_member = count<int>(s, "portfolio_member", -1);
+  if (const json* r = optional_field(s, "reused")) stats->reused = boolean(*r, "stats.reused");
+  if (const json* v = optional_field(s, "roadmap_vertices")) {
+    expect_object(*v, "stats.roadmap_vertices");
+    for (const auto& [id, n] : v->items())
+      stats->roadmap_vertices[id] = integer<long>(n, "stats.roadmap_vertices." + id);
+  }
+}
+
 Plan read_plan(const json& j) {
   expect_object(j, "");
   Plan p;
@@ -147,29 +246,8 @@ Plan read_plan(const json& j) {
   auto st = status_from_string(status);
   if (!st) fail("status", "unknown status " + shown(status));
   p.status = *st;
-  if (const json* a = optional_field(j, "algorithm")) {
-    const std::string alg = text(*a, "algorithm");
-    bool found = false;
-    for (Algorithm x : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
-      if (alg == to_string(x)) {
-        p.algorithm = x;
-        found = true;
-      }
-    }
-    if (!found)
-      fail("algorithm", "unknown algorithm " + shown(alg) +
-                            " (expected cbs-mp, composite-prm or decoupled-prm)");
-  }
-  if (const json* o = optional_field(j, "objective")) {
-    const std::string ob = text(*o, "objective");
-    if (ob == "makespan") {
-      p.objective = Objective::kMakespan;
-    } else if (ob == "sum_of_costs") {
-      p.objective = Objective::kSumOfCosts;
-    } else {
-      fail("objective", "unknown objective " + shown(ob) + " (expected sum_of_costs or makespan)");
-    }
-  }
+  if (const json* a = optional_field(j, "algorithm")) p.algorithm = read_algorithm(*a);
+  if (const json* o = optional_field(j, "objective")) p.objective = read_objective(*o);
   p.time_step = number(required_field(j, "time_step", ""), "time_step");
   if (p.time_step <= 0) fail("time_step", "must be positive, got " + shown_number(p.time_step));
   if (p.time_step < kMinTimeStep) {
@@ -178,78 +256,10 @@ Plan read_plan(const json& j) {
   }
   if (const json* c = optional_field(j, "cost")) p.cost = number(*c, "cost");
   if (const json* lb = optional_field(j, "lower_bound")) p.lower_bound = number(*lb, "lower_bound");
-  if (const json* e = optional_field(j, "error")) {
-    expect_object(*e, "error");
-    PlanError err;
-    if (const json* v = optional_field(*e, "code")) err.code = text(*v, "error.code");
-    if (const json* v = optional_field(*e, "message")) err.message = text(*v, "error.message");
-    if (const json* v = optional_field(*e, "agent")) err.agent = text(*v, "error.agent");
-    p.error = std::move(err);
-  }
-  size_t waypoints = 0;
-  if (const json* agents = optional_field(j, "agents")) {
-    expect_array(*agents, "agents");
-    if (agents->size() > kMaxPlanAgents)
-      fail("agents", std::to_string(agents->size()) + " agents, over the cap of " +
-                         std::to_string(kMaxPlanAgents));
-    for (size_t i = 0; i < agents->size(); ++i) {
-      const std::string where = index("agents", i);
-      const json& a = (*agents)[i];
-      expect_object(a, where);
-      AgentPath ap;
-      ap.id = text(required_field(a, "id", where), join(where, "id"));
-      const json& wps = required_field(a, "waypoints", where);
-      expect_array(wps, join(where, "waypoints"));
-      waypoints += wps.size();
-      if (waypoints > kMaxPlanWaypoints)
-        fail(join(where, "waypoints"), "the plan has more than " +
-                                           std::to_string(kMaxPlanWaypoints) +
-                                           " waypoints (the cap, all agents together)");
-      ap.waypoints.reserve(wps.size());
-      for (size_t k = 0; k < wps.size(); ++k) {
-        const std::string w = index(join(where, "waypoints"), k);
-        const json& wj = wps[k];
-        expect_object(wj, w);
-        Waypoint wp;
-        wp.t = number(required_field(wj, "t", w), join(w, "t"));
-        if (std::abs(wp.t) / p.time_step > kMaxPlanHorizonSteps) {
-          fail(join(w, "t"), "t / time_step is over the cap of " +
-                                 std::to_string(static_cast<long>(kMaxPlanHorizonSteps)) +
-                                 " time steps (the plan's horizon)");
-        }
-        const json& q = required_field(wj, "q", w);
-        expect_array(q, join(w, "q"));
-        if (q.size() > kMaxConfigurationSize)
-          fail(join(w, "q"), std::to_string(q.size()) + " numbers, over the cap of " +
-                                 std::to_string(kMaxConfigurationSize));
-        wp.q.resize(static_cast<Eigen::Index>(q.size()));
-        for (size_t d = 0; d < q.size(); ++d)
-          wp.q[static_cast<Eigen::Index>(d)] = number(q[d], index(join(w, "q"), d));
-        ap.waypoints.push_back(std::move(wp));
-      }
-      p.agents.push_back(std::move(ap));
-    }
-  }
-  if (const json* sj = optional_field(j, "stats")) {
-    const json& s = *sj;
-    expect_object(s, "stats");
-    p.stats.planning_time_s = seconds(s, "planning_time_s");
-    p.stats.conflict_tree_nodes = count<long>(s, "conflict_tree_nodes", 0);
-    p.stats.roadmap_growths = count<int>(s, "roadmap_growths", 0);
-    p.stats.conflict_tree_generated = count<long>(s, "conflict_tree_generated", 0);
-    p.stats.low_level_expansions = count<long>(s, "low_level_expansions", 0);
-    p.stats.low_level_s = seconds(s, "low_level_s");
-    p.stats.conflict_detection_s = seconds(s, "conflict_detection_s");
-    p.stats.roadmap_growth_s = seconds(s, "roadmap_growth_s");
-    p.stats.improve_s = seconds(s, "improve_s");
-    p.stats.portfolio_member = count<int>(s, "portfolio_member", -1);
-    if (const json* r = optional_field(s, "reused")) p.stats.reused = boolean(*r, "stats.reused");
-    if (const json* v = optional_field(s, "roadmap_vertices")) {
-      expect_object(*v, "stats.roadmap_vertices");
-      for (const auto& [id, n] : v->items())
-        p.stats.roadmap_vertices[id] = integer<long>(n, "stats.roadmap_vertices." + id);
-    }
-  }
+  if (const json* e = optional_field(j, "error")) p.error = read_error(*e);
+  if (const json* agents = optional_field(j, "agents"))
+    p.agents = read_agents(*agents, p.time_step);
+  if (const json* sj = optional_field(j, "stats")) read_stats(*sj, &p.stats);
   return p;
 }
 

@@ -1,12 +1,10 @@
 #include "mrmp/io/scenario_loader.h"
 
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -17,6 +15,7 @@
 #include "field_text.h"
 #include "mrmp/io/mesh_loader.h"
 #include "mrmp/io/urdf_loader.h"
+#include "yaml_strict.h"
 
 namespace mrmp::io {
 
@@ -34,276 +33,8 @@ std::string describe(const std::string& file, int line, const std::string& field
 using field_text::index_path;
 using field_text::join_path;
 using field_text::shown;
-
-int line_of(const YAML::Mark& m) {
-  return m.line >= 0 ? m.line + 1 : 0;
-}
-
-// The first pass over a document, on yaml-cpp's event stream, before any node
-// tree is built: what the node API cannot see or would take too long to
-// build. Refuses, with the field and the line, a key given twice in one
-// mapping (yaml-cpp keeps both pairs), a key that is not a plain scalar (a
-// sequence, a mapping, an alias or null), nesting deeper than
-// kMaxYamlDepth, more entries than the caps of the lists the format has
-// (obstacles, robot models, agents, the joints of a chain), more than
-// kMaxYamlNodes nodes with every alias expanded (a few lines of nested
-// aliases otherwise stand for billions of nodes), an alias inside the node
-// it names (a cycle), and a second document in the file.
-class StrictPass : public YAML::EventHandler {
- public:
-  StrictPass(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {}
-
-  void OnDocumentStart(const YAML::Mark& mark) override {
-    // A second document ("---") would be ignored by YAML::Load: refuse it.
-    if (++documents_ > 1)
-      fail(mark, "", "a second YAML document (after '---'); a file holds one document");
-  }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-    leaf(mark, nullptr, "null", anchor, 1);
-  }
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-    auto it = anchor_nodes_.find(anchor);
-    if (it == anchor_nodes_.end()) {
-      std::string path;
-      begin(mark, nullptr, "an alias", &path);
-      fail(mark, path, "an alias inside the node it names (a cycle)");
-    }
-    leaf(mark, nullptr, "an alias", 0, it->second);
-  }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
-                const std::string& value) override {
-    closed_quote(mark);
-    leaf(mark, &value, "a scalar", anchor, 1);
-  }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
-                       YAML::EmitterStyle::value) override {
-    open(mark, false, anchor);
-  }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
-                  YAML::EmitterStyle::value) override {
-    open(mark, true, anchor);
-  }
-  void OnSequenceEnd() override { close(); }
-  void OnMapEnd() override { close(); }
-
- private:
-  struct Frame {
-    bool map = false;
-    std::string path;
-    size_t entries = 0;       // list items, or keys of a mapping
-    bool value_next = false;  // a mapping: the next node is the value of `key`
-    std::string key;
-    std::map<std::string, int> keys;  // key -> 1-based line where first seen
-    size_t cap = 0;                   // 0: none
-    const char* what = nullptr;       // what the cap counts
-    YAML::anchor_t anchor = 0;        // 0: none
-    size_t nodes = 1;                 // in this subtree, aliases expanded
-  };
-
-  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& field,
-                         const std::string& problem) const {
-    throw ScenarioError(file_, line_of(mark), field.empty() ? "(document)" : field, problem);
-  }
-
-  // yaml-cpp takes a quoted scalar that is never closed as running to the
-  // end of the document, the rest of the file as its text: refused.
-  void closed_quote(const YAML::Mark& mark) const {
-    if (mark.pos < 0) return;
-    // yaml-cpp counts positions after a UTF-8 byte order mark.
-    const size_t bom = text_.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
-    const size_t at = static_cast<size_t>(mark.pos) + bom;
-    if (at >= text_.size() || (text_[at] != '"' && text_[at] != '\'')) return;
-    const char quote = text_[at];
-    for (size_t i = at + 1; i < text_.size(); ++i) {
-      if (quote == '"' && text_[i] == '\\') {
-        ++i;  // an escape: the next character is not the end
-      } else if (text_[i] == quote) {
-        if (quote == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
-          ++i;  // '' is a quote inside a single-quoted string
-        } else {
-          return;
-        }
-      }
-    }
-    fail(mark, "",
-         "YAML syntax error: a quoted string is not closed (it would run to the end of the "
-         "file)");
-  }
-
-  // The caps of the lists the format has, by field path.
-  static void set_cap(Frame* f, const std::vector<Frame>& stack) {
-    if (!f->map && f->path == "workspace.obstacles") {
-      f->cap = kMaxObstacles;
-      f->what = "obstacles";
-    } else if (!f->map && f->path == "agents") {
-      f->cap = kMaxAgents;
-      f->what = "agents";
-    } else if (f->map && f->path == "robot_models") {
-      f->cap = kMaxRobotModels;
-      f->what = "robot models";
-    } else if (!f->map && stack.size() == 3 && stack[1].path == "robot_models" &&
-               f->path == join_path(stack[2].path, "joints")) {
-      f->cap = kMaxChainJoints;
-      f->what = "joints";
-    }
-  }
-
-  // A node begins: as a key of the mapping on top (`key` is its text, or
-  // null when it is not a plain scalar), or as a value. Returns the path of a
-  // value, or nothing for a key.
-  bool begin(const YAML::Mark& mark, const std::string* key, const char* kind, std::string* path) {
-    if (stack_.empty()) {
-      *path = "";
-      return true;
-    }
-    Frame& top = stack_.back();
-    if (top.map && !top.value_next) {
-      if (!key) {
-        fail(mark, top.path,
-             std::string("a key must be a plain scalar, not ") + kind +
-                 " (complex keys are not part of the format)");
-      }
-      const int line = line_of(mark);
-      auto [it, fresh] = top.keys.emplace(*key, line);
-      if (!fresh) {
-        fail(
-            mark, join_path(top.path, *key),
-            "duplicate key " + shown(*key) + " (first at line " + std::to_string(it->second) + ")");
-      }
-      count(mark, &top);
-      top.key = *key;
-      top.value_next = true;
-      return false;
-    }
-    if (top.map) {
-      top.value_next = false;
-      *path = join_path(top.path, top.key);
-    } else {
-      *path = index_path(top.path, top.entries);
-      count(mark, &top);
-    }
-    return true;
-  }
-
-  void count(const YAML::Mark& mark, Frame* f) const {
-    ++f->entries;
-    if (f->cap && f->entries > f->cap) {
-      fail(mark, f->path,
-           "more than " + std::to_string(f->cap) + " " + f->what + " (the cap is " +
-               std::to_string(f->cap) + ")");
-    }
-  }
-
-  // `nodes` more nodes in the document, aliases expanded. Every subtree is
-  // part of the document, so no count exceeds the cap: none wraps.
-  void add_nodes(const YAML::Mark& mark, const std::string& path, size_t nodes) {
-    if (nodes > kMaxYamlNodes - nodes_) {
-      fail(mark, path,
-           "the document has more than " + std::to_string(kMaxYamlNodes) +
-               " nodes with its aliases expanded (the cap)");
-    }
-    nodes_ += nodes;
-  }
-
-  void leaf(const YAML::Mark& mark, const std::string* value, const char* kind,
-            YAML::anchor_t anchor, size_t nodes) {
-    std::string path;
-    begin(mark, value, kind, &path);
-    add_nodes(mark, path, nodes);
-    if (!stack_.empty()) stack_.back().nodes += nodes;
-    if (anchor) anchor_nodes_[anchor] = nodes;
-  }
-
-  void close() {
-    const Frame& f = stack_.back();
-    if (f.anchor) anchor_nodes_[f.anchor] = f.nodes;
-    const size_t nodes = f.nodes;
-    stack_.pop_back();
-    if (!stack_.empty()) stack_.back().nodes += nodes;
-  }
-
-  void open(const YAML::Mark& mark, bool map, YAML::anchor_t anchor) {
-    // The depth first: unbalanced brackets ("[[[[...") reach yaml-cpp as
-    // flow keys, which would otherwise be reported as complex keys.
-    if (stack_.size() >= kMaxYamlDepth) {
-      fail(mark, stack_.back().path,
-           "nested more than " + std::to_string(kMaxYamlDepth) +
-               " levels deep (the format needs far fewer)");
-    }
-    std::string path;
-    begin(mark, nullptr, map ? "a mapping" : "a sequence", &path);
-    add_nodes(mark, path, 1);
-    Frame f;
-    f.map = map;
-    f.path = path;
-    f.anchor = anchor;
-    set_cap(&f, stack_);
-    stack_.push_back(std::move(f));
-  }
-
-  std::string file_;
-  const std::string& text_;
-  std::vector<Frame> stack_;
-  int documents_ = 0;
-  size_t nodes_ = 0;                               // so far, aliases expanded
-  std::map<YAML::anchor_t, size_t> anchor_nodes_;  // closed anchors: their subtree's nodes
-};
-
-// The text as UTF-8, and no NUL byte: yaml-cpp passes invalid bytes through
-// into names and ids (which then broke JSON output), and reads a NUL as the
-// end of a scalar. An overlong form, a surrogate or a code point past
-// U+10FFFF is invalid too. Refused with the line.
-void check_utf8(const std::string& text, const std::string& source) {
-  int line = 1;
-  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
-  const size_t n = text.size();
-  for (size_t i = 0; i < n;) {
-    const unsigned char c = p[i];
-    if (c == '\n') ++line;
-    if (c == 0) throw ScenarioError(source, line, "(document)", "a NUL byte in the text");
-    if (c < 0x80) {
-      ++i;
-      continue;
-    }
-    size_t len = 0;
-    uint32_t cp = 0;
-    if (c >= 0xC2 && c <= 0xDF) {
-      len = 2;
-      cp = c & 0x1Fu;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-      len = 3;
-      cp = c & 0x0Fu;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      len = 4;
-      cp = c & 0x07u;
-    }
-    bool ok = len > 0 && i + len <= n;
-    for (size_t k = 1; ok && k < len; ++k) {
-      ok = (p[i + k] & 0xC0u) == 0x80u;
-      cp = (cp << 6) | (p[i + k] & 0x3Fu);
-    }
-    if (ok && len == 3) ok = cp >= 0x800 && (cp < 0xD800 || cp > 0xDFFF);
-    if (ok && len == 4) ok = cp >= 0x10000 && cp <= 0x10FFFF;
-    if (!ok) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "0x%02X", c);
-      throw ScenarioError(
-          source, line, "(document)",
-          std::string("invalid UTF-8 (byte ") + hex + "); a document is UTF-8 text");
-    }
-    i += len;
-  }
-}
-
-void strict_pass(const std::string& text, const std::string& source) {
-  check_utf8(text, source);
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  StrictPass pass(source, text);
-  while (parser.HandleNextDocument(pass)) {
-  }
-}
+using yaml_strict::line_of;
+using yaml_strict::strict_pass;
 
 // Walks the YAML tree with the field path at hand, so that every error names
 // the file, the line and the field.
@@ -588,92 +319,112 @@ RobotKind parse_kind(const Reader& r, const YAML::Node& n, const std::string& pa
          "unknown kind '" + k + "' (expected holonomic_2d, planar, free_flyer or serial_chain)");
 }
 
+// A mobile robot: its shapes, and a velocity bound per degree of freedom.
+std::shared_ptr<const RobotModel> read_mobile_model(const Reader& r, const std::string& name,
+                                                    RobotKind kind, const YAML::Node& n,
+                                                    const std::string& p) {
+  r.only_keys(n, {"kind", "geometry", "max_velocity"}, p);
+  const int dof = mobile_dof(kind);
+  std::vector<Shape> geometry = r.shapes(r.require(n, "geometry", p), p + ".geometry");
+  if (geometry.empty()) r.fail(n["geometry"], p + ".geometry", "a robot needs at least one shape");
+  const YAML::Node mv = r.require(n, "max_velocity", p);
+  Eigen::VectorXd v = r.vector(mv, p + ".max_velocity", dof,
+                               std::string("one per degree of freedom of ") + to_string(kind));
+  for (int i = 0; i < dof; ++i)
+    r.positive(mv[static_cast<size_t>(i)],
+               Reader::index(p + ".max_velocity", static_cast<size_t>(i)));
+  return std::make_shared<const RobotModel>(name, kind, std::move(geometry), std::vector<Joint>{},
+                                            v);
+}
+
+// A chain's joints from its URDF, from base_link to tip_link, and the base
+// link's shapes; max_velocity, when given, replaces the URDF's limits.
+void read_urdf_chain(const Reader& r, const YAML::Node& n, const std::string& p,
+                     std::vector<Joint>* joints, std::vector<Shape>* base_shapes) {
+  const std::string file = r.resolve(n["urdf"], p + ".urdf");
+  const std::string base = r.text(r.require(n, "base_link", p), p + ".base_link");
+  const std::string tip = r.text(r.require(n, "tip_link", p), p + ".tip_link");
+  try {
+    UrdfChain chain = load_urdf_chain(r.files(), file, base, tip);
+    *joints = std::move(chain.joints);
+    *base_shapes = std::move(chain.base_shapes);
+  } catch (const std::runtime_error& e) {
+    r.fail(n["urdf"], p + ".urdf", e.what());
+  }
+  if (n["max_velocity"]) {
+    const Eigen::VectorXd v = r.vector(n["max_velocity"], p + ".max_velocity",
+                                       static_cast<int>(joints->size()), "one per joint");
+    for (size_t j = 0; j < joints->size(); ++j) {
+      (*joints)[j].max_velocity =
+          r.positive(n["max_velocity"][j], Reader::index(p + ".max_velocity", j));
+    }
+  }
+  for (const Joint& j : *joints) {
+    if (j.max_velocity <= 0)
+      r.fail(n["urdf"], p + ".urdf",
+             "joint '" + j.name + "' has no velocity limit; set max_velocity");
+  }
+}
+
+// Joint `i` of a chain as the document gives it, at field path `jp`.
+Joint read_joint(const Reader& r, const YAML::Node& jn, size_t i, const std::string& jp) {
+  r.only_keys(jn, {"name", "origin", "axis", "limits", "max_velocity", "link"}, jp);
+  Joint j;
+  j.name = jn["name"] ? r.text(jn["name"], jp + ".name") : "joint" + std::to_string(i);
+  j.origin = r.pose(jn["origin"], jp + ".origin");
+  j.axis = r.vec3(r.require(jn, "axis", jp), jp + ".axis");
+  if (j.axis.norm() < 1e-9) r.fail(jn["axis"], jp + ".axis", "axis must not be zero");
+  const Eigen::VectorXd lim =
+      r.vector(r.require(jn, "limits", jp), jp + ".limits", 2, "lower and upper", true);
+  j.lower = lim[0];
+  j.upper = lim[1];
+  if (!(j.lower < j.upper)) r.fail(jn["limits"], jp + ".limits", "lower limit must be below upper");
+  j.max_velocity = r.positive(r.require(jn, "max_velocity", jp), jp + ".max_velocity");
+  if (jn["link"]) j.link = r.shapes(jn["link"], jp + ".link");
+  return j;
+}
+
+// A serial chain: its joints from a URDF or listed in the document, and
+// its fixed base shapes.
+std::shared_ptr<const RobotModel> read_chain_model(const Reader& r, const std::string& name,
+                                                   RobotKind kind, const YAML::Node& n,
+                                                   const std::string& p) {
+  r.only_keys(n, {"kind", "joints", "urdf", "base_link", "tip_link", "max_velocity", "geometry"},
+              p);
+  std::vector<Joint> joints;
+  std::vector<Shape> base_shapes;
+  if (n["urdf"] && n["joints"]) r.fail(n, p, "give either joints or urdf, not both");
+  // Optional beyond docs/formats.md: a chain's fixed base shapes (a pedestal),
+  // which a URDF gives as its base link's collision shapes.
+  if (n["geometry"]) {
+    if (n["urdf"])
+      r.fail(n["geometry"], p + ".geometry", "a URDF chain takes its base link's shapes");
+    base_shapes = r.shapes(n["geometry"], p + ".geometry");
+  }
+  if (n["urdf"]) {
+    read_urdf_chain(r, n, p, &joints, &base_shapes);
+  } else {
+    const YAML::Node js = r.require(n, "joints", p);
+    if (!js.IsSequence() || js.size() == 0)
+      r.fail(js, p + ".joints", "expected a non-empty list of joints");
+    for (size_t i = 0; i < js.size(); ++i)
+      joints.push_back(read_joint(r, js[i], i, Reader::index(p + ".joints", i)));
+  }
+  Eigen::VectorXd v(static_cast<Eigen::Index>(joints.size()));
+  for (size_t j = 0; j < joints.size(); ++j)
+    v[static_cast<Eigen::Index>(j)] = joints[j].max_velocity;
+  return std::make_shared<const RobotModel>(name, kind, std::move(base_shapes), std::move(joints),
+                                            v);
+}
+
 std::shared_ptr<const RobotModel> read_model(const Reader& r, const std::string& name,
                                              const YAML::Node& n) {
   const std::string p = "robot_models." + name;
   if (!n.IsMap()) r.fail(n, p, "expected a mapping");
   const RobotKind kind = parse_kind(r, r.require(n, "kind", p), p + ".kind");
   try {
-    if (kind != RobotKind::kSerialChain) {
-      r.only_keys(n, {"kind", "geometry", "max_velocity"}, p);
-      const int dof = mobile_dof(kind);
-      std::vector<Shape> geometry = r.shapes(r.require(n, "geometry", p), p + ".geometry");
-      if (geometry.empty())
-        r.fail(n["geometry"], p + ".geometry", "a robot needs at least one shape");
-      const YAML::Node mv = r.require(n, "max_velocity", p);
-      Eigen::VectorXd v = r.vector(mv, p + ".max_velocity", dof,
-                                   std::string("one per degree of freedom of ") + to_string(kind));
-      for (int i = 0; i < dof; ++i)
-        r.positive(mv[static_cast<size_t>(i)],
-                   Reader::index(p + ".max_velocity", static_cast<size_t>(i)));
-      return std::make_shared<const RobotModel>(name, kind, std::move(geometry),
-                                                std::vector<Joint>{}, v);
-    }
-    r.only_keys(n, {"kind", "joints", "urdf", "base_link", "tip_link", "max_velocity", "geometry"},
-                p);
-    std::vector<Joint> joints;
-    std::vector<Shape> base_shapes;
-    if (n["urdf"] && n["joints"]) r.fail(n, p, "give either joints or urdf, not both");
-    // Optional beyond docs/formats.md: a chain's fixed base shapes (a pedestal),
-    // which a URDF gives as its base link's collision shapes.
-    if (n["geometry"]) {
-      if (n["urdf"])
-        r.fail(n["geometry"], p + ".geometry", "a URDF chain takes its base link's shapes");
-      base_shapes = r.shapes(n["geometry"], p + ".geometry");
-    }
-    if (n["urdf"]) {
-      const std::string file = r.resolve(n["urdf"], p + ".urdf");
-      const std::string base = r.text(r.require(n, "base_link", p), p + ".base_link");
-      const std::string tip = r.text(r.require(n, "tip_link", p), p + ".tip_link");
-      try {
-        UrdfChain chain = load_urdf_chain(r.files(), file, base, tip);
-        joints = std::move(chain.joints);
-        base_shapes = std::move(chain.base_shapes);
-      } catch (const std::runtime_error& e) {
-        r.fail(n["urdf"], p + ".urdf", e.what());
-      }
-      if (n["max_velocity"]) {
-        const Eigen::VectorXd v = r.vector(n["max_velocity"], p + ".max_velocity",
-                                           static_cast<int>(joints.size()), "one per joint");
-        for (size_t j = 0; j < joints.size(); ++j) {
-          joints[j].max_velocity =
-              r.positive(n["max_velocity"][j], Reader::index(p + ".max_velocity", j));
-        }
-      }
-      for (const Joint& j : joints) {
-        if (j.max_velocity <= 0)
-          r.fail(n["urdf"], p + ".urdf",
-                 "joint '" + j.name + "' has no velocity limit; set max_velocity");
-      }
-    } else {
-      const YAML::Node js = r.require(n, "joints", p);
-      if (!js.IsSequence() || js.size() == 0)
-        r.fail(js, p + ".joints", "expected a non-empty list of joints");
-      for (size_t i = 0; i < js.size(); ++i) {
-        const std::string jp = Reader::index(p + ".joints", i);
-        const YAML::Node jn = js[i];
-        r.only_keys(jn, {"name", "origin", "axis", "limits", "max_velocity", "link"}, jp);
-        Joint j;
-        j.name = jn["name"] ? r.text(jn["name"], jp + ".name") : "joint" + std::to_string(i);
-        j.origin = r.pose(jn["origin"], jp + ".origin");
-        j.axis = r.vec3(r.require(jn, "axis", jp), jp + ".axis");
-        if (j.axis.norm() < 1e-9) r.fail(jn["axis"], jp + ".axis", "axis must not be zero");
-        const Eigen::VectorXd lim =
-            r.vector(r.require(jn, "limits", jp), jp + ".limits", 2, "lower and upper", true);
-        j.lower = lim[0];
-        j.upper = lim[1];
-        if (!(j.lower < j.upper))
-          r.fail(jn["limits"], jp + ".limits", "lower limit must be below upper");
-        j.max_velocity = r.positive(r.require(jn, "max_velocity", jp), jp + ".max_velocity");
-        if (jn["link"]) j.link = r.shapes(jn["link"], jp + ".link");
-        joints.push_back(std::move(j));
-      }
-    }
-    Eigen::VectorXd v(static_cast<Eigen::Index>(joints.size()));
-    for (size_t j = 0; j < joints.size(); ++j)
-      v[static_cast<Eigen::Index>(j)] = joints[j].max_velocity;
-    return std::make_shared<const RobotModel>(name, kind, std::move(base_shapes), std::move(joints),
-                                              v);
+    if (kind != RobotKind::kSerialChain) return read_mobile_model(r, name, kind, n, p);
+    return read_chain_model(r, name, kind, n, p);
   } catch (const std::invalid_argument& e) {
     r.fail(n, p, e.what());
   }
@@ -702,6 +453,25 @@ Agent read_agent(const Reader& r, const YAML::Node& n, size_t i,
   return a;
 }
 
+// planner.algorithm, by its name.
+Algorithm read_algorithm(const Reader& r, const YAML::Node& n) {
+  const std::string a = r.text(n, "planner.algorithm");
+  for (Algorithm alg : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
+    if (a == to_string(alg)) return alg;
+  }
+  r.fail(n, "planner.algorithm",
+         "unknown algorithm '" + a + "' (expected cbs-mp, composite-prm or decoupled-prm)");
+}
+
+// planner.objective, by its name.
+Objective read_objective(const Reader& r, const YAML::Node& n) {
+  const std::string ob = r.text(n, "planner.objective");
+  if (ob == "sum_of_costs") return Objective::kSumOfCosts;
+  if (ob == "makespan") return Objective::kMakespan;
+  r.fail(n, "planner.objective",
+         "unknown objective '" + ob + "' (expected sum_of_costs or makespan)");
+}
+
 PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   PlannerOptions o;
   if (!n.IsDefined() || n.IsNull()) return o;
@@ -712,30 +482,8 @@ PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
                "certify_limit", "suboptimality", "low_level_suboptimality", "improve_rounds",
                "split_interval", "lazy_edges", "threads", "portfolio"},
               p);
-  if (n["algorithm"]) {
-    const std::string a = r.text(n["algorithm"], "planner.algorithm");
-    bool found = false;
-    for (Algorithm alg : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
-      if (a == to_string(alg)) {
-        o.algorithm = alg;
-        found = true;
-      }
-    }
-    if (!found)
-      r.fail(n["algorithm"], "planner.algorithm",
-             "unknown algorithm '" + a + "' (expected cbs-mp, composite-prm or decoupled-prm)");
-  }
-  if (n["objective"]) {
-    const std::string ob = r.text(n["objective"], "planner.objective");
-    if (ob == "sum_of_costs") {
-      o.objective = Objective::kSumOfCosts;
-    } else if (ob == "makespan") {
-      o.objective = Objective::kMakespan;
-    } else {
-      r.fail(n["objective"], "planner.objective",
-             "unknown objective '" + ob + "' (expected sum_of_costs or makespan)");
-    }
-  }
+  if (n["algorithm"]) o.algorithm = read_algorithm(r, n["algorithm"]);
+  if (n["objective"]) o.objective = read_objective(r, n["objective"]);
   if (n["time_step"]) {
     o.time_step = r.positive(n["time_step"], "planner.time_step");
     if (o.time_step < kMinTimeStep)

@@ -330,6 +330,69 @@ std::vector<Shape> link_shapes(const urdf::Link& link, const Transform& frame,
   return shapes;
 }
 
+// The URDF's text, read through `files`; its errors name the URDF.
+std::string read_urdf(const FileAccess& files, const std::string& path) {
+  try {
+    return files.read(path);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    throw std::runtime_error(what.rfind("file not found", 0) == 0 ? "URDF " + what
+                                                                  : "URDF " + path + ": " + what);
+  }
+}
+
+// The links from below the base to the tip, each with its parent joint: tip
+// back to the base by the checked graph (acyclic, so this ends, and within
+// the number of links), then reversed.
+std::vector<urdf::LinkConstSharedPtr> chain_links(const urdf::ModelInterface& model,
+                                                  const JointGraph& graph, const std::string& path,
+                                                  const std::string& base_link,
+                                                  const std::string& tip_link) {
+  std::vector<urdf::LinkConstSharedPtr> chain;
+  std::string link = tip_link;
+  while (link != base_link) {
+    auto up = graph.parent_joint.find(link);
+    if (up == graph.parent_joint.end()) {
+      throw std::runtime_error("URDF " + path + ": tip link " + shown(tip_link) +
+                               " is not below base link " + shown(base_link) +
+                               " (it does not "
+                               "descend from it: walking up from the tip reaches the root " +
+                               shown(link) + ")");
+    }
+    urdf::LinkConstSharedPtr l = model.getLink(link);
+    if (!l || !l->parent_joint)
+      throw std::runtime_error("URDF " + path + ": link " + shown(link) + " has no parent joint");
+    chain.push_back(l);
+    link = up->second->parent_link_name;
+  }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+// The moving joint `j` into link `l`, at `origin` from the last moving
+// frame: its axis, its limits (a revolute one's) and its link's shapes.
+Joint moving_joint(const urdf::Joint& j, const Transform& origin, const urdf::Link& l,
+                   const FileAccess& files, const std::string& path) {
+  Joint joint;
+  joint.name = j.name;
+  joint.origin = to_pose(origin);
+  joint.axis = Vec3(j.axis.x, j.axis.y, j.axis.z);
+  if (!(joint.axis.norm() >= 1e-9))
+    throw std::runtime_error("URDF " + path + ": joint " + shown(j.name) + " has a zero axis");
+  if (j.type == urdf::Joint::REVOLUTE && j.limits) {
+    joint.lower = j.limits->lower;
+    joint.upper = j.limits->upper;
+    if (!(joint.lower < joint.upper)) {
+      throw std::runtime_error("URDF " + path + ": joint " + shown(j.name) +
+                               ": lower limit must be below upper, got lower " +
+                               number(joint.lower) + " and upper " + number(joint.upper));
+    }
+  }
+  joint.max_velocity = j.limits && j.limits->velocity > 0 ? j.limits->velocity : 0.0;
+  joint.link = link_shapes(l, Transform::Identity(), files, path);
+  return joint;
+}
+
 }  // namespace
 
 UrdfChain load_urdf_chain(const std::string& path, const std::string& base_link,
@@ -367,41 +430,15 @@ std::vector<std::string> urdf_mesh_files(const std::string& xml) {
 
 UrdfChain load_urdf_chain(const FileAccess& files, const std::string& path,
                           const std::string& base_link, const std::string& tip_link) {
-  std::string xml;
-  try {
-    xml = files.read(path);
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    throw std::runtime_error(what.rfind("file not found", 0) == 0 ? "URDF " + what
-                                                                  : "URDF " + path + ": " + what);
-  }
+  const std::string xml = read_urdf(files, path);
   urdf::ModelInterfaceSharedPtr model = parse_model(xml, path, files.limits());
   const JointGraph graph = check_graph(*model, path);
   urdf::LinkConstSharedPtr base = model->getLink(base_link);
   urdf::LinkConstSharedPtr tip = model->getLink(tip_link);
   if (!base) throw std::runtime_error("URDF " + path + ": no link named " + shown(base_link));
   if (!tip) throw std::runtime_error("URDF " + path + ": no link named " + shown(tip_link));
-
-  // Tip back to the base, by the checked graph (acyclic, so this ends, and
-  // within the number of links).
-  std::vector<urdf::LinkConstSharedPtr> chain;
-  std::string link = tip_link;
-  while (link != base_link) {
-    auto up = graph.parent_joint.find(link);
-    if (up == graph.parent_joint.end()) {
-      throw std::runtime_error("URDF " + path + ": tip link " + shown(tip_link) +
-                               " is not below base link " + shown(base_link) +
-                               " (it does not "
-                               "descend from it: walking up from the tip reaches the root " +
-                               shown(link) + ")");
-    }
-    urdf::LinkConstSharedPtr l = model->getLink(link);
-    if (!l || !l->parent_joint)
-      throw std::runtime_error("URDF " + path + ": link " + shown(link) + " has no parent joint");
-    chain.push_back(l);
-    link = up->second->parent_link_name;
-  }
-  std::reverse(chain.begin(), chain.end());
+  const std::vector<urdf::LinkConstSharedPtr> chain =
+      chain_links(*model, graph, path, base_link, tip_link);
 
   UrdfChain out;
   out.base_shapes = link_shapes(*base, Transform::Identity(), files, path);
@@ -430,24 +467,7 @@ UrdfChain load_urdf_chain(const FileAccess& files, const std::string& path,
                                shown(tip_link) + " has more than " +
                                std::to_string(kMaxChainJoints) + " moving joints (the cap)");
     }
-    Joint joint;
-    joint.name = j.name;
-    joint.origin = to_pose(pending);
-    joint.axis = Vec3(j.axis.x, j.axis.y, j.axis.z);
-    if (!(joint.axis.norm() >= 1e-9))
-      throw std::runtime_error("URDF " + path + ": joint " + shown(j.name) + " has a zero axis");
-    if (j.type == urdf::Joint::REVOLUTE && j.limits) {
-      joint.lower = j.limits->lower;
-      joint.upper = j.limits->upper;
-      if (!(joint.lower < joint.upper)) {
-        throw std::runtime_error("URDF " + path + ": joint " + shown(j.name) +
-                                 ": lower limit must be below upper, got lower " +
-                                 number(joint.lower) + " and upper " + number(joint.upper));
-      }
-    }
-    joint.max_velocity = j.limits && j.limits->velocity > 0 ? j.limits->velocity : 0.0;
-    joint.link = link_shapes(*l, Transform::Identity(), files, path);
-    out.joints.push_back(std::move(joint));
+    out.joints.push_back(moving_joint(j, pending, *l, files, path));
     pending = Transform::Identity();
   }
   if (out.joints.empty())
