@@ -12,9 +12,11 @@
 #include <ctime>
 #include <exception>
 #include <map>
+#include <string_view>
 #include <system_error>
 #include <utility>
 
+#include "crash_point_hook.h"
 #include "mrmp/store/signature.h"
 
 namespace fs = std::filesystem;
@@ -87,7 +89,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-bool write_all(int fd, const std::string& bytes, int* error_code) {
+bool write_all(int fd, std::string_view bytes, int* error_code) {
   size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -222,15 +224,25 @@ SaveResult SnapshotStore::fail(const std::string& key, int error_code, const std
 }
 
 std::optional<SaveResult> SnapshotStore::write_temp(const std::string& key, const fs::path& temp,
-                                                    const std::string& bytes) {
+                                                    const std::string& bytes,
+                                                    detail::CrashWrite write) {
+  using detail::CrashStage;
   Fd fd(::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
   if (!fd.ok()) {
     const int e = errno;
     return fail(key, e, "cannot create '" + temp.string() + "': " + errno_text(e), {});
   }
+  detail::crash_point(write, CrashStage::kOpened);
   int e = 0;
-  if (!write_all(fd.get(), bytes, &e))
+  // In two halves, so that the test hook can stop a write in the middle.
+  const std::string_view all(bytes);
+  const size_t half = all.size() / 2;
+  if (!write_all(fd.get(), all.substr(0, half), &e))
     return fail(key, e, "writing '" + temp.string() + "': " + errno_text(e), temp);
+  detail::crash_point(write, CrashStage::kHalfWritten);
+  if (!write_all(fd.get(), all.substr(half), &e))
+    return fail(key, e, "writing '" + temp.string() + "': " + errno_text(e), temp);
+  detail::crash_point(write, CrashStage::kBeforeFsync);
   if (::fsync(fd.get()) != 0) {
     e = errno;
     return fail(key, e, "fsync of '" + temp.string() + "': " + errno_text(e), temp);
@@ -261,7 +273,7 @@ SaveResult SnapshotStore::save(const std::string& key, const RoadmapSnapshot& sn
   const fs::path current = current_path(key);
   const fs::path previous = previous_path(key);
 
-  if (auto failed = write_temp(key, temp, bytes)) return *failed;
+  if (auto failed = write_temp(key, temp, bytes, detail::CrashWrite::kSnapshot)) return *failed;
   int e = 0;
 
   if (options_.keep_previous) {
@@ -284,12 +296,14 @@ SaveResult SnapshotStore::save(const std::string& key, const RoadmapSnapshot& sn
       }
     }
   }
+  detail::crash_point(detail::CrashWrite::kSnapshot, detail::CrashStage::kBeforeRename);
   if (::rename(temp.c_str(), current.c_str()) != 0) {
     e = errno;
     return fail(key, e,
                 "renaming '" + temp.string() + "' to '" + current.string() + "': " + errno_text(e),
                 temp);
   }
+  detail::crash_point(detail::CrashWrite::kSnapshot, detail::CrashStage::kAfterRename);
   if (!sync_dir(&e)) {
     SaveResult r;
     r.error_code = e;
@@ -314,12 +328,14 @@ SaveResult SnapshotStore::save_file(const std::string& name, const std::string& 
   const std::string unique = std::to_string(::getpid()) + "." + std::to_string(++temp_counter_);
   const fs::path temp = dir_ / ("." + name + kTempMarker + unique);
   const fs::path target = dir_ / name;
-  if (auto failed = write_temp(name, temp, bytes)) return *failed;
+  if (auto failed = write_temp(name, temp, bytes, detail::CrashWrite::kMemo)) return *failed;
   int e = 0;
+  detail::crash_point(detail::CrashWrite::kMemo, detail::CrashStage::kBeforeRename);
   if (::rename(temp.c_str(), target.c_str()) != 0) {
     e = errno;
     return fail(name, e, "renaming '" + temp.string() + "': " + errno_text(e), temp);
   }
+  detail::crash_point(detail::CrashWrite::kMemo, detail::CrashStage::kAfterRename);
   SaveResult r;
   if (!sync_dir(&e)) {
     r.error_code = e;

@@ -25,13 +25,17 @@
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "mrmp/core/collision.h"
 #include "mrmp/core/roadmap.h"
+#include "mrmp/store/crash_points.h"
 #include "mrmp/store/export.h"
 #include "mrmp/store/file_format.h"
 #include "mrmp/store/plan_memo_file.h"
@@ -922,6 +926,10 @@ int env_int(const char* name, int fallback) {
   return n > 0 ? n : fallback;
 }
 
+// Kills at random moments: wherever a kill lands, the store holds the last or
+// the one before (these assertions hold for any kill time; only how many kills
+// fall in each window varies with the machine). The crash-point tests at the
+// end of this file place a kill at each step of a write instead.
 // The parameter is StoreOptions::link_previous.
 class CrashTest : public StoreTest, public ::testing::WithParamInterface<bool> {};
 
@@ -1329,6 +1337,233 @@ TEST(Checkpoints, GrowthIsWrittenMidRequestAndNeverReplacedByAnOlderCopy) {
   ASSERT_EQ(last.status, LoadStatus::kLoaded) << last.message;
   EXPECT_EQ(last.snapshot->vertices.size(), biggest);
 }
+
+// ---------------------------------------------------------------- crash points
+
+// A writer process killed by the test hook (mrmp/store/crash_points.h).
+struct ArmedWriter {
+  int status = 0;      // as waitpid reports it
+  std::string errors;  // what it wrote to stderr: the hook's marker
+  bool killed() const { return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL; }
+  std::string how() const {
+    return WIFEXITED(status) ? "exited with " + std::to_string(WEXITSTATUS(status))
+                             : "died of signal " + std::to_string(WTERMSIG(status));
+  }
+};
+
+// Forks a child that arms the hook with `spec` and runs `write` (which returns
+// false if a save failed); its stderr comes back in `errors`.
+template <class Write>
+ArmedWriter run_armed(const std::string& spec, Write write) {
+  ArmedWriter w;
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    ::close(fds[0]);
+    ::dup2(fds[1], 2);
+    ::close(fds[1]);
+    if (!test_hooks::arm_crash_point(spec)) ::_exit(5);
+    ::_exit(write() ? 0 : 3);  // 0: the hook never fired
+  }
+  ::close(fds[1]);
+  char buf[512];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;)
+    w.errors.append(buf, static_cast<size_t>(n));
+  ::close(fds[0]);
+  ::waitpid(pid, &w.status, 0);
+  return w;
+}
+
+std::string marker(const std::string& point, int hit) {
+  return std::string(test_hooks::kCrashMarker) + point + " reached (hit " + std::to_string(hit) +
+         "); raising SIGKILL";
+}
+
+// The hidden temporary files a killed write left.
+std::vector<fs::path> temporaries(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const std::string& name : file_names(dir))
+    if (name[0] == '.' && contains(name, ".tmp.")) out.push_back(dir / name);
+  return out;
+}
+
+const std::vector<std::string> kStages = {"opened", "half_written", "before_fsync", "before_rename",
+                                          "after_rename"};
+
+TEST(CrashPoints, EveryWriteHasEachStageAndBadSpecsAreRefused) {
+  std::vector<std::string> expected;
+  for (const char* write : {"snapshot.", "memo."})
+    for (const std::string& stage : kStages) expected.push_back(write + stage);
+  EXPECT_EQ(test_hooks::crash_points(), expected);
+  std::string error;
+  EXPECT_FALSE(test_hooks::arm_crash_point("snapshot.halfway", &error));
+  EXPECT_TRUE(contains(error, "no crash point is named 'snapshot.halfway'")) << error;
+  for (const char* count : {"0", "-1", "x", "", "2x"}) {
+    EXPECT_FALSE(test_hooks::arm_crash_point(std::string("memo.opened:") + count, &error));
+    EXPECT_TRUE(contains(error, "is not a positive count")) << error;
+  }
+  // Armed and disarmed again with no write between: this process lives on.
+  EXPECT_TRUE(test_hooks::arm_crash_point("snapshot.opened:2"));
+  EXPECT_TRUE(test_hooks::arm_crash_point(""));
+}
+
+// (stage, StoreOptions::link_previous)
+class SnapshotCrashPoint : public StoreTest,
+                           public ::testing::WithParamInterface<std::tuple<std::string, bool>> {};
+
+// A writer killed at one step of saving snapshot 3 over 2 (and `.prev` 1):
+// the kill happened there (SIGKILL, the hook's marker, the temporary file as
+// that step leaves it), and the reopened store holds exactly the old or the
+// new snapshot as that step implies, nothing quarantined, and saves again.
+TEST_P(SnapshotCrashPoint, KillAtThisStepLeavesTheOldOrTheNewSnapshot) {
+  const auto& [stage, link_previous] = GetParam();
+  const std::string point = "snapshot." + stage;
+  StoreOptions o = quiet_options();
+  o.link_previous = link_previous;
+  {
+    SnapshotStore store(dir_.path(), o);
+    ASSERT_TRUE(store.save(key_, numbered(snapshot(), 1)).ok);
+    ASSERT_TRUE(store.save(key_, numbered(snapshot(), 2)).ok);
+  }
+  const ArmedWriter w = run_armed(point, [&] {
+    SnapshotStore child(dir_.path(), o);
+    return child.save(key_, numbered(snapshot(), 3)).ok;
+  });
+  ASSERT_TRUE(w.killed()) << "the writer " << w.how() << "; stderr: " << w.errors;
+  EXPECT_TRUE(contains(w.errors, marker(point, 1))) << w.errors;
+
+  // The temporary file is as the step leaves it.
+  const std::vector<fs::path> temps = temporaries(dir_.path());
+  if (stage == "after_rename") {
+    EXPECT_TRUE(temps.empty());
+  } else {
+    ASSERT_EQ(temps.size(), 1u) << ::testing::PrintToString(file_names(dir_.path()));
+    const std::string partial = read_bytes(temps[0]);
+    const std::optional<RoadmapSnapshot> decoded = decode_path(temps[0]);
+    if (stage == "opened") {
+      EXPECT_TRUE(partial.empty());
+    } else if (stage == "half_written") {
+      EXPECT_FALSE(partial.empty());
+      EXPECT_FALSE(decoded.has_value()) << "half a file decoded";
+    } else {
+      ASSERT_TRUE(decoded.has_value()) << "the whole file was written";
+      EXPECT_EQ(decoded->samples_drawn, 3u);
+    }
+  }
+
+  LogCapture log;
+  StoreOptions reopened = options_with(log);
+  reopened.link_previous = link_previous;
+  SnapshotStore store(dir_.path(), reopened);
+  for (const std::string& name : file_names(dir_.path())) {
+    EXPECT_NE(name[0], '.') << "temporary file left after reopening: " << name;
+    EXPECT_FALSE(contains(name, "corrupt")) << name;
+  }
+  // Before the rename the current file is the old snapshot, except that
+  // renaming (not linking) `.prev` leaves no current file for that moment;
+  // after it, the new one.
+  const bool renamed_in = stage == "after_rename";
+  const bool only_prev = stage == "before_rename" && !link_previous;
+  const LoadResult r = store.load(key_, signatures());
+  ASSERT_EQ(r.status, LoadStatus::kLoaded) << r.message;
+  EXPECT_EQ(r.from_previous, only_prev) << r.message;
+  const uint64_t expected = renamed_in ? 3 : 2;
+  EXPECT_EQ(r.snapshot->samples_drawn, expected);
+  expect_same_snapshot(*r.snapshot, numbered(snapshot(), expected));
+  const std::optional<RoadmapSnapshot> prev = decode_path(store.previous_path(key_));
+  ASSERT_TRUE(prev.has_value()) << "the previous snapshot is missing or damaged";
+  // `.prev` is rotated just before the rename: 1 until then, 2 from then on.
+  EXPECT_EQ(prev->samples_drawn, stage == "before_rename" || renamed_in ? 2u : 1u);
+  EXPECT_FALSE(contains(log.text(), "quarantined")) << log.text();
+
+  ASSERT_TRUE(store.save(key_, numbered(snapshot(), 4)).ok);
+  const LoadResult after = store.load(key_, signatures());
+  ASSERT_EQ(after.status, LoadStatus::kLoaded) << after.message;
+  EXPECT_EQ(after.snapshot->samples_drawn, 4u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Steps, SnapshotCrashPoint,
+                         ::testing::Combine(::testing::ValuesIn(kStages), ::testing::Bool()),
+                         [](const auto& p) {
+                           return std::get<0>(p.param) +
+                                  (std::get<1>(p.param) ? "_HardLink" : "_Rename");
+                         });
+
+// <point>:<nth> fires on the nth write only: the writer saves 3, 4 and 5 and
+// dies half-way through 5.
+TEST_F(StoreTest, CrashPointFiresOnItsNthHit) {
+  SnapshotStore store(dir_.path(), quiet_options());
+  ASSERT_TRUE(store.save(key_, numbered(snapshot(), 2)).ok);
+  const ArmedWriter w = run_armed("snapshot.half_written:3", [&] {
+    SnapshotStore child(dir_.path(), quiet_options());
+    for (uint64_t n = 3; n <= 6; ++n)
+      if (!child.save(key_, numbered(snapshot(), n)).ok) return false;
+    return true;
+  });
+  ASSERT_TRUE(w.killed()) << "the writer " << w.how() << "; stderr: " << w.errors;
+  EXPECT_TRUE(contains(w.errors, marker("snapshot.half_written", 3))) << w.errors;
+  EXPECT_EQ(temporaries(dir_.path()).size(), 1u);
+  SnapshotStore reopened(dir_.path(), quiet_options());
+  const LoadResult r = reopened.load(key_, signatures());
+  ASSERT_EQ(r.status, LoadStatus::kLoaded) << r.message;
+  EXPECT_EQ(r.snapshot->samples_drawn, 4u);
+  EXPECT_EQ(decode_path(reopened.previous_path(key_))->samples_drawn, 3u);
+}
+
+class MemoCrashPoint : public StoreTest, public ::testing::WithParamInterface<std::string> {};
+
+// A writer saves a snapshot (a memo point does not fire there), then is killed
+// at one step of replacing a memo of 2 plans with one of 3: the memo is then
+// exactly the old one before the rename, the new one after, never damaged.
+TEST_P(MemoCrashPoint, KillAtThisStepLeavesTheOldOrTheNewMemo) {
+  const std::string stage = GetParam();
+  const std::string point = "memo." + stage;
+  const std::string name = memo_file_name("store-test");
+  MemoEntries old_entries = sample_memo();
+  old_entries.pop_back();
+  const std::string old_memo = encode_plan_memo("store-test", old_entries);
+  const std::string new_memo = encode_plan_memo("store-test", sample_memo());
+  {
+    SnapshotStore store(dir_.path(), quiet_options());
+    ASSERT_TRUE(store.save_file(name, old_memo).ok);
+  }
+  const ArmedWriter w = run_armed(point, [&] {
+    SnapshotStore child(dir_.path(), quiet_options());
+    return child.save(key_, numbered(snapshot(), 1)).ok && child.save_file(name, new_memo).ok;
+  });
+  ASSERT_TRUE(w.killed()) << "the writer " << w.how() << "; stderr: " << w.errors;
+  EXPECT_TRUE(contains(w.errors, marker(point, 1))) << w.errors;
+  const std::vector<fs::path> temps = temporaries(dir_.path());
+  if (stage == "after_rename") {
+    EXPECT_TRUE(temps.empty());
+  } else {
+    ASSERT_EQ(temps.size(), 1u) << ::testing::PrintToString(file_names(dir_.path()));
+    const std::string partial = read_bytes(temps[0]);
+    const size_t written = stage == "opened"         ? 0
+                           : stage == "half_written" ? new_memo.size() / 2
+                                                     : new_memo.size();
+    EXPECT_EQ(partial, new_memo.substr(0, written));
+  }
+
+  SnapshotStore store(dir_.path(), quiet_options());
+  EXPECT_TRUE(temporaries(dir_.path()).empty());
+  std::string error;
+  const std::optional<std::string> bytes = store.read_file(name, &error);
+  ASSERT_TRUE(bytes.has_value()) << error;
+  EXPECT_EQ(*bytes, stage == "after_rename" ? new_memo : old_memo);
+  const MemoDecodeResult decoded = decode_plan_memo(*bytes, "store-test", uint64_t{1} << 20);
+  ASSERT_TRUE(decoded.entries.has_value()) << decoded.message;
+  EXPECT_EQ(decoded.entries->size(), stage == "after_rename" ? 3u : 2u);
+  // The snapshot saved before the memo is whole.
+  const LoadResult r = store.load(key_, signatures());
+  ASSERT_EQ(r.status, LoadStatus::kLoaded) << r.message;
+  EXPECT_EQ(r.snapshot->samples_drawn, 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Steps, MemoCrashPoint, ::testing::ValuesIn(kStages),
+                         [](const auto& p) { return p.param; });
 
 }  // namespace
 }  // namespace mrmp::store

@@ -35,6 +35,10 @@ class logger;
 
 namespace mrmp::store {
 
+namespace detail {
+enum class CrashWrite;  // the test-only crash points (crash_points.h) of a write
+}
+
 struct StoreOptions {
   // Files larger than this are quarantined unread; snapshots that would be
   // larger are not written.
@@ -138,9 +142,9 @@ class SnapshotStore {
   SaveResult fail(const std::string& key, int error_code, const std::string& what,
                   const std::filesystem::path& temp);
   // Creates `temp`, writes `bytes`, fsyncs and closes it; the failure, if any
-  // (the temporary file removed).
+  // (the temporary file removed). `write` names its crash points.
   std::optional<SaveResult> write_temp(const std::string& key, const std::filesystem::path& temp,
-                                       const std::string& bytes);
+                                       const std::string& bytes, detail::CrashWrite write);
   bool sync_dir(int* error_code) const;
   spdlog::logger& log() const;
 
