@@ -108,7 +108,7 @@ TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
     const Plan warm = msg::assemble_plan(team.plans(*status, 10s));
     expect_valid(sc, warm);
     EXPECT_EQ(warm.stats.reused, reuse);  // RobotPlan.reused_plan
-    expect_same_paths(cold, warm);
+    expect_same_plan(cold, warm);
     EXPECT_NE(daemon->log().find("stored roadmaps loaded"), std::string::npos);
     EXPECT_EQ(daemon->log().find("the plan memo's") != std::string::npos, reuse) << daemon->log();
     daemon->signal(SIGTERM);
@@ -219,7 +219,9 @@ TEST_F(Persistence, FullDiskKeepsThePreviousSnapshotAndPlanningGoesOn) {
 }
 
 // SIGKILL at random moments while the daemon plans and saves: every restart
-// loads a valid store (nothing quarantined) and serves.
+// loads a valid store (nothing quarantined) and serves. Whether a kill lands
+// inside a write depends on timing, but these assertions hold wherever it
+// lands; CrashPoint below places a kill inside each step of a write.
 TEST_F(Persistence, SigkillAtRandomMomentsLeavesAValidStore) {
   const Scenario sc = io::load_scenario(example("demo.yaml"));
   std::mt19937 rng(7);
@@ -256,6 +258,131 @@ TEST_F(Persistence, SigkillAtRandomMomentsLeavesAValidStore) {
   EXPECT_EQ(daemon->log().find("quarantined"), std::string::npos) << daemon->log();
   EXPECT_TRUE(files(".corrupt").empty());
 }
+
+// The daemon killed by the store's test hook (MRMP_TEST_STORE_CRASH_POINT,
+// common/store/README.md) at one step of its first snapshot or plan-memo write
+// after a request. The kill happened there: the daemon died of SIGKILL, logged
+// the hook's marker, and left the temporary file that step leaves. Every
+// roadmap and the memo are then the old file or, once renamed in, the new one;
+// the restarted daemon removes the temporary file, quarantines nothing, loads
+// the memo with the old or the new number of plans, and plans.
+class CrashPoint : public Persistence, public ::testing::WithParamInterface<std::string> {
+ protected:
+  // The hidden temporary files of writes in progress.
+  std::vector<std::string> temporaries() {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir_ / "state" / "roadmaps")) {
+      const std::string name = e.path().filename().string();
+      if (name[0] == '.' && name.find(".tmp.") != std::string::npos) out.push_back(name);
+    }
+    return out;
+  }
+  std::map<fs::path, std::string> contents(const std::string& suffix) {
+    std::map<fs::path, std::string> out;
+    for (const auto& f : files(suffix)) out[f] = read(f);
+    return out;
+  }
+  // How many files of `now` differ from `before` (which has the same names).
+  static int changed(const std::map<fs::path, std::string>& before,
+                     const std::map<fs::path, std::string>& now) {
+    EXPECT_EQ(now.size(), before.size());
+    int n = 0;
+    for (const auto& [path, bytes] : now) {
+      auto it = before.find(path);
+      EXPECT_NE(it, before.end()) << "a new file " << path;
+      if (it != before.end() && it->second != bytes) ++n;
+    }
+    return n;
+  }
+};
+
+TEST_P(CrashPoint, KillAtThisStepOfAWriteLeavesTheOldOrTheNewFiles) {
+  const std::string point = GetParam();
+  const bool memo = point.rfind("memo.", 0) == 0;
+  const std::string stage = point.substr(point.find('.') + 1);
+  const bool renamed_in = stage == "after_rename";
+  const Scenario sc = io::load_scenario(example("demo.yaml"));
+  {
+    auto daemon = start_daemon();
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s));
+    auto status = plan_demo(team, sc);
+    ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
+    daemon->signal(SIGTERM);
+    ASSERT_EQ(daemon->wait_for(60s), 0) << daemon->log();
+  }
+  const auto old_roadmaps = contents(".roadmap");
+  const auto old_memo = contents(".memo");
+  ASSERT_FALSE(old_roadmaps.empty());
+  ASSERT_EQ(old_memo.size(), 1u);  // holding the one plan
+  ASSERT_TRUE(temporaries().empty());
+
+  // Other goals change the AGV's and the drone's roadmaps, and the memo gains
+  // a plan; their writes follow the request (or a growth during it).
+  {
+    auto daemon = start_daemon({}, true, 0, {"MRMP_TEST_STORE_CRASH_POINT=" + point});
+    client::TeamClient team;
+    ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
+    Scenario other = sc;
+    other.agents = {sc.agents[2], sc.agents[3]};
+    other.agents[0].goal << 8.0, 6.5, 0.0;
+    other.agents[1].goal << 2.0, 2.0, 1.5, 0.0;
+    team.submit(request_from(other, 60));
+    // A bound against hanging: the write comes when the request is planned.
+    ASSERT_EQ(daemon->wait_for(120s), 128 + SIGKILL) << "the crash point was not reached\n"
+                                                     << daemon->log();
+    EXPECT_NE(daemon->log().find("mrmp_store: test crash point " + point +
+                                 " reached (hit 1); raising SIGKILL"),
+              std::string::npos)
+        << daemon->log();
+  }
+  const std::vector<std::string> temps = temporaries();
+  if (renamed_in) {
+    EXPECT_TRUE(temps.empty()) << temps.front();
+  } else {
+    ASSERT_EQ(temps.size(), 1u);
+    EXPECT_NE(temps[0].find(memo ? ".memo.tmp." : ".roadmap.tmp."), std::string::npos) << temps[0];
+    const auto size = fs::file_size(dir_ / "state" / "roadmaps" / temps[0]);
+    EXPECT_EQ(size == 0, stage == "opened") << temps[0] << ": " << size << " bytes";
+  }
+  // The killed write is the memo's, or the first snapshot's: the memo is
+  // written after the request's roadmaps.
+  const int memo_changed = changed(old_memo, contents(".memo"));
+  const int roadmaps_changed = changed(old_roadmaps, contents(".roadmap"));
+  EXPECT_EQ(memo_changed, memo && renamed_in ? 1 : 0);
+  if (!memo) {
+    EXPECT_EQ(roadmaps_changed, renamed_in ? 1 : 0);
+  }
+  EXPECT_TRUE(files(".corrupt").empty());
+
+  auto daemon = start_daemon();
+  client::TeamClient team;
+  ASSERT_TRUE(team.wait_for_server(10s)) << daemon->log();
+  const std::string log = daemon->log();
+  EXPECT_EQ(log.find("quarantined"), std::string::npos) << log;
+  EXPECT_EQ(log.find("removed stale temporary file") != std::string::npos, !renamed_in) << log;
+  EXPECT_TRUE(temporaries().empty());
+  const std::string plans = memo && renamed_in ? "loaded 2 plans" : "loaded 1 plans";
+  EXPECT_NE(log.find(plans + " of workspace '" + sc.workspace.name + "'"), std::string::npos)
+      << log;
+  EXPECT_EQ(sizes(team, sc.workspace.name).size(), old_roadmaps.size()) << log;
+  auto status = plan_demo(team, sc);
+  ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
+  expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));
+  EXPECT_TRUE(files(".corrupt").empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Store, CrashPoint,
+                         ::testing::Values("snapshot.opened", "snapshot.half_written",
+                                           "snapshot.before_fsync", "snapshot.before_rename",
+                                           "snapshot.after_rename", "memo.opened",
+                                           "memo.half_written", "memo.before_fsync",
+                                           "memo.before_rename", "memo.after_rename"),
+                         [](const auto& p) {
+                           std::string name = p.param;
+                           for (char& c : name) c = c == '.' ? '_' : c;
+                           return name;
+                         });
 
 // Obstacles added to a workspace: the roadmaps are kept (revalidated, most
 // vertices survive) and no plan collides with the new obstacle.

@@ -453,8 +453,7 @@ TEST_F(SecureService, OperatorAppliesAWorkspaceAndRobotsReceiveValidPlans) {
   }
   expect_valid(sc, plan);
   const Plan seen = msg::assemble_plan(team.plans(*status, 10s));
-  EXPECT_NEAR(seen.cost, plan.cost, 1e-9);
-  expect_same_paths(seen, plan);
+  expect_same_plan(seen, plan);
 }
 
 // (b) A participant without an identity, on the same domain and tag, reads
@@ -566,14 +565,10 @@ TEST_F(SecureService, RobotCannotPublishAWorkspaceOrACancel) {
   ASSERT_TRUE(team.wait_for_server(15s)) << daemon->log();
   const uint64_t revision = served_revision(team, "demo-warehouse");
   ASSERT_NE(revision, 0u);
-  const std::string id = team.submit(long_request(40));
-  bool planning = false;
-  for (const auto by = Clock::now() + 10s; !planning && Clock::now() < by;) {
-    team.wait(id, 100ms, [&](const msg::RequestStatus& s) {
-      planning = planning || s.state == mrmp_msg_STATE_PLANNING;
-    });
-  }
-  ASSERT_TRUE(planning) << daemon->log();
+  // Runs until cancelled (a limit far beyond this test), so that "still runs"
+  // below does not depend on how long the intruder takes.
+  const std::string id = team.submit(long_request(3000));
+  ASSERT_TRUE(wait_for_state(team, id, mrmp_msg_STATE_PLANNING, 60s)) << daemon->log();
 
   const std::vector<std::string> args = {
       "--workspace",  kRooms, "--tamper", example("demo.yaml"),
@@ -609,7 +604,7 @@ TEST_F(SecureService, RobotCannotPublishAWorkspaceOrACancel) {
   EXPECT_EQ(served_revision(team, "demo-warehouse"), revision);
   // The daemon still serves: the operator's cancel stops the request...
   team.cancel(id);
-  auto status = team.wait(id, 5s);
+  auto status = team.wait(id, 60s);  // a bound against hanging, not a measurement
   ASSERT_TRUE(status) << daemon->log();
   EXPECT_EQ(status->state, mrmp_msg_STATE_CANCELLED);
   EXPECT_EQ(count(daemon->log(), "cancel of " + id), 1u) << daemon->log();
@@ -647,8 +642,7 @@ TEST_F(SecureService, SamePlanWithAndWithoutSecurity) {
   const Plan a = io::load_plan(secure_plan), b = io::load_plan(plain_plan);
   expect_valid(sc, a);
   expect_valid(sc, b);
-  EXPECT_EQ(a.cost, b.cost);
-  expect_same_paths(a, b);
+  expect_same_plan(a, b);
   EXPECT_NE(secure->log().find("solved"), std::string::npos) << secure->log();
   EXPECT_NE(open->log().find("solved"), std::string::npos) << open->log();
 

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "../common/plan_compare.h"
 #include "mrmp/client/clients.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/io/plan_json.h"
@@ -39,9 +40,26 @@ inline std::string example(const std::string& name) {
 // when it goes out of scope.
 class Process {
  public:
-  // fsize_limit > 0: the child runs under RLIMIT_FSIZE (a full disk).
-  Process(const std::vector<std::string>& argv, const std::string& log, long fsize_limit = 0)
+  // fsize_limit > 0: the child runs under RLIMIT_FSIZE (a full disk). `env`
+  // ("NAME=value") is added to this process's environment for the child.
+  Process(const std::vector<std::string>& argv, const std::string& log, long fsize_limit = 0,
+          const std::vector<std::string>& env = {})
       : log_(log) {
+    // Built before fork: the child only makes system calls.
+    std::vector<std::string> environment(env);
+    for (char** e = environ; *e; ++e) {
+      const std::string entry = *e;
+      const std::string name = entry.substr(0, entry.find('=') + 1);
+      if (std::none_of(env.begin(), env.end(),
+                       [&](const std::string& x) { return x.rfind(name, 0) == 0; }))
+        environment.push_back(entry);
+    }
+    std::vector<char*> envp;
+    for (std::string& e : environment) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
     pid_ = fork();
     if (pid_ == 0) {
       if (fsize_limit > 0) {
@@ -54,10 +72,7 @@ class Process {
         dup2(fd, 1);
         dup2(fd, 2);
       }
-      std::vector<char*> args;
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      execv(args[0], args.data());
+      execve(args[0], args.data(), envp.data());
       _exit(127);
     }
   }
@@ -125,8 +140,10 @@ class Service : public ::testing::Test {
     fs::create_directories(dir_);
   }
 
+  // `env`: "NAME=value" entries for the daemon's environment (test hooks).
   std::unique_ptr<Process> start_daemon(std::vector<std::string> extra = {}, bool with_demo = true,
-                                        long fsize_limit = 0) {
+                                        long fsize_limit = 0,
+                                        const std::vector<std::string>& env = {}) {
     std::vector<std::string> argv = {MRMPD,         "--state-dir", (dir_ / "state").string(),
                                      "--server-id", "mrmpd-test",  "--log-level",
                                      "debug"};
@@ -138,7 +155,7 @@ class Service : public ::testing::Test {
     }
     for (auto& e : extra) argv.push_back(e);
     auto p = std::make_unique<Process>(
-        argv, (dir_ / ("mrmpd-" + std::to_string(++daemons_) + ".log")).string(), fsize_limit);
+        argv, (dir_ / ("mrmpd-" + std::to_string(++daemons_) + ".log")).string(), fsize_limit, env);
     return p;
   }
 
@@ -159,6 +176,21 @@ class Service : public ::testing::Test {
     return std::make_unique<Process>(argv, (dir_ / log).string());
   }
 
+  // Follows `id` until its status is `state` (true), it is final in another
+  // state, or `timeout` passes (false). Returns as soon as the state is seen,
+  // so a generous timeout costs nothing on a fast machine.
+  static bool wait_for_state(client::TeamClient& team, const std::string& id,
+                             mrmp_msg_RequestState state, std::chrono::milliseconds timeout) {
+    bool seen = false;
+    const auto end = Clock::now() + timeout;
+    while (!seen && Clock::now() < end) {
+      auto status = team.wait(
+          id, 100ms, [&](const msg::RequestStatus& s) { seen = seen || s.state == state; });
+      if (status) return seen;  // final
+    }
+    return seen;
+  }
+
   static msg::TeamRequest request_from(const Scenario& sc, double time_limit = 60.0) {
     msg::TeamRequest r = msg::team_request_for(sc);
     r.options.time_limit = time_limit;
@@ -166,7 +198,7 @@ class Service : public ::testing::Test {
   }
 
   // The daemon's answer to `request` is solved, validates, and is `local`
-  // (in-process planning of the same request), path for path.
+  // (in-process planning of the same request): the same cost and paths.
   static void expect_answer_is(client::TeamClient& team, Process& daemon,
                                const msg::TeamRequest& request, const Scenario& sc,
                                const Plan& local) {
@@ -176,8 +208,7 @@ class Service : public ::testing::Test {
         << status->error_code << ": " << status->message;
     Plan plan = msg::assemble_plan(team.plans(*status, 10s));
     expect_valid(sc, plan);
-    EXPECT_NEAR(plan.cost, local.cost, 1e-9);
-    expect_same_paths(local, plan);
+    expect_same_plan(local, plan);
   }
 
   // The plan passes the independent validator (obstacles, every pair of
@@ -189,21 +220,6 @@ class Service : public ::testing::Test {
     EXPECT_FALSE(report.violation.has_value()) << report.violation->message;
     EXPECT_GT(report.samples, 0);
     EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
-  }
-
-  // The same agents with the same waypoints (times and configurations exactly).
-  static void expect_same_paths(const Plan& a, const Plan& b) {
-    ASSERT_EQ(b.agents.size(), a.agents.size());
-    for (const AgentPath& p : a.agents) {
-      auto q = std::find_if(b.agents.begin(), b.agents.end(),
-                            [&](const AgentPath& x) { return x.id == p.id; });
-      ASSERT_NE(q, b.agents.end()) << p.id;
-      ASSERT_EQ(q->waypoints.size(), p.waypoints.size()) << p.id;
-      for (size_t k = 0; k < p.waypoints.size(); ++k) {
-        EXPECT_EQ(q->waypoints[k].t, p.waypoints[k].t) << p.id << " waypoint " << k;
-        EXPECT_EQ(q->waypoints[k].q, p.waypoints[k].q) << p.id << " waypoint " << k;
-      }
-    }
   }
 
   std::string name_;
