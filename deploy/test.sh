@@ -17,19 +17,17 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 # Under the sanitizers: the unit and store tests, but not the CLI and service
 # tests (those binaries are not built there) nor the largest searches (3-agent
 # exhaustive, properties: minutes each under ASan), which the plain build runs.
-# PaperScenarios.TinyInstancesSolveAndValidate is skipped too: its fixed 20 s
-# planner deadline is about what scenario II needs under ASan (16-20 s on an
-# idle core), so it fails whenever the machine is busy. The planner end-to-end
-# suites run here again since the sanitizer build stopped instrumenting
-# use-after-scope (see MRMP_SANITIZE in CMakeLists.txt), which had made them
-# too slow for their own time limits. HostileCoreDeadline checks that
-# 200,000 obstacles end within time_limit + 1 s: a wall-clock outcome that the
-# plain build checks and the sanitizers' slowdown would only blur.
-asan_exclude='^cli\.|^service\.|^hostile\.|_NOT_BUILT$|3agents|Property|TinyInstancesSolveAndValidate|HostileCoreDeadline'
+# HostileCoreDeadline checks that 200,000 obstacles end within time_limit + 1 s:
+# a wall-clock outcome that the plain build checks and the sanitizers' slowdown
+# would only blur. The sanitizer builds are configured without the benchmarks
+# (MRMP_BUILD_BENCH=OFF: no OMPL, no Google Benchmark, no mrmp-bench): the ASan
+# build also links mrmp and mrmpd, which shows that the product builds without
+# them.
+asan_exclude='^cli\.|^service\.|^hostile\.|_NOT_BUILT$|3agents|Property|HostileCoreDeadline'
 if [ "${MRMP_SKIP_SANITIZERS:-0}" != "1" ]; then
   # Optimized (-O2 -g) so that the planners' tests run in minutes under the sanitizers.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMRMP_SANITIZE=ON -DMRMP_WERROR=ON -DMRMP_BUILD_BENCH=OFF
-  cmake --build build-asan -j"$jobs" --target mrmp_unit_tests mrmp_store_tests
+  cmake --build build-asan -j"$jobs" --target mrmp_unit_tests mrmp_store_tests mrmp mrmpd
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -E "$asan_exclude"
   # ThreadSanitizer on the tests that plan on two threads (planner.threads and planner.portfolio).

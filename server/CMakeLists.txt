@@ -5,7 +5,7 @@ file(GLOB MRMPD_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM MRMPD_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(mrmp_daemon STATIC ${MRMPD_SOURCES})
 target_include_directories(mrmp_daemon PUBLIC src)
-target_link_libraries(mrmp_daemon PUBLIC mrmp_core mrmp_io mrmp_client mrmp_store
+target_link_libraries(mrmp_daemon PUBLIC mrmp_core mrmp_io mrmp_dds mrmp_store
   PRIVATE yaml-cpp spdlog::spdlog)
 target_compile_options(mrmp_daemon PRIVATE ${MRMP_WARNINGS})
 add_executable(mrmpd src/main.cpp)

@@ -55,8 +55,9 @@ int run_bench(int argc, char** argv) {
 }  // namespace
 
 void add_bench_forwarding(CLI::App& app, int* exit_code, int argc, char** argv) {
-  auto* bench = app.add_subcommand("bench", "Run a benchmark (mrmp-bench): mapf, paper, prm, "
-                                            "service, soak, warm; `mrmp bench --help` lists them");
+  auto* bench = app.add_subcommand("bench",
+                                   "Run a benchmark (mrmp-bench): mapf, paper, prm, "
+                                   "service, soak, warm; `mrmp bench --help` lists them");
   // Every argument, --help included, is mrmp-bench's to parse.
   bench->set_help_flag();
   bench->prefix_command();

@@ -1,9 +1,9 @@
 // The daemon's DDS entities: one participant, the topics of
-// mrmp/client/topics.h, a reader per input topic and a writer per output
+// mrmp/dds/topics.h, a reader per input topic and a writer per output
 // topic, created in this order when the daemon starts.
 #pragma once
 
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 
 namespace mrmp::server {
 

@@ -11,7 +11,7 @@
 
 #include "clock.h"
 #include "config.h"
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 #include "request_mapping.h"
 #include "workspaces.h"
 

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "config.h"
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 #include "mrmp/store/roadmap_persistence.h"
 #include "publisher.h"
 #include "workspaces.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "clock.h"
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 #include "mrmp/core/team.h"
 #include "request_mapping.h"
 #include "wire_checks.h"

@@ -9,7 +9,7 @@
 #include <variant>
 #include <vector>
 
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 #include "mrmp/core/scenario.h"
 #include "wire_checks.h"
 

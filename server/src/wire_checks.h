@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 
 namespace mrmp::server {
 

@@ -11,7 +11,7 @@
 #include <variant>
 #include <vector>
 
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 #include "mrmp/core/scenario.h"
 #include "mrmp/io/file_access.h"
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "mrmp/client/topics.h"
+#include "mrmp/dds/topics.h"
 #include "mrmp/core/scenario.h"
 #include "mrmp/core/team.h"
 

@@ -1,6 +1,8 @@
 // tests/data/paper holds three paper scenarios for the planner's unit tests
 // (paper_fixtures.h); each must be what its generator writes today.
 // MRMP_WRITE_FIXTURES=1 writes them instead (after a change to a generator).
+#include "paper_fixtures.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -13,7 +15,6 @@
 
 #include "mrmp/bench/paper_scenarios.h"
 #include "mrmp/io/scenario_writer.h"
-#include "paper_fixtures.h"
 
 namespace mrmp {
 namespace {
