@@ -85,3 +85,58 @@ endif()
 if(MRMP_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Installation (`cmake --install`): the programs, the client library with its
+# headers and a CMake package (find_package(mrmp), then mrmp::client), the DDS
+# profiles, the examples and the systemd unit. CPack makes a .deb of it.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(MRMP_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/mrmp)
+set(MRMP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/mrmp)
+install(TARGETS mrmp_client mrmp_dds mrmp_core mrmp_msg mrmp_thirdparty EXPORT mrmpTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(EXPORT mrmpTargets NAMESPACE mrmp:: DESTINATION ${MRMP_INSTALL_CMAKEDIR} COMPONENT dev)
+configure_package_config_file(deploy/cmake/mrmpConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mrmpConfig.cmake
+  INSTALL_DESTINATION ${MRMP_INSTALL_CMAKEDIR} PATH_VARS MRMP_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mrmpConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mrmpConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/mrmpConfigVersion.cmake DESTINATION ${MRMP_INSTALL_CMAKEDIR}
+  COMPONENT dev)
+install(FILES deploy/cyclonedds-loopback.xml deploy/cyclonedds-lan.xml
+  deploy/cyclonedds-secure.xml deploy/mrmpd.yaml deploy/mrmpd.env DESTINATION ${MRMP_INSTALL_DATADIR})
+install(FILES README.md docs/design.md docs/formats.md server/README.md
+  DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(PROGRAMS deploy/security/make-identities.sh DESTINATION ${MRMP_INSTALL_DATADIR}/security)
+install(FILES deploy/security/README.md DESTINATION ${MRMP_INSTALL_DATADIR}/security)
+install(DIRECTORY examples/ DESTINATION ${MRMP_INSTALL_DATADIR}/examples)
+# The unit goes where systemd looks for a package's units (/lib/systemd/system
+# with the /usr prefix of the .deb).
+set(MRMP_SYSTEMD_UNITDIR "lib/systemd/system" CACHE STRING "where mrmpd.service is installed")
+install(CODE "
+  set(BINDIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
+  set(DATADIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}\")
+  configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/deploy/mrmpd.service\"
+    \"${CMAKE_CURRENT_BINARY_DIR}/mrmpd.service\" @ONLY)")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mrmpd.service DESTINATION ${MRMP_SYSTEMD_UNITDIR})
+
+set(CPACK_PACKAGE_NAME mrmp)
+set(CPACK_PACKAGE_VENDOR "mrmp")
+set(CPACK_PACKAGE_CONTACT "mrmp maintainers <mrmp@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Multi-robot motion planning daemon (CBS-MP) on Cyclone DDS")
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The runtime libraries' packages, from the binaries (dpkg-shlibdeps).
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# mrmp-bench (and so OMPL) stays out of the package: a fleet runs the product.
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_GROUPING ALL_COMPONENTS_IN_ONE)
+set(CPACK_COMPONENTS_ALL Unspecified dev)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
+  ${CMAKE_CURRENT_SOURCE_DIR}/deploy/debian/postinst ${CMAKE_CURRENT_SOURCE_DIR}/deploy/debian/prerm
+  ${CMAKE_CURRENT_SOURCE_DIR}/deploy/debian/postrm)
+include(CPack)

@@ -1,9 +1,12 @@
 # mrmp_client: the C++ client library (RobotClient, TeamClient) over mrmp_dds.
 file(GLOB MRMP_CLIENT_LIB_SOURCES CONFIGURE_DEPENDS lib/src/*.cpp)
 add_library(mrmp_client STATIC ${MRMP_CLIENT_LIB_SOURCES})
-target_include_directories(mrmp_client PUBLIC lib/include)
+target_include_directories(mrmp_client PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(mrmp_client PUBLIC mrmp_core mrmp_dds PRIVATE spdlog::spdlog)
 target_compile_options(mrmp_client PRIVATE ${MRMP_WARNINGS})
+set_target_properties(mrmp_client PROPERTIES EXPORT_NAME client)
+install(DIRECTORY lib/include/ DESTINATION include COMPONENT dev)
 
 # mrmp_cli_support: what the mrmp and mrmp-bench programs share: the top-level
 # guard (cli_main) and the link to a daemon (daemon_link).

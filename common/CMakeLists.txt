@@ -2,7 +2,8 @@
 # validation. It knows nothing of DDS, files or formats.
 file(GLOB_RECURSE MRMP_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp)
 add_library(mrmp_core ${MRMP_CORE_SOURCES})
-target_include_directories(mrmp_core PUBLIC core/include)
+target_include_directories(mrmp_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(mrmp_core PUBLIC mrmp_thirdparty)
 target_compile_options(mrmp_core PRIVATE ${MRMP_WARNINGS})
 
@@ -24,6 +25,8 @@ add_subdirectory(store)
 # idlc-generated types (mrmp_msg) and the core's types.
 file(GLOB MRMP_DDS_SOURCES CONFIGURE_DEPENDS dds/src/*.cpp)
 add_library(mrmp_dds STATIC ${MRMP_DDS_SOURCES})
-target_include_directories(mrmp_dds PUBLIC dds/include)
+target_include_directories(mrmp_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/dds/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(mrmp_dds PUBLIC mrmp_core mrmp_msg CycloneDDS::ddsc PRIVATE spdlog::spdlog)
 target_compile_options(mrmp_dds PRIVATE ${MRMP_WARNINGS})
+install(DIRECTORY core/include/ dds/include/ DESTINATION include COMPONENT dev)

@@ -96,3 +96,13 @@ if(NOT MRMP_SANITIZE AND NOT MRMP_TSAN)
     set_tests_properties(hostile.${class} PROPERTIES TIMEOUT 900 LABELS hostile)
   endforeach()
 endif()
+
+# The installed package: `cmake --install`, find_package(mrmp) from a project
+# outside the tree, the installed mrmpd planning for it, and the .deb
+# (tests/install/install_test.sh).
+if(NOT MRMP_SANITIZE AND NOT MRMP_TSAN)
+  add_test(NAME install.package
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install-test)
+  set_tests_properties(install.package PROPERTIES TIMEOUT 600 LABELS service RUN_SERIAL TRUE)
+endif()

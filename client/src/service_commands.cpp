@@ -62,12 +62,15 @@ int run_status(double timeout) {
   return kExitOk;
 }
 
-int run_health(double timeout) {
+int run_health(double timeout, const std::string& server_id) {
   check_dds_environment();
   client::TeamClient team;
-  auto server = team.wait_for_server(ms(timeout));
+  auto server = server_id.empty() ? team.wait_for_server(ms(timeout))
+                                  : team.wait_for_server(server_id, ms(timeout));
   if (!server) {
-    std::cerr << "unhealthy: no live mrmpd within " << timeout << " s\n";
+    std::cerr << "unhealthy: no live mrmpd"
+              << (server_id.empty() ? std::string() : " with server id " + server_id) << " within "
+              << timeout << " s\n";
     return kExitNoDaemon;
   }
   std::printf("healthy: %s up %.0f s, %zu workspaces\n", server->server_id.c_str(),
@@ -147,7 +150,11 @@ void add_service_commands(CLI::App& app, int* exit_code) {
   health->add_option("--timeout", *timeout, "time to wait (2, 2s, 500ms)")
       ->transform(seconds_with_unit())
       ->capture_default_str();
-  health->callback([=] { *exit_code = run_health(*timeout); });
+  auto health_id = std::make_shared<std::string>();
+  health->add_option("--server-id", *health_id,
+                     "only this daemon (its --server-id), not any daemon on the domain; "
+                     "what a container's HEALTHCHECK asks");
+  health->callback([=] { *exit_code = run_health(*timeout, *health_id); });
 
   auto robot = std::make_shared<std::string>();
   auto workspace = std::make_shared<std::string>();

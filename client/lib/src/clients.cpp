@@ -188,6 +188,19 @@ std::optional<msg::ServerStatus> TeamClient::wait_for_server(milliseconds timeou
   return all.front();
 }
 
+std::optional<msg::ServerStatus> TeamClient::wait_for_server(const std::string& server_id,
+                                                             milliseconds timeout) {
+  std::optional<msg::ServerStatus> found;
+  poll_until(timeout, [&] {
+    server_reader_.read([&](const mrmp_msg_ServerStatus& m, const dds_sample_info_t& info) {
+      if (info.instance_state == DDS_IST_ALIVE && server_id == m.server_id)
+        found = msg::from_msg(m);
+    });
+    return found.has_value();
+  });
+  return found;
+}
+
 std::optional<std::string> TeamClient::apply_workspace(const msg::WorkspaceSpec& spec,
                                                        milliseconds timeout) {
   auto m = msg::to_msg(spec);

@@ -84,6 +84,9 @@ class TeamClient {
   // for the first one.
   std::vector<msg::ServerStatus> servers(milliseconds timeout);
   std::optional<msg::ServerStatus> wait_for_server(milliseconds timeout);
+  // The live daemon whose server_id is `server_id`, waiting up to `timeout`.
+  std::optional<msg::ServerStatus> wait_for_server(const std::string& server_id,
+                                                   milliseconds timeout);
   // Publishes a workspace and waits until a daemon serves that revision.
   // Returns an error message, or nullopt on success.
   std::optional<std::string> apply_workspace(const msg::WorkspaceSpec& spec, milliseconds timeout);
