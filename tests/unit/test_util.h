@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "../common/plan_compare.h"
 #include "mrmp/core/geometry.h"
 #include "mrmp/core/plan.h"
 #include "mrmp/core/plan_validator.h"
@@ -43,17 +44,10 @@ inline void expect_valid(const Scenario& sc, const Plan& plan) {
   EXPECT_LE(plan.lower_bound, plan.cost + 1e-9);
 }
 
-// Identical waypoints, to the bit: what a fixed seed promises.
+// Identical waypoints and cost, to the bit: what a fixed seed promises (the
+// comparison the service tests use too).
 inline void expect_same_paths(const Plan& a, const Plan& b) {
-  ASSERT_EQ(a.agents.size(), b.agents.size());
-  for (size_t i = 0; i < a.agents.size(); ++i) {
-    ASSERT_EQ(a.agents[i].waypoints.size(), b.agents[i].waypoints.size());
-    for (size_t k = 0; k < a.agents[i].waypoints.size(); ++k) {
-      EXPECT_EQ(a.agents[i].waypoints[k].t, b.agents[i].waypoints[k].t);
-      EXPECT_EQ(a.agents[i].waypoints[k].q, b.agents[i].waypoints[k].q);
-    }
-  }
-  EXPECT_EQ(a.cost, b.cost);
+  expect_same_plan(a, b);
 }
 
 // A test name from an example file name: "crossing-8.yaml" -> "crossing_8".
