@@ -376,15 +376,34 @@ TEST(CbsMp, CancelFlagStopsThePlanner) {
 }
 
 TEST(CbsMp, DeadlineGivesTimeout) {
-  // Scenario II's eight arms: no seed has been solved within 30 s (crossing-16,
-  // used here before, now solves within 0.05 s on a quiet machine).
+  // A deadline that has passed by the planner's first check: a timeout, and
+  // at once, whatever the machine's speed.
   Scenario sc = test::paper_fixture("arms-8");
   sc.planner.suboptimality = 1.5;
-  sc.planner.time_limit = 0.2;
+  sc.planner.time_limit = 1e-6;
   const Plan plan = plan_cbs_mp(sc);
   EXPECT_EQ(plan.status, Status::kTimeout);
-  // The deadline is kept to within a low-level call or a roadmap round.
+  // Generous: the bound is that the deadline is kept to within a low-level
+  // call or a roadmap round, not how fast this machine is.
   EXPECT_LT(plan.stats.planning_time_s, 5.0);
+}
+
+// A budget in units of work ends the request as its deadline would, after
+// the same work on every machine: the same status and the same counts twice.
+TEST(CbsMp, WorkBudgetGivesTimeoutAfterTheSameWork) {
+  Scenario sc = test::paper_fixture("arms-8");
+  sc.planner.suboptimality = 1.5;
+  sc.planner.time_limit = 3600;
+  PlanContext context;
+  context.work_budget = 2000;
+  CbsMpStats a, b;
+  const Plan pa = plan_cbs_mp(sc, context, &a);
+  const Plan pb = plan_cbs_mp(sc, context, &b);
+  EXPECT_EQ(pa.status, Status::kTimeout);
+  EXPECT_EQ(pb.status, Status::kTimeout);
+  EXPECT_EQ(a.ct_expanded, b.ct_expanded);
+  EXPECT_EQ(a.low_level_expansions, b.low_level_expansions);
+  EXPECT_EQ(a.roadmap_growths, b.roadmap_growths);
 }
 
 // Scenario II's interlocked arms on denser roadmaps: the interval split of
@@ -399,10 +418,14 @@ TEST(CbsMp, ADeadIntervalSplitIsWeakenedNotGrownAround) {
   sc.planner.seed = 1;
   sc.planner.suboptimality = 1.5;
   sc.planner.low_level_suboptimality = 1.5;
-  sc.planner.time_limit = 4.0;
+  sc.planner.time_limit = 3600;
+  // A fixed amount of work instead of a wall-clock deadline, so that the
+  // counts below are the same on a fast machine and a slow one.
+  PlanContext context;
+  context.work_budget = 20000;  // about what 4 s of search did on this machine
   CbsMpStats stats;
-  const Plan plan = plan_cbs_mp(sc, nullptr, &stats);
-  EXPECT_EQ(plan.status, Status::kTimeout);  // no seed of eight arms solves in seconds
+  const Plan plan = plan_cbs_mp(sc, context, &stats);
+  EXPECT_EQ(plan.status, Status::kTimeout);
   EXPECT_GE(stats.weakened_splits, 1);
   // Before: one node per query (ct_expanded == queries), a growth after each.
   EXPECT_GT(stats.ct_expanded, 2 * stats.queries);

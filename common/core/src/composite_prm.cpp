@@ -184,7 +184,7 @@ Plan plan_composite_prm(const Scenario& scenario, const PlanContext& context) {
     return p;
   };
   // The deadline runs from here: the checks and the collision world count.
-  Termination stop(o.time_limit, context.cancel, context.progress);
+  Termination stop(o.time_limit, context.cancel, context.progress, context.work_budget);
   std::shared_ptr<const CollisionWorld> world =
       context.roadmaps ? context.roadmaps->world() : nullptr;
   if (auto err = Team::check_request(scenario, context.limits, &stop, &world)) {

@@ -78,7 +78,8 @@ Plan plan_decoupled_prm(const Scenario& scenario, const PlanContext& context) {
     return p;
   };
   // The deadline runs from here: the checks and the collision world count.
-  Termination stop(scenario.planner.time_limit, context.cancel, context.progress);
+  Termination stop(scenario.planner.time_limit, context.cancel, context.progress,
+                   context.work_budget);
   std::shared_ptr<const CollisionWorld> world =
       context.roadmaps ? context.roadmaps->world() : nullptr;
   if (auto err = Team::check_request(scenario, context.limits, &stop, &world))

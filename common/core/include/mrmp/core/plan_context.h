@@ -19,6 +19,10 @@ struct PlanContext {
   // With roadmaps: answer a repeated request on unchanged roadmaps from the
   // set's plan memo instead of searching again.
   bool reuse_plans = true;
+  // > 0: the request also ends, as a timeout, after this many checks of its
+  // deadline: a budget in units of work for tests and benchmarks whose
+  // outcome must not depend on the machine's speed (Termination).
+  long work_budget = 0;
 };
 
 }  // namespace mrmp
