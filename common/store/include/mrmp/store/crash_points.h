@@ -9,8 +9,8 @@
 //
 //   mrmp_store: test crash point <point> reached (hit <nth>); raising SIGKILL
 //
-// to stderr and raises SIGKILL on its own process. Unset, each point costs one
-// relaxed atomic load. Never set it in production.
+// to stderr and raises SIGKILL on its own process. Unset, each point costs two
+// atomic loads. Never set it in production.
 #pragma once
 
 #include <string>
