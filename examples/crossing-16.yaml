@@ -32,9 +32,9 @@ agents:
 planner:
   algorithm: cbs-mp
   conflict_tree_limit: 64
-  # A focal search within 2 % of the best open cost finds the plan in seconds
-  # where plain cost-ordered CBS does not; the certificate phase then reports
-  # the true lower bound next to the cost.
+  # A focal search within 2 % of the best open cost finds a plan where plain
+  # cost-ordered CBS does not. Focal mode runs no certificate: the reported
+  # lower bound is the agents' shortest arrivals alone (docs/design.md).
   suboptimality: 1.02
   time_limit: 120
   seed: 1

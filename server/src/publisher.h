@@ -1,4 +1,4 @@
-// What the daemon writes: each robot's plan on mrmp/robot_plan, a request's
+// What the daemon writes: each robot's plan on mrmp/plan, a request's
 // statuses on mrmp/request_status (queued, planning, final, rejected, and a
 // workspace's rejection), and mrmp/server_status. Final statuses are
 // unregistered status_retention_s after they went out.

@@ -72,9 +72,8 @@ struct PlannerOptions {
   int improve_rounds = 1;
   // CBS-MP focal mode: how many steps past a conflict's own a split's
   // constraints may reach while the two robots keep colliding (1 to
-  // kMaxSplitInterval). Arms
-  // that pass one another collide for longer than robots that cross (see
-  // docs/benchmarks.md, Scenario II).
+  // kMaxSplitInterval). Arms that pass one another collide for longer than
+  // robots that cross (docs/benchmarks.md's Scenario II rows use 1000).
   int split_interval = 10;
   // Lazy PRM: the request's roadmap growth adds edges unchecked, and each
   // path a search finds has its unchecked edges checked before it is used
