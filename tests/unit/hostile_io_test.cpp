@@ -887,10 +887,10 @@ TEST(HostileJson, NoNlohmannExceptionEscapes) {
 }
 
 TEST(HostileJson, LargePlansReadWhole) {
-  // A plan at the size the strict pass was slow on (nlohmann's parser
-  // callback took 20 s on 200,000 waypoints, the SAX pass 0.6 s): it reads
-  // whole. Its speed is the hostile suite's plan-200k-waypoints case (under
-  // a time cap), not a timed unit test.
+  // A large plan, of the size at which nlohmann's parser callback is far
+  // slower than the SAX pass: it reads whole. Its speed is the hostile
+  // suite's plan-200k-waypoints case (under a time cap), not a timed unit
+  // test.
   std::string text =
       R"({"status": "solved", "time_step": 0.1, "agents": [{"id": "a", "waypoints": [)";
   for (int k = 0; k < 200000; ++k) {

@@ -78,8 +78,8 @@ CollisionWorld::CollisionWorld(const Workspace& workspace, const std::function<b
     complete_ = false;
     return;
   }
-  // The bulk build took 1.05 s for 100 000 boxes whose objects took 0.98 s
-  // to make: with half as much again for safety, past the deadline means the
+  // An estimate: the bulk build takes about as long as making the objects
+  // did. With half as much again for safety, past the deadline means the
   // request would time out anyway, only later.
   if (deadline && raw.size() >= kStride &&
       std::chrono::steady_clock::now() + (std::chrono::steady_clock::now() - t0) * 3 / 2 >

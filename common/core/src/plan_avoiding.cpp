@@ -29,14 +29,14 @@ SpaceTimeResult plan_avoiding_once(const TeamAgent& agent, const TimedObstacles&
   q.stop = stop;
   // The robot placed at the sub-steps of a motion, each once per search and
   // when first checked: the search meets a motion at many departure times,
-  // and placing the robot (forward kinematics and bounds) was most of CBS-MP's
-  // improvement phase on arms. Past kPlacements in all, motions are placed
+  // and placing the robot (forward kinematics and bounds) is costly on arms.
+  // Past kPlacements in all, motions are placed
   // each time instead.
   constexpr size_t kPlacements = size_t{1} << 18;
   const size_t shapes = robot.model().shapes().size();
   // Kept per thread (up to kRetained placements) for the next search: memory
-  // fresh from the system faulted in page by page was a tenth of Scenario II's
-  // time with four arms.
+  // fresh from the system is faulted in page by page, at a cost that shows
+  // on arms.
   constexpr size_t kRetained = size_t{1} << 14;
   thread_local std::vector<Transform> pool;  // shapes per placement
   thread_local std::vector<Aabb> pool_boxes;
@@ -80,8 +80,7 @@ SpaceTimeResult plan_avoiding_once(const TeamAgent& agent, const TimedObstacles&
     };
     // Whole steps first, then the sub-steps between: the same verdict, and
     // most motions that fail do so for several sub-steps in a row (arms
-    // passing one another), so they fail sooner (Scenario II, 4 arms: 24
-    // sub-steps checked per failing motion, in order).
+    // passing one another), so they fail sooner than when checked in order.
     for (long k = 0; k <= n; k += sub) {
       if (touches(k)) return false;
     }

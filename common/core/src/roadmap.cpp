@@ -232,8 +232,8 @@ double unit(uint64_t& state) {
 //
 // Without `certify`, every configuration is checked by the same
 // ValidityChecker in check_motion's bisection order (midpoints first:
-// collisions are found sooner than by a sweep). That was 98 % of a PRM's time,
-// with sampled configurations ~1 cm apart (tenths of a time step).
+// collisions are found sooner than by a sweep). With sampled configurations
+// ~1 cm apart (tenths of a time step), these checks are most of a PRM's build.
 //
 // With `certify`, the same bisection asks for the clearance c at a range's
 // midpoint f instead: the smaller of the distance to the obstacles
@@ -243,10 +243,10 @@ double unit(uint64_t& state) {
 // every sampled g with |g - f| * max_displacement <= c - kMargin is clear of
 // the obstacles and inside the bounds. Where only the gap is too small (along
 // a wall), the obstacle clearance's range is certified and its configurations
-// get the exact (cheap) bounds check, ValidityChecker::check_bounds. (Before
-// the gap was part of c, every such range was bounds-checked: on an arm, whose
-// pedestal rests on the floor, that was every configuration of every edge,
-// 90 % of Scenario II's roadmap time.) The C-space bounds are no distance, but
+// get the exact (cheap) bounds check, ValidityChecker::check_bounds. (With
+// the gap left out of c, every such range would be bounds-checked: on an arm,
+// whose pedestal rests on the floor, that is every configuration of every
+// edge.) The C-space bounds are no distance, but
 // a + f * d is monotone in f in floating point, so the two ends of a certified
 // range are checked against them. The ranges on either side are certified in
 // turn. Where the clearance certifies fewer than kMinCertified configurations
@@ -259,8 +259,9 @@ bool check_edge(const MotionValidator& motion, const Config& a, const Config& b,
   // FCL's distances are exact up to its GJK tolerance (1e-6); a millimetre
   // keeps every certificate clear of it and of rounding.
   constexpr double kMargin = 1e-3;
-  // A distance query costs about as much as three or four validity checks
-  // (callgrind, `mrmp bench prm`); 16 after a tight spot is a guess, untuned.
+  // An estimate: a distance query costs about as much as three or four
+  // validity checks, so certifying fewer than three configurations does not
+  // pay; 16 after a tight spot is a guess, untuned.
   constexpr size_t kMinCertified = 3;
   constexpr size_t kMinAfterTight = 16;
   struct Range {

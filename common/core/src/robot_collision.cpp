@@ -51,9 +51,9 @@ bool placed_collide(const MountedRobot& a, const std::vector<Transform>& ta, con
     for (size_t j = 0; j < nb; ++j) {
       // Cheap rejections before the narrow phase: bounding spheres, then
       // capsules, then the separating axes of enclosing boxes (an arm's links
-      // are long and thin boxes: Scenario II's low level spent a quarter of
-      // its time, then a third, in FCL's box-box contact test; and a link
-      // passing above a pedestal is told apart from it by its height).
+      // are long and thin boxes, which bounding spheres enclose loosely, and
+      // FCL's box-box contact test is dear; and a link passing above a
+      // pedestal is told apart from it by its height).
       const double rb = b.radii()[j];
       if ((ta[i].translation() - tb[j].translation()).squaredNorm() > (ra + rb) * (ra + rb))
         continue;

@@ -221,8 +221,8 @@ void RobotModel::shape_transforms(const Config& q, const Transform& base,
   // Serial chain: frames[j] is joint j's frame after its rotation. The
   // products are written with fixed-size 3x3 matrices: Eigen's Isometry3d
   // product works on blocks of the 4x4 matrices, which GCC compiles to calls
-  // (forward kinematics was half of building an arm's roadmap). The same
-  // sums in the same order, so the same transforms.
+  // (and forward kinematics runs at every check of an arm's roadmap). The
+  // same sums in the same order, so the same transforms.
   thread_local std::vector<Rigid> frames;
   frames.resize(joints_.size());
   const Rigid root{base.linear(), base.translation()};

@@ -105,8 +105,7 @@ namespace {
 // order as if every motion had been checked before its state entered (the
 // states that fail would never have been there, and each heap's order among
 // the others is the same), while most generated states, never reaching
-// either top, are never checked (Scenario II, N = 8: about 15 motions were
-// checked per expansion, and checking was a third of the low level).
+// either top, are never checked.
 // Stays long: its heaps, state table and lazy checks share one loop whose order is the answer.
 SpaceTimeResult focal_search(const SpaceTimeQuery& q) {
   SpaceTimeResult result;

@@ -266,8 +266,7 @@ Plan read_plan(const json& j) {
 // A first pass over the JSON text, on nlohmann's SAX interface and before
 // the value is built: refuses a key given twice in one object and nesting
 // deeper than kMaxJsonDepth, with the key path. (The parser callback of
-// json::parse would do it while building, but took 20 s instead of 0.4 s on
-// a plan of 200,000 waypoints.)
+// json::parse could do it while building, but is far slower on large plans.)
 // Reads a text for the SAX pass, counting the lines it has consumed, so that
 // a duplicate key can name its line (nlohmann reports no position to SAX).
 class LineCountingIterator {

@@ -172,12 +172,10 @@ class RoadmapEnvironment {
   // focal mode, at the whole steps from it on while the two keep colliding
   // (up to planner.split_interval more) and at the conflict's sub-step: robots that
   // cross collide for several steps, and a constraint on one step only moves
-  // the collision to the next, one tree level per step (Scenario I, N = 64:
-  // 1 of 3 seeds solved within 60 s with one step, 3 of 3 with the
-  // interval). Each child still excludes the
-  // conflict found, so the search progresses, and focal mode's bound is the
-  // agents' shortest arrivals alone, which no split affects. The interval
-  // split is not complete (it drops plans where both robots deviate a little
+  // the collision to the next, one tree level per step. Each child still
+  // excludes the conflict found, so the search progresses, and focal mode's
+  // bound is the agents' shortest arrivals alone, which no split affects. The
+  // interval split is not complete (it drops plans where both robots deviate a little
   // within the interval), as the one-step split is not either: a tree that
   // runs out grows the roadmaps, and on fixed roadmaps the complete split
   // searches them (query_cbs_mp), so no request is wrongly found infeasible.
@@ -190,9 +188,9 @@ class RoadmapEnvironment {
   // none past that, or for the complete split and the one-step split. Every
   // weaker split still holds the conflict's sub-step, so each child still
   // excludes the conflict found. An interval can leave an agent that may not
-  // wait no first move at all (Scenario II: interlocked arms, where a
-  // neighbour sweeping in for 11 steps left both children without a path,
-  // and the roadmaps grew again and again around the same dead split).
+  // wait no first move at all (interlocked arms: a neighbour sweeping in over
+  // several steps can leave both children without a path), and growing the
+  // roadmaps does not revive a dead split; a weaker one can.
   std::optional<Conflict> weaker_conflict(const Conflict& c) const;
 
   // Agents i and j collide at sub-step k, at configurations p_i and p_j.
@@ -234,8 +232,8 @@ class RoadmapEnvironment {
   // The agent placed at whole step k (1..steps) of its motion u -> v, on
   // demand and kept for the query (its roadmaps stay fixed until the query
   // ends, and growth starts a new one): the focal count meets the same motions at
-  // many departure times and in many low-level calls (forward kinematics
-  // was a third of Scenario II's low level). Past kPlacedBudget placements
+  // many departure times and in many low-level calls, and an arm's forward
+  // kinematics is not cheap. Past kPlacedBudget placements
   // in all, they are computed each time instead.
   const PlacedRobot& motion_placed(size_t agent, int u, int v, int k, int steps);
 
@@ -250,8 +248,8 @@ class RoadmapEnvironment {
   // t >= from_start[v], so a departure at u that a walk from (v, t) makes is
   // at t + steps(v, u) >= from_start[v] + steps(v, u) >= from_start[u], and
   // latest_departure keeps, at every reachable state, the departures that
-  // count. Conflicts come early in a plan, so most of a large roadmap is skipped
-  // (Scenario II, 2 arms: this function was 90% of the certificate's time).
+  // count. Conflicts come early in a plan, so most of a large roadmap is
+  // skipped.
   std::vector<int> touch_departures(const TeamAgent& ta, const Constraint& c, bool allow_wait,
                                     std::vector<Transform>* tf) const;
 

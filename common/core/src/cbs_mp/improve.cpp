@@ -35,9 +35,9 @@ void improve_plan(Team& team, const Termination& stop, int rounds,
       }
       ++stats.improve_calls;
       const int hold = moving.rest_step(*ta.robot, ta.prm->roadmap().vertex(ta.goal));
-      // Most replans find nothing earlier (Scenario II, 4 arms, 60 seeds: 169
-      // of 182), and proving it checks every sub-step of every motion in
-      // reach: the whole-step screen proved 128 of them for a fraction of that.
+      // Most replans find nothing earlier, and proving it checks every
+      // sub-step of every motion in reach: the whole-step screen proves most
+      // of them for a fraction of that.
       if (!may_avoid(ta, moving, team.options().allow_wait, hold, arrival - 1, stop.fn())) {
         ++stats.improve_screened;
         continue;

@@ -221,8 +221,8 @@ long certify(Team& team, const Termination& stop, CbsMpStats& stats, const CbsMp
     // Focal mode asks for a plan, not a proof: no certificate. The bound is
     // the one every plan on these roadmaps obeys, each agent's fewest steps
     // from start to goal (summed, or the largest). A certificate of the
-    // complete split raises it little on crossings (Scenario I, N = 32: by
-    // 0.01 % in 256 nodes) and would take most of the request's time.
+    // complete split raises it little on crossings and would take most of
+    // the request's time.
     lower_bound = 0;
     for (const TeamAgent& ta : team.agents()) {
       const long alone = ta.prm->steps_to(ta.goal)->steps[static_cast<size_t>(ta.start)];

@@ -19,8 +19,8 @@ std::optional<RoadmapEnvironment::Conflict> RoadmapEnvironment::first_conflict(
   // A target conflict (as in MAPF's target reasoning): one robot already
   // rests at its goal and the other runs into it. The interval split would
   // only move the collision on by its interval, again and again, while the
-  // moving robot's detours lengthen (Scenario II, N = 8: a chain of more
-  // than ten nodes on one pair). Its split loses no plan: in any
+  // moving robot's detours lengthen (a long chain of nodes on one pair). Its
+  // split loses no plan: in any
   // conflict-free plan either the resting robot arrives after the
   // conflict's step, or it rests there from then on and the other avoids
   // it at its goal from the conflict on.
@@ -52,9 +52,8 @@ std::optional<RoadmapEnvironment::Conflict> RoadmapEnvironment::first_conflict(
     }
     // The one-step split holds every sub-step of the step; the interval's
     // its whole steps and the conflict's own sub-step, as every sub-step
-    // of up to 11 steps would make each motion check meet hundreds of
-    // constraints (four-arms, ECBS 1.5 / 1.5, seeds 1-3: 4.5 / 53 / 1.5 s
-    // with every sub-step, 1.5 / 4.0 / 0.6 s with these).
+    // of the interval's steps would make each motion check meet ten times
+    // as many constraints, and the arms' searches slow down with them.
     const long stride = interval_steps_ > 0 ? kSubsteps : 1;
     for (long k = out.window; k <= end; ++k) {
       if ((k - out.window) % stride != 0 && k != c->substep) continue;

@@ -8,10 +8,9 @@
 # CBS-MP solves it in focal mode: suboptimality 1.5 lets the tree expand, among
 # the nodes within 1.5 times the smallest bound, the one with the fewest
 # conflicts, and each split then constrains the pair's whole collision
-# interval (seeds 1-5: 0.1-0.8 s, seeds 2 and 5 after one roadmap growth). The exact
-# search (1.0) did not finish within 30 s on any of those seeds. The
-# conflict-tree limit is the paper's 16 (before the interval split it took 256
-# to solve all five seeds).
+# interval. The exact search (1.0), which splits one step at a time, is far
+# slower here. The conflict-tree limit is the paper's 16. Timings:
+# tests/bench/compare_algorithms.sh (docs/benchmarks.md).
 workspace:
   name: four-arm-cell
   bounds: {min: [0, 0, 0], max: [6, 6, 1.5]}

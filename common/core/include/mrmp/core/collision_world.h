@@ -21,7 +21,7 @@ class CollisionWorld {
   // The same, checking `stop` every few thousand obstacles: when it says
   // stop, the world is left incomplete (complete() false, and unusable).
   // With a `deadline`, the broadphase's bulk build (not interruptible, and
-  // measured to take about as long as making the obstacles' FCL objects) is
+  // estimated to take about as long as making the obstacles' FCL objects) is
   // not started when it would end past the deadline by that estimate: the
   // world is left incomplete instead.
   CollisionWorld(const Workspace& workspace, const std::function<bool()>& stop,

@@ -11,9 +11,9 @@ namespace mrmp {
 
 // The most configurations a motion check samples: a segment that would need
 // more (far-apart or non-finite endpoints, or a huge number of time steps) is
-// refused unchecked, as invalid. 2^20: a few seconds of validity checks and
-// ~40 MB of fractions and ranges for the one segment (2^24 was minutes and
-// 2 GB). With the resolution's floor (default_motion_resolution) a segment
+// refused unchecked, as invalid. 2^20: by estimate a few seconds of validity
+// checks and ~40 MB of fractions and ranges for the one segment. With the
+// resolution's floor (default_motion_resolution) a segment
 // across the whole workspace needs at most ~2^20 * (1 + pi reach/diagonal).
 constexpr long kMaxMotionChecks = 1L << 20;
 

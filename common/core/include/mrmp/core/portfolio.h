@@ -15,8 +15,7 @@
 // answer they get changes nothing. A plan of member 0 is the answer at once
 // (no other member is behind it); another member's, once member 0 has done
 // as much work, which takes as long as member 0 is slower per unit (work
-// leaves out lazy edge checks and growth: Scenario II N=8 seed 13 waited
-// 14 s).
+// leaves out lazy edge checks and growth, so the wait can be long).
 //
 // A member that has done `done` units without a plan finds one, if ever,
 // with at least done + 1 (the expansion that finds it counts one).

@@ -138,7 +138,8 @@ struct PrmOptions {
 // clearance from the obstacles, and the sampled configurations closer along
 // the segment than clearance / max_displacement(a, b) skip their obstacle
 // checks; where the clearance is too small they are checked as check_motion
-// checks them. Much faster among sparse obstacles (`mrmp bench prm`).
+// checks them. Among sparse obstacles most checks are skipped (the `prm` row
+// of docs/benchmarks.md compares the two).
 bool check_edge(const MotionValidator& motion, const Config& a, const Config& b, int steps,
                 bool certify = true);
 

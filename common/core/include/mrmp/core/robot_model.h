@@ -89,9 +89,9 @@ class RobotModel {
   std::vector<double> joint_reach_;  // furthest point moved by joint j from its axis origin
   // The fixed parts of shape_transforms, computed once: joints_[j].origin and
   // shapes_[i].shape.pose as transforms, and the joints' unit axes. Each
-  // Pose::transform costs three sine-cosine pairs, and forward kinematics
-  // ran it for every joint and shape at every call (profiled: Scenario II's
-  // low level spent over half its time in shape_transforms).
+  // Pose::transform costs three sine-cosine pairs, which forward kinematics
+  // would otherwise pay for every joint and shape at every call, and
+  // shape_transforms is on the arms' low-level hot path.
   std::vector<Vec3> unit_axis_;
   std::vector<Transform> shape_tf_;
   // The serial chain's products use these, the same transforms as a 3x3
