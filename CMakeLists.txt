@@ -24,9 +24,9 @@ endif()
 if(MRMP_SANITIZE)
   # Without use-after-scope instrumentation: with GCC it poisons the stack slot
   # of every Eigen temporary and stops Eigen's small functions from inlining,
-  # which made the kinematics behind every collision check
-  # (RobotModel::shape_transforms) and so the planner tests 2.5-6x slower than
-  # under the rest of ASan + UBSan. Every other ASan and UBSan check stays on.
+  # which slows the kinematics behind every collision check
+  # (RobotModel::shape_transforms), and so the planner tests, far more than
+  # the rest of ASan + UBSan. Every other ASan and UBSan check stays on.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-address-use-after-scope
                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -189,8 +189,7 @@ TEST(TeamThreads, RoadmapsBuiltAndGrownSideBySideAreTheOneThreadOnes) {
 // are put back, so the roadmaps end as the one-thread search leaves them
 // (edge for edge, in order), and the plan is the one-thread plan. Whether a
 // thrown-away child got as far as removing an edge depends on when it was
-// stopped (on an idle machine seeds 3 and 5 do, in a loaded CI run none
-// did), so the comparison holds on every run and covers the put-back when
+// stopped, so the comparison holds on every run and covers the put-back when
 // one happened; Roadmap.RestoredEdgesAreBackWhereTheyWere and
 // CbsConcurrent.ASiblingOfABypassIsAbandonedAndDiscarded cover the two
 // halves deterministically.
