@@ -17,7 +17,6 @@ COPY server /src/server
 COPY deploy /src/deploy
 COPY examples /src/examples
 COPY docs /src/docs
-COPY tests/CMakeLists.txt /src/tests/CMakeLists.txt
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release -DMRMP_BUILD_TESTS=OFF \
       -DMRMP_BUILD_BENCH=OFF -DCMAKE_INSTALL_PREFIX=/usr/local \
  && cmake --build /build -j"${JOBS}" --target mrmp mrmpd \

@@ -35,7 +35,7 @@ build_packages=(
   libeigen3-dev libfcl-dev libccd-dev libnanoflann-dev
   liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libassimp-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  libprotobuf-dev protobuf-compiler cyclonedds-dev
+  libprotobuf-dev protobuf-compiler cyclonedds-dev cyclonedds-tools
 )
 
 # What the two programs load at run time (dpkg -S of their ldd), and openssl
