@@ -7,6 +7,7 @@
 
 #include "mrmp/core/cbs_mp.h"
 #include "mrmp/core/planner.h"
+#include "mrmp/core/termination.h"
 #include "mrmp/io/scenario_writer.h"
 #include "service_util.h"
 
@@ -376,13 +377,19 @@ TEST_F(Service, DeadlineGivesTimeout) {
   client::TeamClient team;
   ASSERT_TRUE(team.wait_for_server(10s));
   constexpr double kLimit = 1.5;
-  // The limit plus patience: only a deadline that is not enforced at all fails.
-  auto status = team.wait(team.submit(long_request(kLimit)), kPatience + 2s);
+  // The planner's deadline: the limit, times MRMP_TEST_TIME_SCALE when a run
+  // shows that outcomes do not depend on the planner's speed.
+  const double deadline = kLimit * Termination::time_scale();
+  // The deadline plus patience: only a deadline that is not enforced fails.
+  const auto bound = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::duration<double>(deadline) + kPatience);
+  auto status = team.wait(team.submit(long_request(kLimit)), bound);
   ASSERT_TRUE(status) << "no final status\n" << daemon->log();
   EXPECT_EQ(status->state, mrmp_msg_STATE_FAILED);
   EXPECT_EQ(status->status, mrmp_msg_STATUS_TIMEOUT) << status->error_code;
-  // The daemon counts from the request's arrival: it cannot end sooner.
-  EXPECT_GE(status->elapsed_s, kLimit);
+  // The daemon counts from the request's arrival, before the planner's
+  // deadline starts: it cannot end sooner.
+  EXPECT_GE(status->elapsed_s, deadline);
   EXPECT_TRUE(daemon->running());
 }
 
@@ -396,11 +403,23 @@ TEST_F(Service, SigtermDuringPlanningExitsCleanlyWithAFinalStatus) {
   const std::string queued2 = team.submit(long_request(kUntilCancelled));
   const std::string queued3 = team.submit(long_request(kUntilCancelled));
   ASSERT_TRUE(wait_for_state(team, running, mrmp_msg_STATE_PLANNING, kPatience)) << daemon->log();
+  // Every request taken (queued or planning, two workers) before the signal:
+  // one still in transit would be dropped with the daemon's endpoints.
+  for (const std::string& id : {queued1, queued2, queued3}) {
+    ASSERT_TRUE(wait_for_status(
+        team, id,
+        [](const msg::RequestStatus& s) {
+          return s.state == mrmp_msg_STATE_QUEUED || s.state == mrmp_msg_STATE_PLANNING;
+        },
+        kPatience))
+        << id << "\n"
+        << daemon->log();
+  }
   daemon->signal(SIGTERM);
   EXPECT_EQ(daemon->wait_for(kPatience), 0) << daemon->log();
   for (const std::string& id : {running, queued1, queued2, queued3}) {
     auto status = team.wait(id, 10s);  // published before the daemon exited
-    ASSERT_TRUE(status) << id << " got no final status";
+    ASSERT_TRUE(status) << id << " got no final status\n" << daemon->log();
     EXPECT_EQ(status->state, mrmp_msg_STATE_CANCELLED) << id;
   }
   EXPECT_NE(daemon->log().find("stopped after"), std::string::npos);

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -176,19 +177,26 @@ class Service : public ::testing::Test {
     return std::make_unique<Process>(argv, (dir_ / log).string());
   }
 
-  // Follows `id` until its status is `state` (true), it is final in another
-  // state, or `timeout` passes (false). Returns as soon as the state is seen,
-  // so a generous timeout costs nothing on a fast machine.
-  static bool wait_for_state(client::TeamClient& team, const std::string& id,
-                             mrmp_msg_RequestState state, std::chrono::milliseconds timeout) {
+  // Follows `id` until a status satisfies `pred` (true), it is final without
+  // doing so, or `timeout` passes (false). Returns as soon as one does, so a
+  // generous timeout costs nothing on a fast machine.
+  static bool wait_for_status(client::TeamClient& team, const std::string& id,
+                              const std::function<bool(const msg::RequestStatus&)>& pred,
+                              std::chrono::milliseconds timeout) {
     bool seen = false;
     const auto end = Clock::now() + timeout;
     while (!seen && Clock::now() < end) {
-      auto status = team.wait(
-          id, 100ms, [&](const msg::RequestStatus& s) { seen = seen || s.state == state; });
+      auto status =
+          team.wait(id, 100ms, [&](const msg::RequestStatus& s) { seen = seen || pred(s); });
       if (status) return seen;  // final
     }
     return seen;
+  }
+  // The same until the status is `state`.
+  static bool wait_for_state(client::TeamClient& team, const std::string& id,
+                             mrmp_msg_RequestState state, std::chrono::milliseconds timeout) {
+    return wait_for_status(
+        team, id, [&](const msg::RequestStatus& s) { return s.state == state; }, timeout);
   }
 
   static msg::TeamRequest request_from(const Scenario& sc, double time_limit = 60.0) {
