@@ -22,9 +22,18 @@ void check_dds_environment();
 
 msg::WorkspaceSpec to_spec(const io::WorkspaceBundle& bundle);
 
-// Makes sure a live daemon serves `bundle`'s revision, publishing it when the
-// daemon lacks it. Returns an exit code (kExitOk on success) and prints why not.
+// Seconds `mrmp plan` and `mrmp workspace apply` wait, once a daemon is up,
+// for one that owns the workspace (reads its partition).
+constexpr double kDefaultOwnerTimeout = 3.0;
+
+// Makes sure the live daemon that owns `bundle`'s workspace serves its
+// revision, publishing it when that daemon lacks it. Waits `timeout` for any
+// daemon (kExitNoDaemon without one), then `owner_timeout` for the owner:
+// without one it prints unknown_workspace, puts the message in *unknown (when
+// given) and returns kExitBadInput. Returns an exit code (kExitOk on success)
+// and prints why not.
 int ensure_workspace(client::TeamClient& team, const io::WorkspaceBundle& bundle,
-                     std::chrono::milliseconds timeout);
+                     std::chrono::milliseconds timeout, std::chrono::milliseconds owner_timeout,
+                     std::string* unknown = nullptr);
 
 }  // namespace mrmp::cli

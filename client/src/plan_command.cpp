@@ -32,6 +32,7 @@ void print_summary(const Scenario& sc, const Plan& plan) {
   std::printf("status: %s   algorithm: %s   objective: %s\n", to_string(plan.status),
               to_string(plan.algorithm), to_string(plan.objective));
   if (plan.error) {
+  double owner_timeout = kDefaultOwnerTimeout;  // for a daemon that owns the workspace
     std::printf("error: %s: %s%s%s\n", plan.error->code.c_str(), plan.error->message.c_str(),
                 plan.error->agent.empty() ? "" : "  agent: ", plan.error->agent.c_str());
   }
@@ -74,7 +75,19 @@ int run_remote(const PlanArgs& args, const Scenario& sc, Plan* out) {
   }
   try {
     client::TeamClient team;
-    if (int rc = ensure_workspace(team, bundle, server_timeout); rc != kExitOk) return rc;
+    std::string unknown;
+    const int rc = ensure_workspace(
+        team, bundle, server_timeout,
+        std::chrono::milliseconds(static_cast<long>(args.owner_timeout * 1000)), &unknown);
+    if (!unknown.empty()) {
+      // No daemon reads the workspace's partition: the typed error, as a plan.
+      *out = failed_plan(Status::kInvalidRequest, PlanError{"unknown_workspace", unknown, ""});
+      out->algorithm = sc.planner.algorithm;
+      out->objective = sc.planner.objective;
+      out->time_step = sc.planner.time_step;
+      return kExitOk;
+    }
+    if (rc != kExitOk) return rc;
     const std::string id = team.submit(msg::team_request_for(sc), server_timeout);
     spdlog::info("request {} sent", id);
     const bool bar = args.progress && isatty(STDERR_FILENO);
@@ -230,5 +243,9 @@ void add_plan_command(CLI::App& app, int* exit_code) {
       ->check(CLI::PositiveNumber);
   cmd->callback([args, exit_code] { *exit_code = run_plan(*args); });
 }
+  cmd->add_option("--owner-timeout", args->owner_timeout,
+                  "seconds to wait, once a daemon is up, for one that owns the workspace; "
+                  "then unknown_workspace (default 3)")
+      ->check(CLI::NonNegativeNumber);
 
 }  // namespace mrmp::cli

@@ -42,11 +42,20 @@ int run_status(double timeout) {
     std::cerr << "mrmp status: no live mrmpd within " << timeout << " s\n";
     return kExitNoDaemon;
   }
+  // The other daemons of a sharded fleet are discovered within moments of the first.
+  std::this_thread::sleep_for(milliseconds(500));
+  if (auto all = team.servers(milliseconds(0)); all.size() > servers.size()) servers = all;
   for (const msg::ServerStatus& s : servers) {
     std::printf(
         "server %s  version %s  up %.0f s  workers %d (%d busy)  queue %d/%d  served %llu\n",
         s.server_id.c_str(), s.version.c_str(), s.uptime_s, s.workers, s.busy_workers,
         s.queue_depth, s.queue_capacity, static_cast<unsigned long long>(s.requests_served));
+    // Which workspaces it answers for: their partitions are the ones it reads.
+    std::string owns;
+    for (const std::string& w : s.owns) owns += (owns.empty() ? "" : ", ") + w;
+    std::printf("  owns %s\n", owns == "*"    ? "every workspace (*)"
+                               : owns.empty() ? "(not reported: an mrmpd before sharding)"
+                                              : owns.c_str());
     for (const msg::WorkspaceInfo& w : s.workspaces) {
       std::printf("  workspace %-24s revision %016llx  models:", w.name.c_str(),
                   static_cast<unsigned long long>(w.revision));
@@ -82,7 +91,15 @@ int run_watch(const std::string& robot, const std::string& workspace, double dur
   check_dds_environment();
   dds::Participant p;
   dds::Topic<mrmp_msg_RobotPlan> topic(p, dds::plan_qos());
-  dds::Reader<mrmp_msg_RobotPlan> reader(p, topic, dds::plan_qos());
+  // The workspace's partition, or every workspace's.
+  if (auto problem = workspace.empty() ? std::nullopt : dds::partition_problem(workspace)) {
+    std::cerr << "mrmp watch: invalid_identifier: workspace '" << workspace << "': " << *problem
+              << "\n";
+    return kExitBadInput;
+  }
+  dds::Subscriber in(p, {workspace.empty() ? std::string(dds::kEveryWorkspacePartition)
+                                           : dds::workspace_partition(workspace)});
+  dds::Reader<mrmp_msg_RobotPlan> reader(in, topic, dds::plan_qos());
   dds::WaitSet ws(p);
   dds::ReadCondition cond(reader);
   ws.attach(cond, 1);
@@ -120,7 +137,7 @@ int run_cancel(const std::string& id, double timeout) {
   return status->state == mrmp_msg_STATE_CANCELLED ? kExitOk : kExitNotSolved;
 }
 
-int run_apply(const std::string& file, double timeout) {
+int run_apply(const std::string& file, double timeout, double owner_timeout) {
   check_dds_environment();
   io::WorkspaceBundle bundle;
   try {
@@ -130,7 +147,8 @@ int run_apply(const std::string& file, double timeout) {
     return kExitBadInput;
   }
   client::TeamClient team;
-  if (int rc = ensure_workspace(team, bundle, ms(timeout)); rc != kExitOk) return rc;
+  if (int rc = ensure_workspace(team, bundle, ms(timeout), ms(owner_timeout)); rc != kExitOk)
+    return rc;
   std::printf("workspace %s revision %016llx served\n", bundle.name.c_str(),
               static_cast<unsigned long long>(bundle.revision));
   return kExitOk;
@@ -185,7 +203,14 @@ void add_service_commands(CLI::App& app, int* exit_code) {
   apply->add_option("--timeout", *apply_timeout, "time to wait (10, 10s)")
       ->transform(seconds_with_unit())
       ->capture_default_str();
-  apply->callback([=] { *exit_code = run_apply(*file, *apply_timeout); });
+  auto owner_timeout = std::make_shared<double>(kDefaultOwnerTimeout);
+  apply
+      ->add_option("--owner-timeout", *owner_timeout,
+                   "time to wait, once a daemon is up, for one that owns the workspace; then "
+                   "unknown_workspace (3, 3s)")
+      ->transform(seconds_with_unit())
+      ->capture_default_str();
+  apply->callback([=] { *exit_code = run_apply(*file, *apply_timeout, *owner_timeout); });
 }
 
 }  // namespace mrmp::cli

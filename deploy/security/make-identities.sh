@@ -151,15 +151,17 @@ if [[ "$old_governance" != "$governance" || ! -s "$out/governance.p7s" ]]; then
   sign "$out/governance.xml" "$out/governance.p7s"
 fi
 
-# One <publish> or <subscribe> rule: KIND TOPIC... (the default partition
-# only: mrmp uses no partitions).
+# One <publish> or <subscribe> rule: KIND TOPIC... in the default partition
+# and the workspaces' partitions (mrmp.ws.NAME; a daemon that owns every
+# workspace reads mrmp.ws.*, which the expression matches too).
 rule() {
   local kind=$1 t
   shift
   rule_xml+="
         <$kind><topics>"
   for t in "$@"; do rule_xml+="<topic>mrmp/$t</topic>"; done
-  rule_xml+="</topics><partitions><partition></partition></partitions></$kind>"
+  rule_xml+="</topics><partitions><partition></partition><partition>mrmp.ws.*</partition>"
+  rule_xml+="</partitions></$kind>"
 }
 # The rules of each role.
 declare -A rules
@@ -208,9 +210,11 @@ for name in "${names[@]}"; do
   elif [[ ! -f "$dir/role" ]]; then
     printf '%s\n' "$r" >"$dir/role"
   fi
-  # (Re)signed when missing or older than the certificate (a reissued identity).
+  # (Re)signed when missing, older than the certificate (a reissued identity)
+  # or granting other rules than the role's (partitions came with sharding).
   if [[ ! -s "$dir/permissions.p7s" || ! -s "$dir/permissions.xml" ||
-    "$dir/cert.pem" -nt "$dir/permissions.p7s" ]]; then
+    "$dir/cert.pem" -nt "$dir/permissions.p7s" ||
+    "$(<"$dir/permissions.xml")" != *"${rules[$r]}"* ]]; then
     printf '%s\n' '<?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">

@@ -4,10 +4,12 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 
+#include "mrmp/core/identifier.h"
 #include "state_dir.h"
 
 namespace mrmp::server {
@@ -54,6 +56,16 @@ bool read_service_field(DaemonConfig& c, const std::string& key, const YAML::Nod
     c.liveliness_lease_s = v.as<double>();
   } else if (key == "reuse_plans") {
     c.reuse_plans = v.as<bool>();
+  } else if (key == "owns") {
+    std::vector<std::string> names;
+    if (v.IsScalar()) {
+      names.push_back(v.as<std::string>());
+    } else if (v.IsSequence()) {
+      for (const auto& n : v) names.push_back(n.as<std::string>());
+    } else {
+      throw std::runtime_error("expected a list of workspace names, or \"*\"");
+    }
+    c.owns = checked_owns(names);
   } else {
     return false;
   }
@@ -144,6 +156,31 @@ DaemonConfig load_config(const std::string& path) {
     }
   }
   return c;
+}
+
+std::vector<std::string> checked_owns(const std::vector<std::string>& names) {
+  if (names.size() == 1 && names.front() == "*") return {};
+  std::vector<std::string> out;
+  for (const std::string& n : names) {
+    if (auto p = identifier_problem("owned workspace", n)) {
+      throw std::runtime_error(*p + (n == "*" ? " (\"*\" stands alone: every workspace)" : ""));
+    }
+    if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+  }
+  if (out.empty())
+    throw std::runtime_error("an empty list owns nothing; \"*\" owns every workspace");
+  if (out.size() > 64) throw std::runtime_error("at most 64 owned workspaces");
+  return out;
+}
+
+bool owns(const DaemonConfig& config, const std::string& workspace) {
+  return config.owns.empty() ||
+         std::find(config.owns.begin(), config.owns.end(), workspace) != config.owns.end();
+}
+
+std::vector<std::string> owns_for_status(const DaemonConfig& config) {
+  if (config.owns.empty()) return {"*"};
+  return config.owns;
 }
 
 DaemonConfig with_defaults(DaemonConfig c) {

@@ -31,7 +31,22 @@ struct DaemonConfig {
   // Answer a repeated request on unchanged roadmaps from the workspace's plan
   // memo (common/core/include/mrmp/core/plan_memo.h), kept in state_dir too.
   bool reuse_plans = true;
+  // The workspaces this daemon owns: it reads their partitions only and
+  // answers for them alone (sharding, idl/README.md "Partitions"). Empty:
+  // every workspace, in the wildcard partition mrmp.ws.*.
+  std::vector<std::string> owns;
 };
+
+// Checks and normalizes an owns list (config key `owns`, flag --owns): each
+// name an identifier, at most 64, duplicates dropped; "*" alone means every
+// workspace (the empty list). Throws std::runtime_error naming the problem.
+std::vector<std::string> checked_owns(const std::vector<std::string>& names);
+
+// Whether the daemon of `config` owns `workspace`.
+bool owns(const DaemonConfig& config, const std::string& workspace);
+
+// What mrmp/server_status shows as the daemon's `owns`: its list, or ["*"].
+std::vector<std::string> owns_for_status(const DaemonConfig& config);
 
 // Reads a daemon config file (YAML). Throws std::runtime_error naming the
 // file, the field and the problem.

@@ -17,6 +17,7 @@
 #include "intake_pipeline.h"
 #include "job.h"
 #include "mrmp/core/identifier.h"
+#include "mrmp/dds/partitions.h"
 #include "mrmp/store/roadmap_persistence.h"
 #include "publisher.h"
 #include "scheduler.h"
@@ -86,6 +87,9 @@ std::unique_ptr<store::RoadmapPersistence> open_store(const DaemonConfig& config
 struct Daemon::Impl {
   explicit Impl(DaemonConfig c);
 
+  // Why a sample naming `workspace` is refused by a daemon that does not own it.
+  std::string not_owned(const std::string& workspace) const;
+
   // I/O thread.
   void on_request(const msg::TeamRequest& r, const std::string& requester);
   void take_samples();
@@ -112,7 +116,7 @@ Daemon::Impl::Impl(DaemonConfig c)
     : config(with_defaults(std::move(c))),
       state_lock(config.state_dir, config.server_id),
       epoch(next_epoch(config.state_dir)),
-      dds(config.liveliness_lease_s),
+      dds(config.liveliness_lease_s, config.owns),
       persistence(open_store(config, epoch)),
       goals(config),
       publisher(config, epoch, dds),
@@ -135,6 +139,12 @@ void Daemon::Impl::on_request(const msg::TeamRequest& r, const std::string& requ
     spdlog::warn("request without a request_id from '{}' ignored", r.client_id);
     return;
   }
+  if (!owns(config, r.workspace)) {
+    // Only a sample written in an owned workspace's partition naming another
+    // workspace gets here: Cyclone routes every other one to its owner.
+    return publisher.reject(r, mrmp_msg_STATUS_INVALID_REQUEST,
+                            WireError{"unknown_workspace", not_owned(r.workspace), ""});
+  }
   if (scheduler.contains(r.request_id)) {
     spdlog::warn("request {} is already queued or running; the duplicate is ignored", r.request_id);
     return;
@@ -148,6 +158,13 @@ void Daemon::Impl::on_request(const msg::TeamRequest& r, const std::string& requ
   scheduler.enqueue(std::move(job));
 }
 
+std::string Daemon::Impl::not_owned(const std::string& workspace) const {
+  std::string list;
+  for (const std::string& w : config.owns) list += (list.empty() ? "" : ", ") + w;
+  return "mrmpd " + config.server_id + " does not own workspace '" + workspace + "' (it owns " +
+         list + "); the sample came in another workspace's partition";
+}
+
 void Daemon::Impl::publish_server_status() {
   msg::ServerStatus s;
   s.server_id = config.server_id;
@@ -158,6 +175,7 @@ void Daemon::Impl::publish_server_status() {
   s.workers = config.workers;
   s.busy_workers = scheduler.busy_workers();
   s.requests_served = scheduler.served();
+  s.owns = owns_for_status(config);
   workspaces.publish_info([&](std::vector<msg::WorkspaceInfo> info) {
     s.workspaces = std::move(info);
     publisher.publish_server_status(s);
@@ -177,7 +195,16 @@ void Daemon::Impl::take_samples() {
   });
   dds.goal_reader.take([&](const mrmp_msg_RobotGoal& m, const dds_sample_info_t&) {
     guarded(
-        "robot goal", [&] { goals.on_goal(msg::from_msg(m)); },
+        "robot goal",
+        [&] {
+          msg::RobotGoal g = msg::from_msg(m);
+          if (!owns(config, g.workspace)) {
+            spdlog::warn("robot goal {}/{} dropped: {}", bounded(m.workspace), bounded(m.robot),
+                         not_owned(bounded(m.workspace)));
+            return;
+          }
+          goals.on_goal(g);
+        },
         [&](const std::string& code, const std::string& message) {
           spdlog::error("robot goal {}/{} dropped: {}: {}", bounded(m.workspace), bounded(m.robot),
                         code, message);
@@ -237,6 +264,11 @@ void Daemon::run(const std::atomic<bool>& stop) {
   waitset.attach(c_ping, 5);
   spdlog::info("mrmpd {} serving: {} workspaces, {} workers, queue of {}", d.config.server_id,
                d.workspaces.size(), d.config.workers, d.config.queue_capacity);
+  std::string owned;
+  for (const std::string& w : owns_for_status(d.config)) owned += (owned.empty() ? "" : ", ") + w;
+  spdlog::info("mrmpd {} owns {} (partitions {})", d.config.server_id, owned,
+               d.config.owns.empty() ? dds::kEveryWorkspacePartition
+                                     : std::string(dds::kWorkspacePartitionPrefix) + "<name>");
   d.publish_server_status();
   auto next_status = Clock::now();
   auto next_progress = Clock::now();

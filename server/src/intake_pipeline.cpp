@@ -26,6 +26,11 @@ IntakePipeline::IntakePipeline(const DaemonConfig& config, Workspaces& workspace
 void IntakePipeline::reload_saved_workspaces() {
   std::vector<std::string> errors;
   for (const msg::WorkspaceSpec& spec : saved_workspaces(config_.state_dir, &errors)) {
+    if (!owns(config_, spec.workspace)) {
+      spdlog::info("saved workspace '{}' not reloaded: this daemon does not own it",
+                   spec.workspace);
+      continue;
+    }
     if (workspaces_.contains(spec.workspace)) {
       spdlog::info("saved workspace '{}' not reloaded: a workspace file of the config has it",
                    spec.workspace);
@@ -49,12 +54,21 @@ bool IntakePipeline::add_workspace(Scenario sc, uint64_t revision, const std::st
     spdlog::info("workspace '{}': {} stored roadmaps loaded, {} vertices", name, loaded,
                  state->roadmaps.total_vertices());
   }
+  // Its partition's writers before it shows as served: a client that sees
+  // it on mrmp/server_status finds them.
+  publisher_.open_workspace(name);
   workspaces_.put(std::move(state), origin);
   return true;
 }
 
 void IntakePipeline::load_workspace_file(const std::string& path) {
   Scenario sc = server::load_workspace_file(path, config_.intake);
+  if (!owns(config_, sc.workspace.name)) {
+    // One workspace list may serve every shard: each takes the ones it owns.
+    spdlog::info("workspace file {}: workspace '{}' is not owned by this daemon; not served", path,
+                 sc.workspace.name);
+    return;
+  }
   io::WorkspaceBundle b = io::read_bundle(path, false);  // its files were confined above
   if (!add_workspace(std::move(sc), b.revision, path)) {
     throw std::runtime_error(path + ": more workspaces than max_workspaces (" +
@@ -67,6 +81,13 @@ void IntakePipeline::on_workspace_sample(const mrmp_msg_WorkspaceSpec& m) {
   const std::string name = m.workspace;
   if (auto p = identifier_problem("workspace", name)) {
     return publisher_.workspace_failed(name, m.revision, "invalid_identifier", *p);
+  }
+  if (!owns(config_, name)) {
+    // Written in an owned workspace's partition, naming another workspace.
+    return publisher_.workspace_failed(name, m.revision, "unknown_workspace",
+                                       "mrmpd " + config_.server_id + " does not own workspace '" +
+                                           name +
+                                           "'; the sample came in another workspace's partition");
   }
   const size_t bytes = sample_bytes(m);
   if (bytes > config_.intake.max_workspace_bytes) {

@@ -33,7 +33,7 @@ class IntakePipeline {
   IntakePipeline& operator=(const IntakePipeline&) = delete;
 
   // A workspace file of the config; throws on a bad file or past
-  // max_workspaces.
+  // max_workspaces. A workspace this daemon does not own is skipped (logged).
   void load_workspace_file(const std::string& path);
   // The workspaces saved in the state dir, but those a workspace file gave.
   void reload_saved_workspaces();

@@ -1,4 +1,4 @@
-// mrmpd [--config FILE] [--workspace FILE]... [--state-dir DIR]
+// mrmpd [--config FILE] [--workspace FILE]... [--state-dir DIR] [--owns NAME[,NAME...]]
 // DDS settings come from CYCLONEDDS_URI (deploy/cyclonedds-*.xml).
 #include <spdlog/spdlog.h>
 
@@ -45,6 +45,11 @@ int main(int argc, char** argv) {
   app.add_flag("--no-plan-reuse", no_plan_reuse,
                "search every request again, even a repeat on unchanged roadmaps");
   app.add_option("--batch-window", batch_window, "auto mode batching window in seconds (0.5)");
+  std::vector<std::string> owned;
+  app.add_option("--owns", owned,
+                 "the workspaces this daemon owns (sharding): NAME[,NAME...], or '*' for every "
+                 "workspace (the default)")
+      ->delimiter(',');
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -63,6 +68,7 @@ int main(int argc, char** argv) {
     if (batch_window >= 0) config.batch_window_s = batch_window;
     if (max_tree_memory > 0) config.limits.max_tree_memory_mb = max_tree_memory;
     if (no_plan_reuse) config.reuse_plans = false;
+    if (!owned.empty()) config.owns = mrmp::server::checked_owns(owned);
     const char* uri = std::getenv("CYCLONEDDS_URI");
     if (uri && std::string(uri).find("secure") == std::string::npos &&
         std::string(uri).find("loopback") == std::string::npos) {

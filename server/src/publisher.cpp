@@ -2,20 +2,55 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "mrmp/core/identifier.h"
+#include "mrmp/dds/partitions.h"
 
 namespace mrmp::server {
 
+Publisher::WorkspaceWriters::WorkspaceWriters(Endpoints& dds, const std::string& workspace)
+    : publisher(dds.participant, {dds::workspace_partition(workspace)}),
+      plan(publisher, dds.plan_topic, dds::plan_qos()),
+      status(publisher, dds.status_topic, dds::request_status_qos()) {}
+
 Publisher::Publisher(const DaemonConfig& config, uint64_t epoch, Endpoints& dds)
-    : config_(config), epoch_(epoch), dds_(dds) {}
+    : config_(config), epoch_(epoch), dds_(dds) {
+  for (const std::string& w : config.owns) open_workspace(w);
+}
+
+void Publisher::open_workspace(const std::string& workspace) {
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  if (writers_.count(workspace)) return;
+  writers_.emplace(workspace, std::make_unique<WorkspaceWriters>(dds_, workspace));
+  spdlog::debug("writers of workspace '{}' in partition {}", workspace,
+                dds::workspace_partition(workspace));
+}
+
+const Publisher::WorkspaceWriters* Publisher::writers_of(const std::string& workspace) const {
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  auto it = writers_.find(workspace);
+  return it == writers_.end() ? nullptr : it->second.get();
+}
+
+const dds::Writer<mrmp_msg_RequestStatus>& Publisher::status_writer_of(
+    const std::string& workspace) const {
+  const WorkspaceWriters* w = writers_of(workspace);
+  return w ? w->status : dds_.global_status_writer;
+}
 
 void Publisher::publish_plans(Job& job, const Plan& plan) {
   // An invalid request from a planner front end never reaches the robots'
   // plan topics, so their previous plans stay. Every other outcome, and any
   // outcome of a request built from the robots' own goals, tells each robot.
   if (plan.status == Status::kInvalidRequest && !job.from_robot_goals) return;
+  const WorkspaceWriters* writers = writers_of(job.workspace_name);
+  if (!writers) {
+    spdlog::error("plans of {}: workspace '{}' has no partition writer", job.request_id,
+                  job.workspace_name);
+    return;
+  }
   for (const Agent& a : job.scenario.agents) {
     msg::RobotPlan rp;
     rp.workspace = job.workspace_name;
@@ -45,7 +80,7 @@ void Publisher::publish_plans(Job& job, const Plan& plan) {
     rp.roadmap_vertices = v == plan.stats.roadmap_vertices.end() ? 0 : v->second;
     try {
       auto m = msg::to_msg(rp);
-      dds_return_t rc = dds_.plan_writer.try_write(m.get());
+      dds_return_t rc = writers->plan.try_write(m.get());
       if (rc < 0) spdlog::error("plan of {}: write failed: {}", a.id, dds_strretcode(rc));
     } catch (const std::length_error& e) {
       spdlog::error("plan of {} does not fit the wire type: {}", a.id, e.what());
@@ -116,14 +151,14 @@ void Publisher::publish_progress(const std::vector<std::shared_ptr<Job>>& jobs) 
 void Publisher::publish_status(const msg::RequestStatus& s) {
   try {
     auto m = msg::to_msg(s);
-    dds_return_t rc = dds_.status_writer.try_write(m.get());
+    dds_return_t rc = status_writer_of(s.workspace).try_write(m.get());
     if (rc < 0) spdlog::error("status of {}: write failed: {}", s.request_id, dds_strretcode(rc));
   } catch (const std::length_error& e) {
     spdlog::error("status of {} does not fit the wire type: {}", s.request_id, e.what());
   }
   if (s.final()) {
     std::lock_guard<std::mutex> lock(finished_mutex_);
-    finished_statuses_.emplace_back(Clock::now(), s.request_id);
+    finished_statuses_.push_back(Finished{Clock::now(), s.request_id, s.workspace});
   }
 }
 
@@ -171,17 +206,24 @@ void Publisher::expire_statuses() {
   const auto now = Clock::now();
   std::lock_guard<std::mutex> lock(finished_mutex_);
   while (!finished_statuses_.empty() &&
-         seconds_between(finished_statuses_.front().first, now) > config_.status_retention_s) {
+         seconds_between(finished_statuses_.front().at, now) > config_.status_retention_s) {
     mrmp_msg_RequestStatus key{};
-    msg::set(key.request_id, finished_statuses_.front().second, "request_id");
-    dds_.status_writer.unregister(key);
+    msg::set(key.request_id, finished_statuses_.front().request_id, "request_id");
+    status_writer_of(finished_statuses_.front().workspace).unregister(key);
     finished_statuses_.pop_front();
   }
 }
 
 void Publisher::wait_for_acks() {
-  dds_wait_for_acks(dds_.status_writer.get(), DDS_SECS(2));
-  dds_wait_for_acks(dds_.plan_writer.get(), DDS_SECS(2));
+  // Two seconds in all: the participant's writers (every partition's) at once.
+  dds_wait_for_acks(dds_.global_status_writer.get(), DDS_SECS(1));
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  const dds_time_t until = dds_time() + DDS_SECS(1);
+  for (const auto& [name, w] : writers_) {
+    const dds_duration_t left = std::max<dds_duration_t>(0, until - dds_time());
+    dds_wait_for_acks(w->status.get(), left);
+    dds_wait_for_acks(w->plan.get(), left);
+  }
 }
 
 }  // namespace mrmp::server

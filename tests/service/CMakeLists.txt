@@ -34,3 +34,15 @@ target_compile_definitions(mrmp_hostile_service_tests PRIVATE
 add_dependencies(mrmp_hostile_service_tests mrmpd mrmp)
 gtest_discover_tests(mrmp_hostile_service_tests TEST_PREFIX "service.hostile." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900 LABELS "service;hostile")
+
+# Issue 28: shards owning different workspaces (a DDS partition each), and one
+# daemon's answer per request when two answer; several daemons per test.
+add_executable(mrmp_shard_tests shard_test.cpp)
+target_link_libraries(mrmp_shard_tests PRIVATE mrmp_client mrmp_io GTest::gtest GTest::gtest_main)
+target_compile_options(mrmp_shard_tests PRIVATE ${MRMP_WARNINGS})
+target_compile_definitions(mrmp_shard_tests PRIVATE
+  MRMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MRMP_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  MRMPD_PATH="$<TARGET_FILE:mrmpd>" MRMP_PATH="$<TARGET_FILE:mrmp>")
+add_dependencies(mrmp_shard_tests mrmpd mrmp)
+gtest_discover_tests(mrmp_shard_tests TEST_PREFIX "service.shard." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 300 LABELS service)

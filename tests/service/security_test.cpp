@@ -84,11 +84,12 @@ struct Attempt {
   std::unique_ptr<dds::Topic<T>> topic;
   std::unique_ptr<dds::Writer<T>> writer;
   uint32_t matched = 0;
-  Attempt(const dds::Participant& p, const dds::Qos& qos) {
+  // `parent`: the participant (the default partition) or a publisher.
+  Attempt(const dds::Participant& p, const dds::Entity& parent, const dds::Qos& qos) {
     const char* name = dds::TopicTraits<T>::name();
     try {
       topic = std::make_unique<dds::Topic<T>>(p, qos);
-      writer = std::make_unique<dds::Writer<T>>(p, *topic, qos);
+      writer = std::make_unique<dds::Writer<T>>(parent, *topic, qos);
       std::printf("writer %s: ok\n", name);
     } catch (const dds::DdsError& e) {
       std::printf("writer %s: %s (%s)\n", name, outcome(e.code()), topic ? "writer" : "topic");
@@ -125,9 +126,19 @@ int intruder_main(int argc, char** argv) {
     dds::Participant p;
     std::printf("participant: ok\n");
     std::fflush(stdout);
-    Attempt<mrmp_msg_WorkspaceSpec> ws(p, dds::workspace_qos());
-    Attempt<mrmp_msg_CancelRequest> cn(p, dds::cancel_qos());
-    Attempt<mrmp_msg_RobotPlan> pl(p, dds::plan_qos());
+    // Workspaces and plans in the partitions of the workspaces they name,
+    // where daemons and robots read; the cancel in the default partition.
+    std::vector<std::string> partitions;
+    for (const std::string& file : workspaces)
+      partitions.push_back(dds::workspace_partition(io::read_bundle(file).name));
+    if (!tamper.empty())
+      partitions.push_back(dds::workspace_partition(io::read_bundle(tamper).name));
+    if (!plan.empty())
+      partitions.push_back(dds::workspace_partition(plan.substr(0, plan.find('/'))));
+    dds::Publisher in_workspaces(p, partitions);
+    Attempt<mrmp_msg_WorkspaceSpec> ws(p, in_workspaces, dds::workspace_qos());
+    Attempt<mrmp_msg_CancelRequest> cn(p, p, dds::cancel_qos());
+    Attempt<mrmp_msg_RobotPlan> pl(p, in_workspaces, dds::plan_qos());
     auto track = [&] {
       ws.track();
       cn.track();

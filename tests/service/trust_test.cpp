@@ -204,8 +204,10 @@ TEST_F(Trust, OversizeWorkspacesAndOutOfRangeOptionsGetTheirCodes) {
     auto m = msg::to_msg(spec);
     spec.files.clear();
     dds::Topic<mrmp_msg_WorkspaceSpec> topic(team.participant(), dds::workspace_qos());
+    // In the workspace's partition, where the daemon reads.
+    dds::Publisher in_partition(team.participant(), {dds::workspace_partition("huge")});
     dds::Writer<mrmp_msg_WorkspaceSpec> writer(
-        team.participant(), topic,
+        in_partition, topic,
         dds::Qos(dds::workspace_qos()).reliable(std::chrono::milliseconds(60000)));
     const auto end = Clock::now() + 10s;
     while (writer.matched() == 0 && Clock::now() < end) std::this_thread::sleep_for(10ms);

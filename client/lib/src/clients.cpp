@@ -24,6 +24,23 @@ bool poll_until(milliseconds timeout, F&& done) {
 
 }  // namespace
 
+bool FirstAnswer::accept(const std::string& key, const std::string& server_id) {
+  auto it = server_.find(key);
+  if (it != server_.end()) return it->second == server_id;
+  server_.emplace(key, server_id);
+  order_.push_back(key);
+  while (order_.size() > capacity_) {
+    server_.erase(order_.front());
+    order_.pop_front();
+  }
+  return true;
+}
+
+std::string FirstAnswer::server_of(const std::string& key) const {
+  auto it = server_.find(key);
+  return it == server_.end() ? std::string() : it->second;
+}
+
 std::string make_id(const std::string& prefix) {
   static std::atomic<long> counter{0};
   char host[128] = {0};
@@ -46,8 +63,10 @@ RobotClient::RobotClient(std::string workspace, std::string robot)
       participant_(),
       goal_topic_(participant_, dds::robot_goal_qos()),
       plan_topic_(participant_, dds::plan_qos()),
-      goal_writer_(participant_, goal_topic_, dds::robot_goal_qos()),
-      plan_reader_(participant_, plan_topic_, dds::plan_qos()) {
+      publisher_(participant_, {dds::workspace_partition(workspace_)}),
+      subscriber_(participant_, {dds::workspace_partition(workspace_)}),
+      goal_writer_(publisher_, goal_topic_, dds::robot_goal_qos()),
+      plan_reader_(subscriber_, plan_topic_, dds::plan_qos()) {
   thread_ = std::thread([this] {
     dds::WaitSet ws(participant_);
     dds::ReadCondition cond(plan_reader_);
@@ -102,10 +121,16 @@ void RobotClient::publish_goal(const std::string& model, const Config& start, co
   goal_writer_.write(m.get());
 }
 
-bool RobotClient::accepts(const msg::RobotPlan& p) const {
+bool RobotClient::accepts(const msg::RobotPlan& p) {
   // After a goal, only a plan of the request that answered it: a plan for an
   // earlier goal, delivered late, never replaces it.
   if (goal_published_ && p.goal_sequence != sequence_) return false;
+  // One daemon's answer to each goal (to each request before a goal): a
+  // second daemon that also planned it is ignored, so the robot never mixes
+  // plans of one team made on two daemons' roadmaps.
+  const std::string key =
+      goal_published_ ? "goal:" + std::to_string(p.goal_sequence) : "request:" + p.request_id;
+  if (!answers_.accept(key, p.server_id)) return false;
   if (!latest_) return true;
   if (goal_published_ && latest_->goal_sequence != sequence_) return true;
   // Revisions rise on one daemon's state dir across its restarts (the epoch
@@ -148,26 +173,77 @@ TeamClient::TeamClient(std::string client_id)
       status_reader_(participant_, status_topic_, dds::request_status_qos()),
       // The reader asks for no liveliness lease of its own: any lease a daemon offers matches.
       server_reader_(participant_, server_topic_,
-                     dds::Qos().reliable().transient_local().keep_last(1)),
-      // Deeper than the writer's KEEP_LAST 1: plans of this client's requests
-      // must not be replaced by a later request's plans for the same robots
-      // before they are read (history depth is not a request/offer policy).
-      plan_reader_(participant_, plan_topic_, dds::plan_qos().keep_last(256)) {}
+                     dds::Qos().reliable().transient_local().keep_last(1)) {}
 
 TeamClient::~TeamClient() = default;
 
+TeamClient::Link::Link(const dds::Participant& p, const std::string& partition,
+                       const dds::Topic<mrmp_msg_RequestStatus>& status_topic,
+                       const dds::Topic<mrmp_msg_RobotPlan>& plan_topic)
+    : publisher(p, {partition}),
+      subscriber(p, {partition}),
+      status(subscriber, status_topic, dds::request_status_qos()),
+      // Deeper than the writer's KEEP_LAST 1: plans of this client's requests
+      // must not be replaced by a later request's plans for the same robots
+      // before they are read (history depth is not a request/offer policy).
+      plan(subscriber, plan_topic, dds::plan_qos().keep_last(256)) {}
+
+TeamClient::Link& TeamClient::link(const std::string& workspace) {
+  auto it = links_.find(workspace);
+  if (it != links_.end()) return *it->second;
+  const std::string partition =
+      workspace.empty() ? dds::kEveryWorkspacePartition : dds::workspace_partition(workspace);
+  auto made = std::make_unique<Link>(participant_, partition, status_topic_, plan_topic_);
+  return *links_.emplace(workspace, std::move(made)).first->second;
+}
+
+// Created on first use: under DDS Security a robot's identity may not write
+// these topics, and reading status needs none of them.
+const dds::Writer<mrmp_msg_TeamRequest>& TeamClient::request_writer(Link& l) {
+  if (!request_topic_) {
+    request_topic_ =
+        std::make_unique<dds::Topic<mrmp_msg_TeamRequest>>(participant_, dds::team_request_qos());
+  }
+  if (!l.request) {
+    l.request = std::make_unique<dds::Writer<mrmp_msg_TeamRequest>>(l.publisher, *request_topic_,
+                                                                    dds::team_request_qos());
+  }
+  return *l.request;
+}
+
+const dds::Writer<mrmp_msg_WorkspaceSpec>& TeamClient::workspace_writer(Link& l) {
+  if (!workspace_topic_) {
+    workspace_topic_ =
+        std::make_unique<dds::Topic<mrmp_msg_WorkspaceSpec>>(participant_, dds::workspace_qos());
+  }
+  if (!l.workspace) {
+    l.workspace = std::make_unique<dds::Writer<mrmp_msg_WorkspaceSpec>>(
+        l.publisher, *workspace_topic_, dds::workspace_qos());
+  }
+  return *l.workspace;
+}
+
+void TeamClient::take_status(const mrmp_msg_RequestStatus& m) {
+  msg::RequestStatus s = msg::from_msg(m);
+  // One daemon's answer per request: another daemon's statuses are ignored.
+  if (!answers_.accept(s.request_id, s.server_id)) return;
+  auto it = statuses_.find(s.request_id);
+  // A final status is never replaced by an older progress update.
+  if (it != statuses_.end() && it->second.final() && !s.final()) return;
+  statuses_[s.request_id] = std::move(s);
+}
+
 void TeamClient::drain() {
-  status_reader_.take([&](const mrmp_msg_RequestStatus& m, const dds_sample_info_t&) {
-    msg::RequestStatus s = msg::from_msg(m);
-    auto it = statuses_.find(s.request_id);
-    // A final status is never replaced by an older progress update.
-    if (it != statuses_.end() && it->second.final() && !s.final()) return;
-    statuses_[s.request_id] = std::move(s);
-  });
-  plan_reader_.take([&](const mrmp_msg_RobotPlan& m, const dds_sample_info_t&) {
-    msg::RobotPlan p = msg::from_msg(m);
-    plans_[{p.request_id, p.robot}] = std::move(p);
-  });
+  auto status = [&](const mrmp_msg_RequestStatus& m, const dds_sample_info_t&) { take_status(m); };
+  status_reader_.take(status);
+  for (auto& [name, l] : links_) {
+    l->status.take(status);
+    l->plan.take([&](const mrmp_msg_RobotPlan& m, const dds_sample_info_t&) {
+      msg::RobotPlan p = msg::from_msg(m);
+      if (!answers_.accept(p.request_id, p.server_id)) return;
+      plans_[{p.request_id, p.robot}] = std::move(p);
+    });
+  }
 }
 
 std::vector<msg::ServerStatus> TeamClient::servers(milliseconds timeout) {
@@ -201,12 +277,34 @@ std::optional<msg::ServerStatus> TeamClient::wait_for_server(const std::string& 
   return found;
 }
 
+std::optional<msg::ServerStatus> TeamClient::wait_for_owner(const std::string& workspace,
+                                                            milliseconds timeout) {
+  const auto& writer = request_writer(link(workspace));
+  std::optional<msg::ServerStatus> found;
+  poll_until(timeout, [&] {
+    // A live daemon (its server_status alive) whose request reader is in the
+    // partition: a daemon that was killed stays matched until its lease ends.
+    const auto readers = dds::matched_reader_participants(writer.get());
+    server_reader_.read([&](const mrmp_msg_ServerStatus& m, const dds_sample_info_t& info) {
+      if (found || info.instance_state != DDS_IST_ALIVE) return;
+      const std::string p =
+          dds::participant_of_publication(server_reader_.get(), info.publication_handle);
+      if (!p.empty() && readers.count(p)) found = msg::from_msg(m);
+    });
+    return found.has_value();
+  });
+  return found;
+}
+
 std::optional<std::string> TeamClient::apply_workspace(const msg::WorkspaceSpec& spec,
                                                        milliseconds timeout) {
+  if (auto p = dds::partition_problem(spec.workspace)) return "invalid_identifier: " + *p;
   auto m = msg::to_msg(spec);
-  const auto& writer = workspace_writer_.get(participant_, dds::workspace_qos());
-  if (!poll_until(timeout, [&] { return writer.matched() > 0; }))
-    return "no daemon subscribes to mrmp/workspace";
+  const auto& writer = workspace_writer(link(spec.workspace));
+  if (!poll_until(timeout, [&] { return writer.matched() > 0; })) {
+    return "unknown_workspace: no daemon owns workspace '" + spec.workspace +
+           "' (none reads partition " + dds::workspace_partition(spec.workspace) + ")";
+  }
   writer.write(m.get());
   // The daemon's status key for a workspace, cut to the wire's 64 characters.
   const std::string tag = ("workspace:" + spec.workspace).substr(0, 64);
@@ -239,28 +337,15 @@ std::string TeamClient::submit(msg::TeamRequest request, milliseconds match_time
   if (request.request_id.empty()) request.request_id = make_id("req");
   request.client_id = client_id_;
   auto m = msg::to_msg(request);
-  // A live daemon (its server_status alive) must read the request and write
-  // the status: a daemon that was killed stays matched until its lease ends,
-  // and a request sent only to it would be lost.
-  const auto& request_writer = request_writer_.get(participant_, dds::team_request_qos());
-  auto live_daemon_matched = [&] {
-    std::set<std::string> live;
-    server_reader_.read([&](const mrmp_msg_ServerStatus&, const dds_sample_info_t& info) {
-      if (info.instance_state == DDS_IST_ALIVE)
-        live.insert(dds::participant_of_publication(server_reader_.get(), info.publication_handle));
-    });
-    const auto readers = dds::matched_reader_participants(request_writer.get());
-    const auto writers = dds::matched_writer_participants(status_reader_.get());
-    for (const std::string& p : live) {
-      if (!p.empty() && readers.count(p) && writers.count(p)) return true;
-    }
-    return false;
-  };
-  if (!poll_until(match_timeout, live_daemon_matched)) {
-    throw std::runtime_error("no daemon matched mrmp/team_request within " +
+  // The owner must be live and read the request in the workspace's partition:
+  // a request sent only to a killed daemon would be lost.
+  if (!wait_for_owner(request.workspace, match_timeout)) {
+    throw std::runtime_error("no live daemon reads mrmp/team_request in partition " +
+                             dds::workspace_partition(request.workspace) + " within " +
                              std::to_string(match_timeout.count()) + " ms");
   }
-  request_writer.write(m.get());
+  request_workspace_[request.request_id] = request.workspace;
+  request_writer(link(request.workspace)).write(m.get());
   return request.request_id;
 }
 
@@ -268,9 +353,13 @@ std::optional<msg::RequestStatus> TeamClient::wait(
     const std::string& request_id, milliseconds timeout,
     const std::function<void(const msg::RequestStatus&)>& on_status) {
   std::optional<msg::RequestStatus> last;
+  // Its workspace's partition, or every one's for a request sent by another client.
+  auto sent = request_workspace_.find(request_id);
+  Link& l = link(sent == request_workspace_.end() ? "" : sent->second);
   dds::WaitSet ws(participant_);
-  dds::ReadCondition cond(status_reader_);
+  dds::ReadCondition cond(status_reader_), in_partition(l.status);
   ws.attach(cond, 1);
+  ws.attach(in_partition, 2);
   const auto deadline = Clock::now() + timeout;
   while (Clock::now() < deadline) {
     drain();

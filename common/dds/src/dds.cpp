@@ -66,8 +66,23 @@ Qos& Qos::liveliness_automatic(std::chrono::milliseconds lease) {
   return *this;
 }
 
+Qos& Qos::partitions(const std::vector<std::string>& names) {
+  std::vector<const char*> ps;
+  for (const std::string& n : names) ps.push_back(n.c_str());
+  dds_qset_partition(qos_, static_cast<uint32_t>(ps.size()), ps.empty() ? nullptr : ps.data());
+  return *this;
+}
+
 Participant::Participant(dds_domainid_t domain)
     : Entity(check(dds_create_participant(domain, nullptr, nullptr), "create participant")) {}
+
+Publisher::Publisher(const Participant& p, const std::vector<std::string>& partitions)
+    : Entity(check(dds_create_publisher(p.get(), Qos().partitions(partitions).get(), nullptr),
+                   "create publisher")) {}
+
+Subscriber::Subscriber(const Participant& p, const std::vector<std::string>& partitions)
+    : Entity(check(dds_create_subscriber(p.get(), Qos().partitions(partitions).get(), nullptr),
+                   "create subscriber")) {}
 
 uint32_t publication_matched(dds_entity_t writer) {
   dds_publication_matched_status_t st{};

@@ -237,6 +237,7 @@ ServerStatus from_msg(const mrmp_msg_ServerStatus& m) {
     info.name = w.name;
     info.revision = w.revision;
     info.models = to_ids(w.models);
+  s.owns = to_ids(m.owns);
     for (uint32_t j = 0; j < w.roadmaps._length; ++j) {
       const mrmp_msg_RoadmapInfo& r = w.roadmaps._buffer[j];
       info.roadmaps.push_back(RoadmapInfo{r.key, static_cast<long>(r.vertices),
@@ -450,6 +451,8 @@ Message<mrmp_msg_WorkspaceSpec> to_msg(const WorkspaceSpec& v) {
     set(f.path, v.files[i].path, "files.path");
     MRMP_SEQ(out, f.data, uint8_t, v.files[i].data.size(), 16777216, "files.data");
     if (!v.files[i].data.empty())
+  MRMP_SEQ(out, m.owns, mrmp_msg_Ident, v.owns.size(), 64, "owns");
+  for (size_t i = 0; i < v.owns.size(); ++i) set(m.owns._buffer[i], v.owns[i], "owns");
       std::memcpy(f.data._buffer, v.files[i].data.data(), v.files[i].data.size());
   }
   return out;

@@ -72,6 +72,9 @@ class Qos {
   Qos& resource_limits(int max_samples, int max_instances, int max_samples_per_instance);
   Qos& durability_service_keep_last(int depth);
   Qos& liveliness_automatic(std::chrono::milliseconds lease);
+  // The PARTITION policy of a publisher or subscriber (names may be
+  // wildcards on a subscriber: "mrmp.ws.*"). Empty: the default partition.
+  Qos& partitions(const std::vector<std::string>& names);
 
  private:
   dds_qos_t* qos_;
@@ -107,22 +110,37 @@ std::string participant_of_publication(dds_entity_t reader, dds_instance_handle_
 std::set<std::string> matched_reader_participants(dds_entity_t writer);
 std::set<std::string> matched_writer_participants(dds_entity_t reader);
 
+// A publisher or subscriber in `partitions` (the default partition when
+// empty); writers and readers made under it inherit them.
+class Publisher : public Entity {
+ public:
+  Publisher(const Participant& p, const std::vector<std::string>& partitions);
+};
+class Subscriber : public Entity {
+ public:
+  Subscriber(const Participant& p, const std::vector<std::string>& partitions);
+};
+
+// `parent`: a participant (the default partition), or a Publisher.
 template <class T>
 class Writer : public Entity {
  public:
-  Writer(const Participant& p, const Topic<T>& t, const Qos& qos)
-      : Entity(check(dds_create_writer(p.get(), t.get(), qos.get(), nullptr), "create writer")) {}
+  Writer(const Entity& parent, const Topic<T>& t, const Qos& qos)
+      : Entity(
+            check(dds_create_writer(parent.get(), t.get(), qos.get(), nullptr), "create writer")) {}
   void write(const T& sample) const { check(dds_write(get(), &sample), "write"); }
   dds_return_t try_write(const T& sample) const { return dds_write(get(), &sample); }
   void unregister(const T& key_sample) const { dds_unregister_instance(get(), &key_sample); }
   uint32_t matched() const { return publication_matched(get()); }
 };
 
+// `parent`: a participant (the default partition), or a Subscriber.
 template <class T>
 class Reader : public Entity {
  public:
-  Reader(const Participant& p, const Topic<T>& t, const Qos& qos)
-      : Entity(check(dds_create_reader(p.get(), t.get(), qos.get(), nullptr), "create reader")) {}
+  Reader(const Entity& parent, const Topic<T>& t, const Qos& qos)
+      : Entity(
+            check(dds_create_reader(parent.get(), t.get(), qos.get(), nullptr), "create reader")) {}
 
   // Takes every sample available; calls f(const T&, const dds_sample_info_t&)
   // for each one with valid data. Returns how many were taken.

@@ -184,6 +184,7 @@ struct WorkspaceSpec {
 // From the wire (a loaned sample) to C++.
 RobotGoal from_msg(const mrmp_msg_RobotGoal& m);
 TeamRequest from_msg(const mrmp_msg_TeamRequest& m);
+  std::vector<std::string> owns;  // ["*"]: every workspace
 RobotPlan from_msg(const mrmp_msg_RobotPlan& m);
 RequestStatus from_msg(const mrmp_msg_RequestStatus& m);
 ServerStatus from_msg(const mrmp_msg_ServerStatus& m);
