@@ -1,8 +1,8 @@
 # A fleet on one host, for docker compose and podman-compose (docs/deploy.md):
 # mrmpd, three robots that wait for their plans (`mrmp robot`) and an
 # operator that applies the demo workspace and plans the demo team through
-# the daemon. One daemon: two daemons on one DDS domain are not safe before
-# sharding and hot standby (issue 28).
+# the daemon. One daemon, owning every workspace; more daemons shard the
+# workspaces with `--owns` (docs/deploy.md); hot standby is issue 28.
 #   MRMP_IMAGE=mrmp:latest podman-compose -f deploy/compose.yaml up
 # Host networking: DDS discovery and data go straight to the host's
 # interfaces. DDS settings come from the environment; the defaults join the

@@ -5,3 +5,7 @@ server_id: mrmpd
 workspaces: []
 workers: 2
 queue_capacity: 8
+# The workspaces this daemon owns (sharding: it reads their DDS partitions
+# only and answers for them alone); "*" (the default) owns every workspace.
+# owns: [demo-warehouse, crossing-8]
+owns: "*"
