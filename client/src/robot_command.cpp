@@ -1,5 +1,6 @@
 // mrmp robot: act as one robot of a fleet. Publishes this robot's goal on
-// mrmp/robot_goal, waits for its own plan on mrmp/plan and prints (or writes)
+// mrmp/robot_goal, waits for its own plan on mrmp/plan (both in the
+// workspace's partition, mrmp.ws.<workspace>) and prints (or writes)
 // it. Used by fleets' bring-up scripts and by the service tests.
 #include <spdlog/spdlog.h>
 
@@ -74,6 +75,10 @@ int run_robot(const RobotArgs& a) {
       io::save_plan(p, a.out);
     }
     return plan->status == mrmp_msg_STATUS_SOLVED ? kExitOk : kExitNotSolved;
+  } catch (const dds::PartitionError& e) {
+    // --workspace names no partition (a wildcard, too long): bad input.
+    std::cerr << "mrmp robot: " << e.code() << ": " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "mrmp robot: " << e.what() << "\n";
     return kExitNoDaemon;
