@@ -149,16 +149,17 @@ void Publisher::publish_progress(const std::vector<std::shared_ptr<Job>>& jobs) 
 }
 
 void Publisher::publish_status(const msg::RequestStatus& s) {
+  const dds::Writer<mrmp_msg_RequestStatus>& writer = status_writer_of(s.workspace);
   try {
     auto m = msg::to_msg(s);
-    dds_return_t rc = status_writer_of(s.workspace).try_write(m.get());
+    dds_return_t rc = writer.try_write(m.get());
     if (rc < 0) spdlog::error("status of {}: write failed: {}", s.request_id, dds_strretcode(rc));
   } catch (const std::length_error& e) {
     spdlog::error("status of {} does not fit the wire type: {}", s.request_id, e.what());
   }
   if (s.final()) {
     std::lock_guard<std::mutex> lock(finished_mutex_);
-    finished_statuses_.push_back(Finished{Clock::now(), s.request_id, s.workspace});
+    finished_statuses_.push_back(Finished{Clock::now(), s.request_id, &writer});
   }
 }
 
@@ -209,7 +210,7 @@ void Publisher::expire_statuses() {
          seconds_between(finished_statuses_.front().at, now) > config_.status_retention_s) {
     mrmp_msg_RequestStatus key{};
     msg::set(key.request_id, finished_statuses_.front().request_id, "request_id");
-    status_writer_of(finished_statuses_.front().workspace).unregister(key);
+    finished_statuses_.front().writer->unregister(key);
     finished_statuses_.pop_front();
   }
 }

@@ -74,10 +74,12 @@ class Publisher {
   std::map<std::string, std::unique_ptr<WorkspaceWriters>> writers_;
   mutable std::mutex writers_mutex_;
 
-  // Final statuses (request id, workspace), unregistered after status_retention_s.
+  // Final statuses, unregistered after status_retention_s by the writer
+  // that wrote them.
   struct Finished {
     Clock::time_point at;
-    std::string request_id, workspace;
+    std::string request_id;
+    const dds::Writer<mrmp_msg_RequestStatus>* writer;
   };
   std::deque<Finished> finished_statuses_;
   std::mutex finished_mutex_;
