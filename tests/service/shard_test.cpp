@@ -76,6 +76,33 @@ class Spy {
   std::vector<Sample> statuses_, plans_;
 };
 
+// Every status and plan sample of the `sent` requests came from their
+// `owner`, each final status and each robot's plan once; no daemon wrote a
+// sample of the workspace nobody owns.
+void expect_answered_once_by_owner(
+    Spy& spy, std::map<std::string, std::string> owner,
+    const std::vector<std::pair<std::string, const Scenario*>>& sent) {
+  std::this_thread::sleep_for(500ms);  // samples still on their way would show a second answer
+  std::map<std::string, int> finals;
+  std::map<std::pair<std::string, std::string>, int> plans;
+  for (const Spy::Sample& s : spy.statuses()) {
+    EXPECT_NE(s.workspace, kUnowned) << s.request_id << " answered by " << s.server_id;
+    if (!owner.count(s.request_id)) continue;
+    EXPECT_EQ(s.server_id, owner[s.request_id]) << s.request_id;
+    if (s.final) ++finals[s.request_id];
+  }
+  for (const Spy::Sample& p : spy.plans()) {
+    EXPECT_NE(p.workspace, kUnowned);
+    if (!owner.count(p.request_id)) continue;
+    EXPECT_EQ(p.server_id, owner[p.request_id]) << p.request_id << " " << p.robot;
+    ++plans[{p.request_id, p.robot}];
+  }
+  for (const auto& [id, sc] : sent) {
+    EXPECT_EQ(finals[id], 1) << id;
+    for (const Agent& agent : sc->agents) EXPECT_EQ((plans[{id, agent.id}]), 1) << id;
+  }
+}
+
 class Shards : public Service {
  protected:
   // A daemon with the three bundled workspace files and its own state dir;
@@ -226,27 +253,7 @@ TEST_F(Shards, EachRequestIsAnsweredOnceByTheOwnerOfItsWorkspace) {
       << apply_out;
   EXPECT_NE(apply_out.find("unknown_workspace"), std::string::npos) << apply_out;
 
-  // Every status and plan sample of the requests came from their owner, each
-  // final status and each robot's plan once.
-  std::this_thread::sleep_for(500ms);  // samples still on their way would show a second answer
-  std::map<std::string, int> finals;
-  std::map<std::pair<std::string, std::string>, int> plans;
-  for (const Spy::Sample& s : spy.statuses()) {
-    EXPECT_NE(s.workspace, kUnowned) << s.request_id << " answered by " << s.server_id;
-    if (!owner.count(s.request_id)) continue;
-    EXPECT_EQ(s.server_id, owner[s.request_id]) << s.request_id;
-    if (s.final) ++finals[s.request_id];
-  }
-  for (const Spy::Sample& p : spy.plans()) {
-    EXPECT_NE(p.workspace, kUnowned);
-    if (!owner.count(p.request_id)) continue;
-    EXPECT_EQ(p.server_id, owner[p.request_id]) << p.request_id << " " << p.robot;
-    ++plans[{p.request_id, p.robot}];
-  }
-  for (const auto& [id, sc] : sent) {
-    EXPECT_EQ(finals[id], 1) << id;
-    for (const Agent& agent : sc->agents) EXPECT_EQ((plans[{id, agent.id}]), 1) << id;
-  }
+  expect_answered_once_by_owner(spy, owner, sent);
   EXPECT_TRUE(a->running());
   EXPECT_TRUE(b->running());
 }
