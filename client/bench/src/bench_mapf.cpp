@@ -39,6 +39,10 @@ struct Options {
   bool sweep = false;
   bool plain = false;
   bool no_dg = false;
+  bool no_wdg = false;
+  bool no_target = false;
+  bool no_rectangle = false;
+  double suboptimality = 1.0;
 };
 
 const char* outcome_name(CbsOutcome o) {
@@ -120,7 +124,7 @@ int run(const Options& opt) {
     csv << "map,scen,agents,solved,outcome,soc,lower_bound,runtime_s,cpu_s,ct_expanded,ct_"
            "generated,"
            "ll_expansions,ll_calls,ll_s,conflicts_s,mdds,cardinal_splits,semi_cardinal_splits,"
-           "non_cardinal_splits\n";
+           "non_cardinal_splits,target_splits,rectangle_splits,pair_searches\n";
   }
   std::ofstream paths_out;
   if (!opt.paths.empty()) {
@@ -140,6 +144,10 @@ int run(const Options& opt) {
   gopt.prioritize = !opt.plain;
   gopt.heuristic = !opt.plain;
   gopt.dependency = !opt.no_dg && !opt.plain;
+  gopt.weighted = !opt.no_wdg;
+  gopt.target = !opt.no_target && !opt.plain;
+  gopt.rectangle = !opt.no_rectangle && !opt.plain;
+  gopt.suboptimality = opt.suboptimality;
   bool invalid = false;
   std::vector<std::pair<std::string, int>> summary;  // map, largest K with >= half solved
   for (size_t mi = 0; mi < maps.size(); ++mi) {
@@ -190,7 +198,9 @@ int run(const Options& opt) {
               << cpu_s << "," << r.expanded << "," << r.generated << "," << ll << ","
               << r.stats.low_level_calls << "," << r.stats.low_level_s << "," << r.stats.conflicts_s
               << "," << r.stats.mdds_built << "," << r.stats.cardinal_splits << ","
-              << r.stats.semi_cardinal_splits << "," << r.stats.non_cardinal_splits << std::endl;
+              << r.stats.semi_cardinal_splits << "," << r.stats.non_cardinal_splits << ","
+              << r.stats.target_splits << "," << r.stats.rectangle_splits << ","
+              << r.stats.pair_searches << std::endl;
         }
         if (paths_out && ok) {
           const GridMap& g = maps[mi].grid;
@@ -238,6 +248,14 @@ void add_bench_mapf(CLI::App& bench, int* exit_code) {
   cmd->add_flag("--no-dg", opt->no_dg,
                 "without the DG heuristic (pairs whose MDDs admit no conflict-free joint "
                 "path); cardinal pairs only");
+  cmd->add_flag("--no-wdg", opt->no_wdg,
+                "DG instead of WDG: dependent pairs weigh 1, not their two-agent cost");
+  cmd->add_flag("--no-target", opt->no_target, "without target reasoning");
+  cmd->add_flag("--no-rectangle", opt->no_rectangle, "without rectangle reasoning");
+  cmd->add_option("--suboptimality", opt->suboptimality,
+                  "focal bound w >= 1 of the high level (1: optimal)")
+      ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
   cmd->callback([opt, exit_code] { *exit_code = run(*opt); });
 }
 

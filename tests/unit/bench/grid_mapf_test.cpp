@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <iostream>
+#include <iterator>
 #include <queue>
 #include <random>
 #include <string>
@@ -149,17 +151,52 @@ long joint_astar(const GridMap& m, const std::vector<int>& starts, const std::ve
 }
 
 // How CBS splits: plain (earliest conflict), cardinal first with the CG
-// heuristic, and that plus the DG heuristic.
-enum class Mode { kPlain, kCardinal, kDependency };
+// heuristic, and that plus the DG heuristic (these three without the
+// symmetry reasoning and WDG); kAll: everything (the defaults).
+enum class Mode { kPlain, kCardinal, kDependency, kAll };
 
-MapfResult cbs(const MapfProblem& p, Mode mode = Mode::kCardinal, long node_limit = 200000) {
+GridMapfOptions options_of(Mode mode) {
   GridMapfOptions o;
-  o.time_limit_s = 20;
-  o.node_limit = node_limit;
+  if (mode == Mode::kAll) return o;
   o.prioritize = mode != Mode::kPlain;
   o.heuristic = mode != Mode::kPlain;
   o.dependency = mode == Mode::kDependency;
+  o.weighted = false;
+  o.target = false;
+  o.rectangle = false;
+  o.corridor = false;
+  return o;
+}
+
+MapfResult solve(const MapfProblem& p, GridMapfOptions o, long node_limit = 200000) {
+  o.time_limit_s = 20;
+  o.node_limit = node_limit;
   return solve_grid_mapf(p, o);
+}
+
+MapfResult cbs(const MapfProblem& p, Mode mode = Mode::kCardinal, long node_limit = 200000) {
+  return solve(p, options_of(mode), node_limit);
+}
+
+// CBS's answer with options `o`: optimal (equal to `joint`, the joint A*'s
+// optimum, -1: none), and accepted by the check.
+// With `may_give_up`, running out of nodes is allowed (and no solution is
+// claimed then); a solved answer must still be the optimum.
+MapfResult expect_optimal_with(const MapfProblem& p, long joint, const GridMapfOptions& o,
+                               const std::string& what, bool may_give_up = false) {
+  const MapfResult r = solve(p, o, joint < 0 ? 300 : may_give_up ? 2000 : 200000);
+  if (joint < 0) {
+    EXPECT_NE(r.outcome, CbsOutcome::kSolved) << what;
+    return r;
+  }
+  if (may_give_up && r.outcome == CbsOutcome::kNodeLimit) return r;
+  EXPECT_EQ(r.outcome, CbsOutcome::kSolved) << what;
+  if (r.outcome != CbsOutcome::kSolved) return r;
+  EXPECT_EQ(r.sum_of_costs, joint) << what;
+  EXPECT_EQ(mapf_sum_of_costs(r.paths), joint) << what;
+  const auto violation = check_mapf_solution(p, r.paths);
+  EXPECT_FALSE(violation.has_value()) << what << ": " << violation.value_or("");
+  return r;
 }
 
 // CBS's answer: optimal (equal to the joint A*), and accepted by the check.
@@ -186,6 +223,7 @@ TEST(GridMapf, CorridorWithPocketNeedsASidestep) {
   expect_optimal(p, "pocket");
   expect_optimal(p, "pocket plain", Mode::kPlain);
   expect_optimal(p, "pocket dg", Mode::kDependency);
+  expect_optimal(p, "pocket all", Mode::kAll);
 }
 
 TEST(GridMapf, CrossingNeedsAWait) {
@@ -205,6 +243,7 @@ TEST(GridMapf, AgentAtItsGoalStepsAsideAndBack) {
   EXPECT_EQ(joint, 7);  // agent 1: 4; agent 0: out at 2, back at 3
   expect_optimal(p, "goal holding");
   expect_optimal(p, "goal holding dg", Mode::kDependency);
+  expect_optimal(p, "goal holding all", Mode::kAll);
   const MapfResult r = cbs(p);
   ASSERT_EQ(r.outcome, CbsOutcome::kSolved);
   EXPECT_EQ(grid_arrival(r.paths[0]), 3);
@@ -257,7 +296,7 @@ TEST(GridMapf, MatchesJointAStarOnRandomSmallGrids) {
     if (!pick_cells(m, k, rng, &p.starts, &p.goals)) continue;
     ++compared;
     solved += joint_astar(m, p.starts, p.goals) >= 0 ? 1 : 0;
-    expect_optimal(p, "random grid " + std::to_string(trial), static_cast<Mode>(trial % 3));
+    expect_optimal(p, "random grid " + std::to_string(trial), static_cast<Mode>(trial % 4));
   }
   EXPECT_GT(compared, 250);
   EXPECT_GT(solved, 150);  // most are solvable, so the comparison is about costs
@@ -300,6 +339,147 @@ TEST(GridMapf, MatchesJointAStarOnCutsOfTheBundledMaps) {
     }
   }
   EXPECT_GT(compared, 100);
+}
+
+// --- The CBSH2-RTC techniques, each against the joint A* -------------------
+
+// The DG baseline, and each technique added to it alone, then all of them.
+struct Technique {
+  const char* name;
+  bool weighted, target, rectangle;
+};
+const Technique kTechniques[] = {
+    {"DG", false, false, false},       {"WDG", true, false, false}, {"target", false, true, false},
+    {"rectangle", false, false, true}, {"all", true, true, true},
+};
+
+GridMapfOptions options_of(const Technique& t) {
+  GridMapfOptions o = options_of(Mode::kDependency);
+  o.weighted = t.weighted;
+  o.target = t.target;
+  o.rectangle = t.rectangle;
+  return o;
+}
+
+// Small instances of three kinds: random grids with obstacles (2-3 agents),
+// open grids (3-4 agents, where rectangles arise), and 6 x 5 windows of the
+// bundled maps (3 agents).
+std::vector<std::pair<GridMap, MapfProblem>> small_instances() {
+  std::vector<std::pair<GridMap, MapfProblem>> out;
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 240; ++trial) {
+    GridMap m;
+    const int kind = trial % 3;
+    m.width = kind == 1 ? 4 + static_cast<int>(rng() % 2) : 4 + static_cast<int>(rng() % 3);
+    m.height = kind == 1 ? 4 : 3 + static_cast<int>(rng() % 3);
+    const double density = kind == 1 ? 0.0 : 0.1 * static_cast<double>(rng() % 4);
+    for (int c = 0; c < m.cells(); ++c) m.blocked.push_back(u(rng) < density ? 1 : 0);
+    const size_t k = kind == 1 ? 3 + rng() % 2 : 2 + rng() % 2;
+    MapfProblem p;
+    if (!pick_cells(m, k, rng, &p.starts, &p.goals)) continue;
+    out.emplace_back(std::move(m), std::move(p));
+  }
+  const auto dir = mapf_data();
+  for (const char* name : {"random-32-32-10", "room-32-32-4", "maze-32-32-2", "empty-32-32"}) {
+    const auto file = dir / (std::string(name) + ".map");
+    if (!std::filesystem::exists(file)) continue;
+    const GridMap full = io::load_movingai_map(file.string());
+    for (int trial = 0; trial < 15; ++trial) {
+      GridMap m;
+      m.width = 6;
+      m.height = 5;
+      const int x0 = static_cast<int>(rng() % static_cast<unsigned>(full.width - m.width));
+      const int y0 = static_cast<int>(rng() % static_cast<unsigned>(full.height - m.height));
+      for (int y = 0; y < m.height; ++y) {
+        for (int x = 0; x < m.width; ++x) {
+          m.blocked.push_back(full.blocked[static_cast<size_t>(full.cell(x0 + x, y0 + y))]);
+        }
+      }
+      MapfProblem p;
+      if (!pick_cells(m, 3, rng, &p.starts, &p.goals)) continue;
+      out.emplace_back(std::move(m), std::move(p));
+    }
+  }
+  return out;
+}
+
+// Every technique, alone and together, finds the joint A*'s optimum on every
+// instance it solves within 2000 nodes (a few puzzles, agents shuffling
+// round a narrow loop for dozens of steps, take CBS more), and each is
+// exercised. The conflict-tree nodes expanded on the instances every
+// variant solves are printed per technique (a record, not a target).
+TEST(GridMapf, EachTechniqueMatchesJointAStar) {
+  auto instances = small_instances();
+  ASSERT_GT(instances.size(), 250u);
+  constexpr size_t kN = std::size(kTechniques);
+  long expanded[kN] = {};
+  GridMapfStats used;
+  int solvable = 0, counted = 0, unsolved = 0;
+  for (size_t i = 0; i < instances.size(); ++i) {
+    auto& [m, p] = instances[i];
+    p.map = &m;
+    const long joint = joint_astar(m, p.starts, p.goals);
+    solvable += joint >= 0 ? 1 : 0;
+    long nodes[kN] = {};
+    bool all_solved = joint >= 0;
+    for (size_t t = 0; t < kN; ++t) {
+      const MapfResult r = expect_optimal_with(
+          p, joint, options_of(kTechniques[t]),
+          std::string(kTechniques[t].name) + " on instance " + std::to_string(i), true);
+      if (joint < 0) continue;
+      if (r.outcome != CbsOutcome::kSolved) {
+        ++unsolved;
+        all_solved = false;
+      }
+      nodes[t] = r.expanded;
+      used.target_splits += r.stats.target_splits;
+      used.rectangle_splits += r.stats.rectangle_splits;
+      used.pair_searches += r.stats.pair_searches;
+    }
+    if (all_solved) {
+      ++counted;
+      for (size_t t = 0; t < kN; ++t) expanded[t] += nodes[t];
+    }
+  }
+  EXPECT_GT(solvable, 150);
+  EXPECT_LE(unsolved, 10);
+  EXPECT_GT(used.target_splits, 0);
+  EXPECT_GT(used.rectangle_splits, 0);
+  EXPECT_GT(used.pair_searches, 0);
+  for (size_t t = 0; t < kN; ++t) {
+    std::cout << "[ nodes    ] " << kTechniques[t].name << ": " << expanded[t]
+              << " conflict-tree nodes expanded on the " << counted
+              << " instances every variant solved\n";
+  }
+}
+
+TEST(GridMapf, RectangleResolvesACrossingInOneSplit) {
+  // Two agents cross an open 8 x 8 grid, one mostly down, one mostly right,
+  // both starting on the same anti-diagonal: every pair of their shortest
+  // paths meets in the rectangle between them. Plain splitting on the cell
+  // walks through the rectangle's symmetric pairs; the barrier split does not.
+  const GridMap m = grid_from(std::vector<std::string>(8, "........"));
+  MapfProblem p{&m, {m.cell(4, 0), m.cell(0, 4)}, {m.cell(5, 7), m.cell(7, 5)}};
+  const long joint = joint_astar(m, p.starts, p.goals);
+  EXPECT_EQ(joint, 8 + 8 + 1);
+  const MapfResult with = expect_optimal_with(p, joint, options_of(kTechniques[3]), "rect");
+  const MapfResult without = expect_optimal_with(p, joint, options_of(kTechniques[0]), "none");
+  EXPECT_GT(with.stats.rectangle_splits, 0);
+  EXPECT_LT(with.expanded, without.expanded);
+}
+
+TEST(GridMapf, TargetConflictOnAGoalInACorridor) {
+  // Agent 0's goal is on agent 1's only way; agent 0 arrives first, so the
+  // conflict comes after its arrival: a target conflict. Either agent 0
+  // arrives after agent 1 has passed, or agent 1 never comes back.
+  const GridMap m = grid_from({"......", "##.###"});
+  MapfProblem p{&m, {m.cell(2, 1), m.cell(0, 0)}, {m.cell(3, 0), m.cell(5, 0)}};
+  const long joint = joint_astar(m, p.starts, p.goals);
+  ASSERT_GT(joint, 0);
+  const MapfResult with = expect_optimal_with(p, joint, options_of(kTechniques[2]), "target");
+  expect_optimal_with(p, joint, options_of(kTechniques[4]), "all");
+  EXPECT_GT(with.stats.target_splits, 0);
 }
 
 TEST(GridMapf, SolvesABundledScenarioAndTheCheckAcceptsIt) {

@@ -111,7 +111,29 @@ long mapf_sum_of_costs(const std::vector<GridPath>& paths) {
 
 GridMapfEnv::GridMapfEnv(const MapfProblem& problem, const GridMapfOptions& options,
                          std::chrono::steady_clock::time_point deadline)
-    : problem_(problem), options_(options), deadline_(deadline) {}
+    : problem_(problem),
+      options_(options),
+      deadline_(deadline),
+      distances_(std::make_shared<std::unordered_map<int, std::vector<int>>>()),
+      scratch_(std::make_shared<Scratch>()) {}
+
+GridMapfEnv::GridMapfEnv(const MapfProblem& problem, const GridMapfOptions& options,
+                         std::chrono::steady_clock::time_point deadline, const GridMapfEnv& parent,
+                         std::vector<std::vector<Constraint>> base)
+    : problem_(problem),
+      options_(options),
+      deadline_(deadline),
+      distances_(parent.distances_),
+      base_(std::move(base)),
+      scratch_(parent.scratch_) {}
+
+std::vector<GridConstraint> GridMapfEnv::with_base(size_t agent,
+                                                   const std::vector<Constraint>& cs) const {
+  if (base_.empty() || base_[agent].empty()) return cs;
+  std::vector<Constraint> all = base_[agent];
+  all.insert(all.end(), cs.begin(), cs.end());
+  return all;
+}
 
 bool GridMapfEnv::stop() const {
   if (stopped_) return true;
@@ -122,8 +144,8 @@ bool GridMapfEnv::stop() const {
 }
 
 const std::vector<int>& GridMapfEnv::distances_to(int goal) {
-  auto it = distances_.find(goal);
-  if (it != distances_.end()) return it->second;
+  auto it = distances_->find(goal);
+  if (it != distances_->end()) return it->second;
   const GridMap& m = *problem_.map;
   std::vector<int> d(static_cast<size_t>(m.cells()), -1);
   std::vector<int> queue{goal};
@@ -139,7 +161,7 @@ const std::vector<int>& GridMapfEnv::distances_to(int goal) {
       }
     }
   }
-  return distances_.emplace(goal, std::move(d)).first->second;
+  return distances_->emplace(goal, std::move(d)).first->second;
 }
 
 namespace {
@@ -157,19 +179,29 @@ struct Timer {
 
 // The constraints of one agent, as lookup sets.
 struct ConstraintSet {
-  std::unordered_set<long> vertex;  // step * cells + cell
-  std::unordered_set<long> edge;    // (step * cells + cell) * 4 + direction
-  int last_step = -1;               // latest step any constraint names
-  int goal_free_from = 0;           // earliest arrival with no vertex constraint at the goal after
+  std::unordered_set<long> vertex;            // step * cells + cell
+  std::unordered_set<long> edge;              // (step * cells + cell) * 4 + direction
+  std::unordered_map<int, int> blocked_from;  // cell -> first step of a range without end
+  int last_step = -1;                         // latest step any constraint names
+  int goal_free_from = 0;  // earliest arrival with no vertex constraint at the goal after
+  int arrive_after = -1;   // the arrival must be later than this
 
   ConstraintSet(const std::vector<GridConstraint>& cs, int cells, int width, int goal) {
     for (const GridConstraint& c : cs) {
       last_step = std::max(last_step, c.step + (c.to >= 0 ? 1 : 0));
-      if (c.to < 0) {
-        vertex.insert(static_cast<long>(c.step) * cells + c.cell);
-        if (c.cell == goal) goal_free_from = std::max(goal_free_from, c.step + 1);
-      } else {
+      if (c.to == GridConstraint::kArriveAfter) {
+        arrive_after = std::max(arrive_after, c.step);
+      } else if (c.to >= 0) {
         edge.insert(key(c.step, c.cell, c.to, cells, width));
+      } else if (c.until == GridConstraint::kForever) {
+        auto [it, fresh] = blocked_from.emplace(c.cell, c.step);
+        if (!fresh) it->second = std::min(it->second, c.step);
+        if (c.cell == goal) goal_free_from = GridConstraint::kForever;  // it can never rest there
+      } else {
+        const int last = std::max(c.step, c.until);
+        last_step = std::max(last_step, last);
+        for (int t = c.step; t <= last; ++t) vertex.insert(static_cast<long>(t) * cells + c.cell);
+        if (c.cell == goal) goal_free_from = std::max(goal_free_from, last + 1);
       }
     }
   }
@@ -178,6 +210,10 @@ struct ConstraintSet {
     return (static_cast<long>(step) * cells + from) * 4 + d;
   }
   bool vertex_ok(int cell, int step, int cells) const {
+    if (!blocked_from.empty()) {
+      const auto it = blocked_from.find(cell);
+      if (it != blocked_from.end() && step >= it->second) return false;
+    }
     return vertex.empty() || vertex.count(static_cast<long>(step) * cells + cell) == 0;
   }
   bool edge_ok(int from, int to, int step, int cells, int width) const {
@@ -250,9 +286,10 @@ class ConflictTable {
 
 }  // namespace
 
-bool GridMapfEnv::low_level(size_t agent, const std::vector<Constraint>& constraints,
+bool GridMapfEnv::low_level(size_t agent, const std::vector<Constraint>& own,
                             const std::vector<Path>& paths, Path* path) {
   Timer timer(&stats_.low_level_s);
+  const std::vector<Constraint> constraints = with_base(agent, own);
   ++stats_.low_level_calls;
   const GridMap& m = *problem_.map;
   const int cells = m.cells();
@@ -262,6 +299,7 @@ bool GridMapfEnv::low_level(size_t agent, const std::vector<Constraint>& constra
   if (dist[static_cast<size_t>(start)] < 0) return false;
   const ConstraintSet cs(constraints, cells, m.width, goal);
   if (!cs.vertex_ok(start, 0, cells)) return false;
+  if (cs.goal_free_from == GridConstraint::kForever) return false;
   const ConflictTable cat(paths, agent, cells);
   // After the last constraint the agent can walk straight to the goal, so an
   // earliest arrival is never later than this.
@@ -269,29 +307,40 @@ bool GridMapfEnv::low_level(size_t agent, const std::vector<Constraint>& constra
   for (int d : dist) reachable += d >= 0 ? 1 : 0;
   const int horizon = cs.last_step + 1 + reachable;
 
-  const size_t need = static_cast<size_t>(horizon + 1) * static_cast<size_t>(cells);
-  if (stamp_.size() < need) {
-    stamp_.assign(need, 0);
-    best_conflicts_.assign(need, 0);
-    parent_.assign(need, -1);
-    generation_ = 0;
+  // States are step * stride + cell; with an arrival constraint, cell index
+  // `waited` is the goal reached by waiting there, which is no arrival.
+  const int stride = cells + 1;
+  const int waited = cells;
+  const bool mark_waits = cs.arrive_after >= 0;
+  auto real = [&](int c) { return c == waited ? goal : c; };
+  const size_t need = static_cast<size_t>(horizon + 1) * static_cast<size_t>(stride);
+  Scratch& sc = *scratch_;
+  if (sc.stamp.size() < need) {
+    sc.stamp.assign(need, 0);
+    sc.best_conflicts.assign(need, 0);
+    sc.parent.assign(need, -1);
+    sc.generation = 0;
   }
-  if (++generation_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    generation_ = 1;
+  if (++sc.generation == 0) {
+    std::fill(sc.stamp.begin(), sc.stamp.end(), 0);
+    sc.generation = 1;
   }
+  std::vector<uint32_t>& stamp = sc.stamp;
+  std::vector<int>& best_conflicts = sc.best_conflicts;
+  std::vector<int>& parent = sc.parent;
+  const uint32_t generation = sc.generation;
   // (f, conflicts, -step, state, terminal): lowest f, then fewest conflicts, then deepest.
   using Entry = std::tuple<int, int, int, long, bool>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   auto push = [&](int cell, int t, int conflicts, long from) {
-    const long s = static_cast<long>(t) * cells + cell;
+    const long s = static_cast<long>(t) * stride + cell;
     const size_t si = static_cast<size_t>(s);
-    if (stamp_[si] == generation_ && best_conflicts_[si] <= conflicts) return;
-    stamp_[si] = generation_;
-    best_conflicts_[si] = conflicts;
-    parent_[si] = static_cast<int>(from);
-    open.emplace(t + dist[static_cast<size_t>(cell)], conflicts, -t, s, false);
-    if (cell == goal && t >= cs.goal_free_from) {
+    if (stamp[si] == generation && best_conflicts[si] <= conflicts) return;
+    stamp[si] = generation;
+    best_conflicts[si] = conflicts;
+    parent[si] = static_cast<int>(from);
+    open.emplace(t + dist[static_cast<size_t>(real(cell))], conflicts, -t, s, false);
+    if (cell == goal && t >= cs.goal_free_from && t > cs.arrive_after) {
       open.emplace(t, conflicts + cat.after(cell, t), -t, s, true);
     }
   };
@@ -303,13 +352,13 @@ bool GridMapfEnv::low_level(size_t agent, const std::vector<Constraint>& constra
     const auto [f, conflicts, neg_t, s, terminal] = open.top();
     open.pop();
     const int t = -neg_t;
-    const int cell = static_cast<int>(s % cells);
+    const int cell = real(static_cast<int>(s % stride));
     if (terminal) {
       found = true;
       found_state = s;
       break;
     }
-    if (best_conflicts_[static_cast<size_t>(s)] != conflicts) continue;  // stale
+    if (best_conflicts[static_cast<size_t>(s)] != conflicts) continue;  // stale
     (void)f;
     if ((++expansions & 1023) == 0 && stop()) break;
     if (t >= horizon) continue;
@@ -320,14 +369,15 @@ bool GridMapfEnv::low_level(size_t agent, const std::vector<Constraint>& constra
       const int to = nb[i];
       if (dist[static_cast<size_t>(to)] < 0) continue;
       if (!cs.vertex_ok(to, t + 1, cells) || !cs.edge_ok(cell, to, t, cells, m.width)) continue;
-      push(to, t + 1, conflicts + cat.move(cell, to, t), s);
+      const int state = mark_waits && to == goal && cell == goal ? waited : to;
+      push(state, t + 1, conflicts + cat.move(cell, to, t), s);
     }
   }
   stats_.low_level_expansions += expansions;
   if (!found) return false;
   path->clear();
-  for (long s = found_state; s >= 0; s = parent_[static_cast<size_t>(s)]) {
-    path->push_back(static_cast<int>(s % cells));
+  for (long s = found_state; s >= 0; s = parent[static_cast<size_t>(s)]) {
+    path->push_back(real(static_cast<int>(s % stride)));
   }
   std::reverse(path->begin(), path->end());
   return true;
@@ -345,7 +395,12 @@ std::vector<GridConflict> GridMapfEnv::all_conflicts(const std::vector<Path>& pa
       const int c = cell_at(paths[a], t);
       int& o = owner[static_cast<size_t>(c)];
       if (o >= 0) {
-        out.push_back({static_cast<size_t>(o), a, static_cast<int>(t), c, -1});
+        GridConflict x;
+        x.a = static_cast<size_t>(o);
+        x.b = a;
+        x.step = static_cast<int>(t);
+        x.cell = c;
+        out.push_back(std::move(x));
       } else {
         o = static_cast<int>(a);
       }
@@ -358,7 +413,13 @@ std::vector<GridConflict> GridMapfEnv::all_conflicts(const std::vector<Path>& pa
       const int b = owner[static_cast<size_t>(to)];
       if (b < 0 || static_cast<size_t>(b) <= a) continue;
       if (cell_at(paths[static_cast<size_t>(b)], t + 1) == from) {
-        out.push_back({a, static_cast<size_t>(b), static_cast<int>(t), from, to});
+        GridConflict x;
+        x.a = a;
+        x.b = static_cast<size_t>(b);
+        x.step = static_cast<int>(t);
+        x.cell = from;
+        x.to = to;
+        out.push_back(std::move(x));
       }
     }
     for (size_t a = 0; a < n; ++a) owner[static_cast<size_t>(cell_at(paths[a], t))] = -1;
@@ -381,7 +442,8 @@ size_t GridMapfEnv::MddKeyHash::operator()(const MddKey& k) const {
   size_t h = std::hash<size_t>()(k.agent);
   for (const GridConstraint& c : k.constraints) {
     const size_t x = (static_cast<size_t>(c.step) * 1000003u) ^
-                     (static_cast<size_t>(c.cell) * 7919u) ^ static_cast<size_t>(c.to + 1);
+                     (static_cast<size_t>(c.cell) * 7919u) ^ static_cast<size_t>(c.to + 2) ^
+                     (static_cast<size_t>(c.until + 1) * 131u);
     h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
   }
   return h;
@@ -552,39 +614,357 @@ bool GridMapfEnv::dependent(size_t a, const Mdd& ma, const std::vector<Constrain
   return result;
 }
 
+namespace {
+
+// Whether some path of the MDD (its cells per step, moves between adjacent
+// cells of consecutive steps; then resting at its goal) obeys `extra` too.
+// It may accept a path the agent's own edge constraints rule out, so
+// "false" is certain: every path of the agent's cost breaks `extra`.
+bool mdd_can_avoid(const GridMap& m, const std::vector<std::vector<int>>& layers,
+                   const std::vector<GridConstraint>& extra) {
+  const int cells = m.cells();
+  const int arrival = static_cast<int>(layers.size()) - 1;
+  const int goal = layers.back().front();
+  const ConstraintSet cs(extra, cells, m.width, goal);
+  // The MDD's paths rest at the goal from `arrival` at the latest.
+  if (arrival < cs.goal_free_from || arrival <= cs.arrive_after) return false;
+  std::vector<int> now;
+  for (int c : layers[0]) {
+    if (cs.vertex_ok(c, 0, cells)) now.push_back(c);
+  }
+  std::vector<uint8_t> on(static_cast<size_t>(cells), 0);
+  for (int t = 0; t < arrival && !now.empty(); ++t) {
+    for (int c : now) on[static_cast<size_t>(c)] = 1;
+    std::vector<int> next;
+    for (int c : layers[static_cast<size_t>(t) + 1]) {
+      if (!cs.vertex_ok(c, t + 1, cells)) continue;
+      int nb[5];
+      int k = m.neighbours(c, nb);
+      nb[k++] = c;
+      for (int i = 0; i < k; ++i) {
+        if (on[static_cast<size_t>(nb[i])] != 0 && cs.edge_ok(nb[i], c, t, cells, m.width)) {
+          next.push_back(c);
+          break;
+        }
+      }
+    }
+    for (int c : now) on[static_cast<size_t>(c)] = 0;
+    now = std::move(next);
+  }
+  return !now.empty();
+}
+
+// The last step up to which the path moves, from step 0 on, only by +x or +y
+// in the frame that scales x by fx and y by fy (each +1 or -1).
+int monotone_run(const GridMap& m, const GridPath& p, int fx, int fy) {
+  int t = 0;
+  while (static_cast<size_t>(t) + 1 < p.size()) {
+    const int dx = (p[static_cast<size_t>(t) + 1] % m.width - p[static_cast<size_t>(t)] % m.width);
+    const int dy = (p[static_cast<size_t>(t) + 1] / m.width - p[static_cast<size_t>(t)] / m.width);
+    if (!((dx * fx == 1 && dy == 0) || (dx == 0 && dy * fy == 1))) break;
+    ++t;
+  }
+  return t;
+}
+
+}  // namespace
+
+bool GridMapfEnv::make_target(Conflict* c, const std::vector<Path>& paths) {
+  if (!options_.target || c->to >= 0) return false;
+  for (int side = 0; side < 2; ++side) {
+    const size_t x = side == 0 ? c->a : c->b;  // at its goal
+    const size_t y = side == 0 ? c->b : c->a;
+    if (c->cell != problem_.goals[x] || c->step < grid_arrival(paths[x])) continue;
+    c->a = x;
+    c->b = y;
+    c->kind = GridConflictKind::kTarget;
+    c->first = {{c->step, c->cell, GridConstraint::kArriveAfter, -1}};
+    c->second = {{c->step, c->cell, -1, GridConstraint::kForever}};
+    return true;
+  }
+  return false;
+}
+
+// A rectangle conflict (as in CBSH-R, from the agents' starts): both agents
+// move, from step 0 to the conflict, only in one x and one y direction; in
+// that frame (x' = fx x, y' = fy y) an agent at (x', y') is there at step
+// tau + x' + y', the same tau for both. Let V be the agent that starts at
+// the larger x', H the other (it starts at the larger y'), and (X, Y) a
+// corner at least (V's x', H's y'). Any path that is at a cell of V's
+// barrier {(x', Y): x' from V's start to X} at step tau + x' + Y has moved
+// by +x'/+y' only since step 0 (t - x' - y' never decreases along a path),
+// and likewise for H's barrier {(X, y'): y' from H's start to Y}: two such
+// staircases, one from above entering every column the other spans, must
+// share a cell, at the same step. So each conflict-free pair of paths
+// avoids one barrier: the children bar V from its barrier, H from its.
+// (X, Y) is where the two runs end (the far corner of the rectangle), or
+// the conflict's cell when the agents' paths do not both reach their
+// barriers at that corner.
+bool GridMapfEnv::make_rectangle(Conflict* c, const std::vector<Path>& paths) {
+  if (!options_.rectangle || c->to >= 0) return false;
+  const GridMap& m = *problem_.map;
+  const int w = m.width;
+  for (int f = 0; f < 4; ++f) {
+    const int fx = f % 2 == 0 ? 1 : -1;
+    const int fy = f < 2 ? 1 : -1;
+    const Path& pa = paths[c->a];
+    const Path& pb = paths[c->b];
+    const int ra = monotone_run(m, pa, fx, fy);
+    const int rb = monotone_run(m, pb, fx, fy);
+    if (ra < c->step || rb < c->step) continue;
+    auto fxy = [&](int cell) { return std::pair<int, int>{fx * (cell % w), fy * (cell / w)}; };
+    const bool a_vertical = fxy(pa[0]).first > fxy(pb[0]).first;
+    const Path& pv = a_vertical ? pa : pb;
+    const Path& ph = a_vertical ? pb : pa;
+    const int rv = a_vertical ? ra : rb;
+    const int rh = a_vertical ? rb : ra;
+    const auto [sx, unused_v] = fxy(pv[0]);
+    const auto [unused_h, sy] = fxy(ph[0]);
+    (void)unused_v;
+    (void)unused_h;
+    const auto [vx, vy] = fxy(c->cell);
+    const int tau = c->step - vx - vy;
+    const auto [gvx, gvy] = fxy(pv[static_cast<size_t>(rv)]);
+    const auto [ghx, ghy] = fxy(ph[static_cast<size_t>(rh)]);
+    auto barriers = [&](int X, int Y, std::vector<GridConstraint>* bv,
+                        std::vector<GridConstraint>* bh) {
+      bool hit_v = false, hit_h = false;
+      bv->clear();
+      bh->clear();
+      for (int x = sx; x <= X; ++x) {
+        const int cell = (fy * Y) * w + fx * x;
+        const int t = tau + x + Y;
+        if (m.free(cell)) bv->push_back({t, cell, -1, -1});
+        hit_v = hit_v || cell_at(pv, t) == cell;
+      }
+      for (int y = sy; y <= Y; ++y) {
+        const int cell = (fy * y) * w + fx * X;
+        const int t = tau + X + y;
+        if (m.free(cell)) bh->push_back({t, cell, -1, -1});
+        hit_h = hit_h || cell_at(ph, t) == cell;
+      }
+      return hit_v && hit_h;
+    };
+    std::vector<GridConstraint> bv, bh;
+    if (!barriers(std::min(gvx, ghx), std::min(gvy, ghy), &bv, &bh)) barriers(vx, vy, &bv, &bh);
+    if (bv.size() <= 1 && bh.size() <= 1) return false;  // a single cell: the standard split
+    c->kind = GridConflictKind::kRectangle;
+    c->first = a_vertical ? bv : bh;
+    c->second = a_vertical ? bh : bv;
+    return true;
+  }
+  return false;
+}
+
+int GridMapfEnv::classify(Conflict* c, const std::vector<Path>& paths,
+                          const std::vector<std::vector<Constraint>>& constraints) {
+  const Mdd& ma = mdd(c->a, constraints[c->a], paths[c->a]);
+  const Mdd& mb = mdd(c->b, constraints[c->b], paths[c->b]);
+  const bool fa = forced(ma.single, c->step, c->cell, c->to);
+  const int to_b = c->to < 0 ? -1 : c->cell;
+  const int cell_b = c->to < 0 ? c->cell : c->to;
+  const bool fb = forced(mb.single, c->step, cell_b, to_b);
+  const int standard = (fa ? 1 : 0) + (fb ? 1 : 0);
+  Conflict r = *c;
+  if (make_target(&r, paths) || make_rectangle(&r, paths)) {
+    // make_target may swap the agents.
+    const Mdd& ra = r.a == c->a ? ma : mb;
+    const Mdd& rb = r.a == c->a ? mb : ma;
+    const GridMap& m = *problem_.map;
+    const int cls = (mdd_can_avoid(m, ra.layers, r.first) ? 0 : 1) +
+                    (mdd_can_avoid(m, rb.layers, r.second) ? 0 : 1);
+    if (cls >= standard) {
+      *c = std::move(r);
+      return cls;
+    }
+  }
+  return standard;
+}
+
+namespace {
+
+// The minimum of sum x_v over integers x_v >= 0 with x_u + x_v >= w for each
+// edge (u, v, w) of one connected component, by depth-first search over the
+// vertices' values; a lower bound (a matching's weight) when `budget` runs out.
+long component_cover(const std::vector<int>& verts,
+                     const std::vector<std::tuple<int, int, long>>& edges, long* budget) {
+  const size_t n = verts.size();
+  std::vector<std::vector<long>> w(n, std::vector<long>(n, 0));
+  std::vector<long> most(n, 0);
+  auto index = [&](int v) {
+    return static_cast<size_t>(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
+  };
+  for (const auto& [u, v, x] : edges) {
+    const size_t i = index(u), j = index(v);
+    w[i][j] = w[j][i] = std::max(w[i][j], x);
+    most[i] = std::max(most[i], x);
+    most[j] = std::max(most[j], x);
+  }
+  long best = 0;
+  for (long x : most) best += x;  // every vertex at its heaviest edge: a cover
+  std::vector<long> value(n, 0);
+  std::function<void(size_t, long)> dfs = [&](size_t i, long sum) {
+    if (sum >= best || --*budget < 0) return;
+    if (i == n) {
+      best = sum;
+      return;
+    }
+    long lo = 0;
+    for (size_t j = 0; j < i; ++j) lo = std::max(lo, w[i][j] - value[j]);
+    for (long x = lo; x <= std::max(lo, most[i]); ++x) {
+      value[i] = x;
+      dfs(i + 1, sum + x);
+    }
+  };
+  dfs(0, 0);
+  if (*budget >= 0) return best;
+  // Out of budget: disjoint edges each need their weight.
+  std::vector<std::tuple<long, int, int>> by_weight;
+  for (const auto& [u, v, x] : edges) by_weight.push_back({-x, u, v});
+  std::sort(by_weight.begin(), by_weight.end());
+  std::set<int> used;
+  long bound = 0;
+  for (const auto& [x, u, v] : by_weight) {
+    if (used.count(u) != 0 || used.count(v) != 0) continue;
+    used.insert(u);
+    used.insert(v);
+    bound -= x;
+  }
+  return bound;
+}
+
+// The minimum weighted vertex cover (see component_cover), per component.
+long min_weighted_cover(const std::vector<std::tuple<int, int, long>>& edges) {
+  std::map<int, std::vector<int>> adjacent;
+  for (const auto& [u, v, x] : edges) {
+    adjacent[u].push_back(v);
+    adjacent[v].push_back(u);
+  }
+  std::set<int> seen;
+  long total = 0;
+  for (const auto& [root, unused] : adjacent) {
+    (void)unused;
+    if (!seen.insert(root).second) continue;
+    std::vector<int> verts{root};
+    for (size_t head = 0; head < verts.size(); ++head) {
+      for (int v : adjacent[verts[head]]) {
+        if (seen.insert(v).second) verts.push_back(v);
+      }
+    }
+    std::sort(verts.begin(), verts.end());
+    std::vector<std::tuple<int, int, long>> mine;
+    for (const auto& e : edges) {
+      if (std::binary_search(verts.begin(), verts.end(), std::get<0>(e))) mine.push_back(e);
+    }
+    long budget = 20000;
+    total += component_cover(verts, mine, &budget);
+  }
+  return total;
+}
+
+}  // namespace
+
+long GridMapfEnv::pair_weight(size_t a, size_t b, bool cardinal, const std::vector<Path>& paths,
+                              const std::vector<std::vector<Constraint>>& constraints) {
+  MddKey key{a * num_agents() + b, constraints[a]};
+  key.constraints.push_back({-1, -1, -1, -1});  // between the two agents' constraints
+  key.constraints.insert(key.constraints.end(), constraints[b].begin(), constraints[b].end());
+  const auto it = pair_weights_.find(key);
+  if (it != pair_weights_.end()) return it->second;
+  long weight = 0;
+  if (cardinal || dependent(a, mdd(a, constraints[a], paths[a]), constraints[a], b,
+                            mdd(b, constraints[b], paths[b]), constraints[b])) {
+    ++stats_.pair_searches;
+    MapfProblem pair{problem_.map,
+                     {problem_.starts[a], problem_.starts[b]},
+                     {problem_.goals[a], problem_.goals[b]}};
+    GridMapfOptions o = options_;
+    o.weighted = false;
+    o.suboptimality = 1.0;
+    GridMapfEnv env(pair, o, deadline_, *this,
+                    {with_base(a, constraints[a]), with_base(b, constraints[b])});
+    Cbs<GridMapfEnv> cbs(env, CbsCost::kSumOfCosts, options_.pair_node_limit);
+    const CbsResult<GridPath> r = cbs.search();
+    const long now = grid_arrival(paths[a]) + grid_arrival(paths[b]);
+    if (r.outcome == CbsOutcome::kSolved) {
+      weight = r.cost - now;
+    } else if (r.outcome == CbsOutcome::kNoSolution) {
+      weight = kNoPairSolution;  // the node has no solution at all
+    } else {
+      weight = std::max(1L, r.lower_bound - now);  // dependent: at least 1
+    }
+    if (r.outcome == CbsOutcome::kStopped) return weight;  // not for the memo: it may be cut short
+  }
+  pair_weights_.emplace(std::move(key), weight);
+  return weight;
+}
+
+long GridMapfEnv::heuristic(const std::set<std::pair<size_t, size_t>>& pairs,
+                            const std::set<std::pair<size_t, size_t>>& cardinal_pairs,
+                            const std::vector<Path>& paths,
+                            const std::vector<std::vector<Constraint>>& constraints) {
+  if (!options_.heuristic) return 0;
+  std::vector<std::tuple<int, int, long>> edges;
+  bool unit = true;
+  for (const auto& [a, b] : pairs) {
+    const bool cardinal = cardinal_pairs.count({a, b}) != 0;
+    long w = cardinal ? 1 : 0;
+    if (options_.dependency && options_.weighted) {
+      w = pair_weight(a, b, cardinal, paths, constraints);
+    } else if (options_.dependency && !cardinal) {
+      const Mdd& ma = mdd(a, constraints[a], paths[a]);
+      const Mdd& mb = mdd(b, constraints[b], paths[b]);
+      w = dependent(a, ma, constraints[a], b, mb, constraints[b]) ? 1 : 0;
+    }
+    if (w >= kNoPairSolution) return kNoPairSolution;
+    if (w > 0) edges.push_back({static_cast<int>(a), static_cast<int>(b), w});
+    unit = unit && w <= 1;
+  }
+  if (edges.empty()) return 0;
+  if (!unit) return min_weighted_cover(edges);
+  std::vector<std::pair<int, int>> plain;
+  for (const auto& [a, b, w] : edges) plain.push_back({a, b});
+  return min_vertex_cover(plain);
+}
+
 std::optional<GridConflict> GridMapfEnv::choose_conflict(
-    const std::vector<Path>& paths, const std::vector<std::vector<Constraint>>& constraints,
-    long* num_conflicts, long* heuristic) {
+    const std::vector<Path>& paths, const std::vector<std::vector<Constraint>>& own,
+    long* num_conflicts, long* heuristic_out) {
   if (!options_.prioritize) {
-    *heuristic = 0;
+    *heuristic_out = 0;
     return first_conflict(paths, num_conflicts);
   }
   Timer timer(&stats_.conflicts_s);
-  const std::vector<GridConflict> all = all_conflicts(paths);
+  std::vector<std::vector<Constraint>> merged;
+  if (!base_.empty()) {
+    for (size_t a = 0; a < own.size(); ++a) merged.push_back(with_base(a, own[a]));
+  }
+  const std::vector<std::vector<Constraint>>& constraints = base_.empty() ? own : merged;
+  std::vector<GridConflict> all = all_conflicts(paths);
   std::set<std::pair<size_t, size_t>> pairs;
   for (const GridConflict& c : all) pairs.insert({c.a, c.b});
   *num_conflicts = static_cast<long>(pairs.size());
-  *heuristic = 0;
+  *heuristic_out = 0;
   if (all.empty()) return std::nullopt;
   std::optional<GridConflict> best;
-  int best_class = -1;
+  int best_rank = -1;
   std::set<std::pair<size_t, size_t>> cardinal_pairs;
-  for (const GridConflict& c : all) {
+  for (GridConflict& c : all) {
     // Conflicts come in step order: a pair already known to be cardinal, or a
     // semi-cardinal one when a cardinal is known, cannot improve anything.
     if (cardinal_pairs.count({c.a, c.b}) != 0) continue;
-    if (!options_.heuristic && best_class == 2) break;
-    const bool fa = forced(mdd(c.a, constraints[c.a], paths[c.a]).single, c.step, c.cell, c.to);
-    const int to_b = c.to < 0 ? -1 : c.cell;
-    const int cell_b = c.to < 0 ? c.cell : c.to;
-    const bool fb = forced(mdd(c.b, constraints[c.b], paths[c.b]).single, c.step, cell_b, to_b);
-    const int cls = (fa ? 1 : 0) + (fb ? 1 : 0);
-    if (cls == 2) cardinal_pairs.insert({c.a, c.b});
-    if (cls > best_class) {
-      best_class = cls;
-      best = c;
+    if (!options_.heuristic && best_rank >= 4) break;
+    const std::pair<size_t, size_t> pair{c.a, c.b};
+    const int cls = classify(&c, paths, constraints);
+    if (cls == 2) cardinal_pairs.insert(pair);
+    // Among equal classes the reasoned split (target, rectangle) first.
+    const int rank = 2 * cls + (c.kind == GridConflictKind::kStandard ? 0 : 1);
+    if (rank > best_rank) {
+      best_rank = rank;
+      best = std::move(c);
     }
   }
+  const int best_class = best_rank / 2;
   if (best_class == 2) {
     ++stats_.cardinal_splits;
   } else if (best_class == 1) {
@@ -592,28 +972,20 @@ std::optional<GridConflict> GridMapfEnv::choose_conflict(
   } else {
     ++stats_.non_cardinal_splits;
   }
-  std::set<std::pair<size_t, size_t>> edge_pairs = cardinal_pairs;
-  if (options_.heuristic && options_.dependency) {
-    for (const auto& [a, b] : pairs) {
-      if (edge_pairs.count({a, b}) != 0) continue;
-      const Mdd& ma = mdd(a, constraints[a], paths[a]);
-      const Mdd& mb = mdd(b, constraints[b], paths[b]);
-      if (dependent(a, ma, constraints[a], b, mb, constraints[b])) edge_pairs.insert({a, b});
-    }
-  }
-  if (options_.heuristic && !edge_pairs.empty()) {
-    std::vector<std::pair<int, int>> edges;
-    for (const auto& [a, b] : edge_pairs)
-      edges.push_back({static_cast<int>(a), static_cast<int>(b)});
-    *heuristic = min_vertex_cover(edges);
-  }
+  if (best->kind == GridConflictKind::kTarget) ++stats_.target_splits;
+  if (best->kind == GridConflictKind::kRectangle) ++stats_.rectangle_splits;
+  if (best->kind == GridConflictKind::kCorridor) ++stats_.corridor_splits;
+  *heuristic_out = heuristic(pairs, cardinal_pairs, paths, constraints);
   return best;
 }
 
 std::vector<CbsChild<GridConstraint>> GridMapfEnv::constraints_from_conflict(
     const Conflict& c) const {
   std::vector<CbsChild<GridConstraint>> out(2);
-  if (c.to < 0) {
+  if (c.kind != GridConflictKind::kStandard) {
+    for (const GridConstraint& x : c.first) out[0].constraints.push_back({c.a, x});
+    for (const GridConstraint& x : c.second) out[1].constraints.push_back({c.b, x});
+  } else if (c.to < 0) {
     out[0].constraints.push_back({c.a, {c.step, c.cell, -1}});
     out[1].constraints.push_back({c.b, {c.step, c.cell, -1}});
   } else {
@@ -628,7 +1000,8 @@ MapfResult solve_grid_mapf(const MapfProblem& problem, const GridMapfOptions& op
   const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(options.time_limit_s));
   GridMapfEnv env(problem, options, deadline);
-  Cbs<GridMapfEnv> cbs(env, CbsCost::kSumOfCosts, options.node_limit);
+  Cbs<GridMapfEnv> cbs(env, CbsCost::kSumOfCosts, options.node_limit,
+                       std::numeric_limits<long>::max(), options.suboptimality);
   CbsResult<GridPath> r = cbs.search();
   MapfResult out;
   out.outcome = r.outcome;

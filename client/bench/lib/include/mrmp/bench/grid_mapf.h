@@ -26,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -74,24 +75,46 @@ std::optional<std::string> check_mapf_solution(const MapfProblem& problem,
 long mapf_sum_of_costs(const std::vector<GridPath>& paths);
 
 // A constraint on one agent: not at `cell` at `step` (vertex), or not moving
-// cell -> to between `step` and step + 1 (edge, to >= 0).
+// cell -> to between `step` and step + 1 (edge, to >= 0); with `until` >
+// step, not at `cell` at any step of [step, until] (a range; kForever: from
+// `step` on); with to == kArriveAfter, an arrival later than `step` (the
+// agent may not rest at its goal, `cell`, from `step` or earlier on).
 struct GridConstraint {
+  static constexpr int kForever = std::numeric_limits<int>::max();
+  static constexpr int kArriveAfter = -2;
   int step = 0;
   int cell = -1;
   int to = -1;
+  int until = -1;  // > step: a range of steps
   bool operator==(const GridConstraint& o) const {
-    return step == o.step && cell == o.cell && to == o.to;
+    return step == o.step && cell == o.cell && to == o.to && until == o.until;
   }
 };
 
+// The kinds of split (see GridConflict).
+enum class GridConflictKind : uint8_t { kStandard, kTarget, kRectangle, kCorridor };
+
 // Agents a and b in one cell at `step` (to < 0), or a moving cell -> to while
-// b moves to -> cell between `step` and step + 1.
+// b moves to -> cell between `step` and step + 1. A standard conflict splits
+// into "a not there" and "b not there"; the other kinds (the symmetry
+// reasoning of CBSH2-RTC) carry their two children's constraints, on a in
+// `first` and on b in `second`, each child excluding the conflict and
+// together keeping every conflict-free pair of paths:
+//   kTarget: b passes a's goal at `step`, after a's arrival. Either a arrives
+//     later than `step`, or b is never at that cell from `step` on.
+//   kRectangle: a and b cross a rectangle of cells on shortest paths, so
+//     that every pair of their shortest paths collides; each child bars one
+//     agent from a side of the rectangle at the steps it would be there.
+//   kCorridor: a and b meet head on in a corridor; either a reaches its far
+//     end no earlier than b could leave it, or the converse.
 struct GridConflict {
   size_t a = 0;
   size_t b = 0;
   int step = 0;
   int cell = -1;
   int to = -1;
+  GridConflictKind kind = GridConflictKind::kStandard;
+  std::vector<GridConstraint> first, second;
 };
 
 struct GridMapfStats {
@@ -104,6 +127,10 @@ struct GridMapfStats {
   long cardinal_splits = 0;
   long semi_cardinal_splits = 0;
   long non_cardinal_splits = 0;
+  long target_splits = 0;
+  long rectangle_splits = 0;
+  long corridor_splits = 0;
+  long pair_searches = 0;  // two-agent searches for the WDG weights
 };
 
 struct GridMapfOptions {
@@ -116,6 +143,20 @@ struct GridMapfOptions {
   // Also count pairs whose MDDs admit no conflict-free joint path at their
   // current costs (the DG heuristic of CBSH), not only cardinal pairs.
   bool dependency = true;
+  // The WDG heuristic (CBSH2): each dependent pair's edge weighs what the
+  // pair's cheapest conflict-free paths under their constraints cost above
+  // their current costs (a two-agent CBS), and h is a minimum weighted vertex
+  // cover. Admissible like DG, and at least DG's h.
+  bool weighted = true;
+  // Symmetry reasoning (CBSH2-RTC): target conflicts, rectangles, corridors.
+  bool target = true;
+  bool rectangle = true;
+  bool corridor = true;
+  // The high level's focal bound w >= 1 (the low level stays optimal).
+  double suboptimality = 1.0;
+  // Conflict-tree expansions per WDG pair search; past it the pair's edge
+  // weighs what the search proved (its lower bound).
+  long pair_node_limit = 64;
 };
 
 // The environment for Cbs<GridMapfEnv> (see the contract at the top of cbs.h).
@@ -127,6 +168,12 @@ class GridMapfEnv {
 
   GridMapfEnv(const MapfProblem& problem, const GridMapfOptions& options,
               std::chrono::steady_clock::time_point deadline);
+  // A sub-problem's environment (the WDG's pair searches): every agent also
+  // obeys `base` (its constraints in the enclosing node), and the distance
+  // tables are shared with `parent`.
+  GridMapfEnv(const MapfProblem& problem, const GridMapfOptions& options,
+              std::chrono::steady_clock::time_point deadline, const GridMapfEnv& parent,
+              std::vector<std::vector<Constraint>> base);
 
   size_t num_agents() const { return problem_.starts.size(); }
   bool low_level(size_t agent, const std::vector<Constraint>& constraints,
@@ -164,21 +211,44 @@ class GridMapfEnv {
   std::vector<Conflict> all_conflicts(const std::vector<Path>& paths) const;
   bool dependent(size_t a, const Mdd& ma, const std::vector<Constraint>& ca, size_t b,
                  const Mdd& mb, const std::vector<Constraint>& cb);
+  // The conflict's class (0: non-cardinal, 1: semi, 2: cardinal), after
+  // turning it into a target, corridor or rectangle conflict where one applies.
+  int classify(Conflict* c, const std::vector<Path>& paths,
+               const std::vector<std::vector<Constraint>>& constraints);
+  bool make_target(Conflict* c, const std::vector<Path>& paths);
+  bool make_rectangle(Conflict* c, const std::vector<Path>& paths);
+  // The WDG edge weight of a conflicting pair: the pair's cheapest
+  // conflict-free cost under its constraints (or a lower bound of it) above
+  // `cost`, their current sum; 0 when independent.
+  long pair_weight(size_t a, size_t b, bool cardinal, const std::vector<Path>& paths,
+                   const std::vector<std::vector<Constraint>>& constraints);
+  long heuristic(const std::set<std::pair<size_t, size_t>>& pairs,
+                 const std::set<std::pair<size_t, size_t>>& cardinal_pairs,
+                 const std::vector<Path>& paths,
+                 const std::vector<std::vector<Constraint>>& constraints);
+  std::vector<Constraint> with_base(size_t agent, const std::vector<Constraint>& cs) const;
 
+  static constexpr long kNoPairSolution = 1L << 30;  // a pair weight: no paths at all
   const MapfProblem& problem_;
   GridMapfOptions options_;
   std::chrono::steady_clock::time_point deadline_;
   mutable long stop_counter_ = 0;
   mutable bool stopped_ = false;
-  std::unordered_map<int, std::vector<int>> distances_;
-  std::unordered_map<MddKey, Mdd, MddKeyHash> mdds_;  // node-based: references stay valid
+  std::shared_ptr<std::unordered_map<int, std::vector<int>>> distances_;
+  std::vector<std::vector<Constraint>> base_;                  // per agent; empty: none
+  std::unordered_map<MddKey, long, MddKeyHash> pair_weights_;  // key: a, b and their constraints
+  std::unordered_map<MddKey, Mdd, MddKeyHash> mdds_;           // node-based: references stay valid
   std::map<std::pair<const Mdd*, const Mdd*>, bool> dependent_;
   GridMapfStats stats_;
-  // Low-level scratch, indexed by step * cells + cell, reused between calls.
-  std::vector<uint32_t> stamp_;
-  std::vector<int> best_conflicts_;
-  std::vector<int> parent_;
-  uint32_t generation_ = 0;
+  // Low-level scratch, indexed by step * cells + cell, reused between calls
+  // (and shared with the pair searches, which run between them).
+  struct Scratch {
+    std::vector<uint32_t> stamp;
+    std::vector<int> best_conflicts;
+    std::vector<int> parent;
+    uint32_t generation = 0;
+  };
+  std::shared_ptr<Scratch> scratch_;
 };
 
 struct MapfResult {
