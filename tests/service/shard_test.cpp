@@ -298,6 +298,28 @@ TEST_F(Shards, AMisroutedRequestIsRefusedAndBadOwnsListsStopTheDaemon) {
   }
 }
 
+// The config key does what the flag does: `owns: [crossing-8]` serves only
+// that workspace of the three files, and server_status says so.
+TEST_F(Shards, TheOwnsKeyOfTheConfigFileNamesTheShard) {
+  const fs::path config = dir_ / "mrmpd.yaml";
+  {
+    std::ofstream out(config);
+    out << "server_id: shard-c\nowns: [crossing-8]\nworkspaces:\n";
+    for (const char* f : {"demo.yaml", "crossing-8.yaml", "crossing-16.yaml"})
+      out << "  - " << example(f) << "\n";
+  }
+  Process d({MRMPD, "--config", config.string(), "--state-dir", (dir_ / "state-c").string()},
+            (dir_ / "shard-c.log").string());
+  client::TeamClient team;
+  auto server = team.wait_for_server("shard-c", 20s);
+  ASSERT_TRUE(server) << d.log();
+  EXPECT_EQ(server->owns, std::vector<std::string>{kCrossing});
+  ASSERT_EQ(server->workspaces.size(), 1u);
+  EXPECT_EQ(server->workspaces[0].name, kCrossing);
+  EXPECT_TRUE(team.wait_for_owner(kCrossing, 10s));
+  EXPECT_FALSE(team.wait_for_owner(kDemo, 1s));
+}
+
 // Two daemons that both own the demo (as with a misconfigured fleet) both
 // answer each request; the team client, `mrmp plan` and a robot each use one
 // daemon's answer: every plan of a request, or of a robot's goal, comes from
