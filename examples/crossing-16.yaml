@@ -35,6 +35,9 @@ planner:
   # A focal search within 2 % of the best open cost finds a plan where plain
   # cost-ordered CBS does not. Focal mode runs no certificate: the reported
   # lower bound is the agents' shortest arrivals alone (docs/design.md).
-  suboptimality: 1.02
+  mode: focal
+  focal:
+    suboptimality: 1.02
+    low_level_suboptimality: 1  # exact A* per agent (by default it follows the bound)
   time_limit: 120
   seed: 1

@@ -31,6 +31,9 @@ agents:
 
 planner:
   conflict_tree_limit: 16
-  suboptimality: 1.5
+  mode: focal
+  focal:
+    suboptimality: 1.5
+    low_level_suboptimality: 1  # exact A* per agent (by default it follows the bound)
   time_limit: 60
   seed: 1

@@ -52,6 +52,11 @@ add_test(NAME cli.bad_input
           -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.cmake)
 
+add_test(NAME cli.planner_options
+  COMMAND ${CMAKE_COMMAND} -DMRMP=$<TARGET_FILE:mrmp> -DSCENARIO=${PROJECT_SOURCE_DIR}/examples/crossing-8.yaml
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/planner_options
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/planner_options.cmake)
+
 # The benchmarks end to end (mrmp-bench, through `mrmp bench`).
 if(MRMP_BUILD_BENCH)
   # `mrmp bench paper` end to end on the smallest size (CI smoke, seconds).

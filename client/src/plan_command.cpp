@@ -1,11 +1,14 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <limits>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 #include "daemon_link.h"
@@ -21,10 +24,15 @@ struct PlanArgs {
   std::string scenario;
   std::string out;
   bool local = false;
-  std::string seed;  // checked in run_plan: CLI11 would wrap -1 into a uint64
+  // Overrides of the scenario's planner options, through the option table:
+  // seed as text (CLI11 would wrap -1 into a uint64), then --set KEY=VALUE.
+  std::string seed;
   std::optional<double> time_limit;
   std::string algorithm;
+  std::string mode;
+  std::vector<std::string> set;
   double server_timeout = 5.0;
+  double owner_timeout = kDefaultOwnerTimeout;  // for a daemon that owns the workspace
   bool progress = true;
 };
 
@@ -32,7 +40,6 @@ void print_summary(const Scenario& sc, const Plan& plan) {
   std::printf("status: %s   algorithm: %s   objective: %s\n", to_string(plan.status),
               to_string(plan.algorithm), to_string(plan.objective));
   if (plan.error) {
-  double owner_timeout = kDefaultOwnerTimeout;  // for a daemon that owns the workspace
     std::printf("error: %s: %s%s%s\n", plan.error->code.c_str(), plan.error->message.c_str(),
                 plan.error->agent.empty() ? "" : "  agent: ", plan.error->agent.c_str());
   }
@@ -137,6 +144,37 @@ int run_remote(const PlanArgs& args, const Scenario& sc, Plan* out) {
   }
 }
 
+// The flags' planner options over the scenario's, checked by the option table.
+int apply_overrides(const PlanArgs& args, PlannerOptions* planner) {
+  OptionValues values;
+  if (!args.mode.empty()) values.emplace_back("mode", args.mode);
+  if (!args.algorithm.empty()) values.emplace_back("algorithm", args.algorithm);
+  if (!args.seed.empty()) values.emplace_back("seed", args.seed);
+  if (args.time_limit) {
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, *args.time_limit);
+    values.emplace_back("time_limit", std::string(buf, r.ptr));
+  }
+  for (const std::string& kv : args.set) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "mrmp plan: --set: expected KEY=VALUE (a key below planner, e.g. "
+                   "focal.suboptimality=1.2), got '"
+                << kv << "'\n";
+      return 2;
+    }
+    std::string key = kv.substr(0, eq);
+    if (key.rfind("planner.", 0) == 0) key = key.substr(8);
+    values.emplace_back(key, kv.substr(eq + 1));
+  }
+  if (auto e = apply_planner_options(values, planner)) {
+    std::cerr << "mrmp plan: planner." << e->key << ": " << e->problem.message << "\n";
+    spdlog::error("planner.{}: {}", e->key, e->problem.message);
+    return 2;
+  }
+  return kExitOk;
+}
+
 int run_plan(const PlanArgs& args) {
   // The deadline covers loading too (issue 32): the planner gets what is left.
   const auto started = std::chrono::steady_clock::now();
@@ -148,37 +186,7 @@ int run_plan(const PlanArgs& args) {
     spdlog::error("{}", e.what());
     return 2;
   }
-  if (!args.seed.empty()) {
-    // The same range as planner.seed in a scenario: a whole number in [0, 2^63 - 1].
-    const std::string& v = args.seed;
-    bool ok = v.size() <= 19 && v.find_first_not_of("0123456789") == std::string::npos;
-    uint64_t seed = 0;
-    if (ok) {
-      seed = std::stoull(v);
-      ok = seed <= static_cast<uint64_t>(std::numeric_limits<int64_t>::max());
-    }
-    if (!ok) {
-      std::cerr << "mrmp plan: --seed: expected a whole number in [0, 9223372036854775807], got '"
-                << v << "'\n";
-      return 2;
-    }
-    sc.planner.seed = seed;
-  }
-  if (args.time_limit) sc.planner.time_limit = *args.time_limit;
-  if (!args.algorithm.empty()) {
-    bool known = false;
-    for (Algorithm a : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
-      if (args.algorithm == to_string(a)) {
-        sc.planner.algorithm = a;
-        known = true;
-      }
-    }
-    if (!known) {
-      std::cerr << "mrmp plan: unknown algorithm '" << args.algorithm
-                << "' (cbs-mp, composite-prm, decoupled-prm)\n";
-      return 2;
-    }
-  }
+  if (int rc = apply_overrides(args, &sc.planner); rc != kExitOk) return rc;
   spdlog::info("planning {} agents with {} (seed {})", sc.agents.size(),
                to_string(sc.planner.algorithm), sc.planner.seed);
   Plan plan;
@@ -235,17 +243,21 @@ void add_plan_command(CLI::App& app, int* exit_code) {
   cmd->add_flag("--local", args->local, "plan in this process, without a daemon");
   cmd->add_option("--server-timeout", args->server_timeout,
                   "seconds to wait for a daemon (default 5)");
-  cmd->add_flag("!--no-progress", args->progress, "no progress bar");
-  cmd->add_option("--seed", args->seed, "override planner.seed");
-  cmd->add_option("--algorithm", args->algorithm,
-                  "override planner.algorithm: cbs-mp, composite-prm, decoupled-prm");
-  cmd->add_option("--time-limit", args->time_limit, "override planner.time_limit (seconds)")
-      ->check(CLI::PositiveNumber);
-  cmd->callback([args, exit_code] { *exit_code = run_plan(*args); });
-}
   cmd->add_option("--owner-timeout", args->owner_timeout,
                   "seconds to wait, once a daemon is up, for one that owns the workspace; "
                   "then unknown_workspace (default 3)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("!--no-progress", args->progress, "no progress bar");
+  cmd->add_option("--seed", args->seed, "override planner.seed");
+  cmd->add_option("--mode", args->mode, "override planner.mode: exact, focal");
+  cmd->add_option("--algorithm", args->algorithm,
+                  "override planner.algorithm: cbs-mp, composite-prm, decoupled-prm");
+  cmd->add_option("--set", args->set,
+                  "override a planner option: KEY=VALUE, a key below planner "
+                  "(focal.suboptimality=1.2, roadmap.samples=400); repeatable");
+  cmd->add_option("--time-limit", args->time_limit, "override planner.time_limit (seconds)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([args, exit_code] { *exit_code = run_plan(*args); });
+}
 
 }  // namespace mrmp::cli

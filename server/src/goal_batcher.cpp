@@ -52,7 +52,7 @@ void GoalBatcher::expire_goals() {
   }
 }
 
-void GoalBatcher::flush_batches(bool all, const Workspaces& workspaces,
+void GoalBatcher::flush_batches(bool all, const Workspaces& /*workspaces*/,
                                 const std::function<void(const msg::TeamRequest&)>& submit) {
   const auto now = Clock::now();
   for (auto it = batches_.begin(); it != batches_.end();) {
@@ -65,12 +65,7 @@ void GoalBatcher::flush_batches(bool all, const Workspaces& workspaces,
     if (r.request_id.size() > kMaxIdentifierLength) r.request_id.resize(kMaxIdentifierLength);
     r.client_id = config_.server_id;
     r.workspace = it->first;
-    // Auto requests plan with the workspace's planner defaults.
-    if (auto planner = workspaces.planner_defaults(it->first)) {
-      r.options.time_limit = planner->time_limit;
-      r.options.seed = planner->seed;
-      r.options.allow_wait = planner->allow_wait;
-    }
+    // Auto requests carry no options: they plan with the workspace's.
     for (const std::string& robot : it->second.robots) {
       msg::AgentSpec a;
       a.id = robot;

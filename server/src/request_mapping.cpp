@@ -71,56 +71,35 @@ std::optional<WireError> check_agents(const msg::TeamRequest& r, MappedRequest* 
   return std::nullopt;
 }
 
-// The request's options over the workspace's planner defaults.
+// The request's options over the workspace's planner defaults, through the
+// option table (planner_options.h). A roadmap setting (seed, roadmap.*) may
+// repeat the workspace's; one that differs is refused, because the workspace's
+// roadmaps are shared and kept, and were built with its settings.
 std::optional<WireError> apply_options(const msg::RequestOptions& o, PlannerOptions* planner) {
-  if (!o.algorithm.empty()) {
-    auto alg = algorithm_from_string(o.algorithm);
-    if (!alg) {
-      return WireError{"unknown_algorithm",
-                       "unknown algorithm '" + o.algorithm +
-                           "' (expected cbs-mp, composite-prm or decoupled-prm)",
+  const PlannerOptions workspace = *planner;
+  if (auto e = apply_planner_options(o.values, planner)) {
+    std::string message = "planner." + e->key + ": " + e->problem.message;
+    return WireError{e->problem.code, std::move(message), ""};
+  }
+  for (const auto& [key, text] : o.values) {
+    const OptionSpec* spec = find_planner_option(key);
+    if (!spec || spec->scope == OptionScope::kRequest) continue;
+    if (spec->get(*planner) == spec->get(workspace)) continue;
+    if (spec->scope == OptionScope::kWorkspace) {
+      return WireError{"invalid_option",
+                       "planner." + key + " is the workspace's setting (" + spec->get(workspace) +
+                           "): it sizes what one request takes of the daemon, and a request "
+                           "may only repeat it",
                        ""};
     }
-    planner->algorithm = *alg;
-  }
-  if (!o.objective.empty()) {
-    auto obj = objective_from_string(o.objective);
-    if (!obj) {
-      return WireError{
-          "unknown_objective",
-          "unknown objective '" + o.objective + "' (expected sum_of_costs or makespan)", ""};
-    }
-    planner->objective = *obj;
-  }
-  if (o.time_step != 0.0) planner->time_step = o.time_step;
-  planner->time_limit = o.time_limit;  // always as given; check_request refuses <= 0
-  if (o.conflict_tree_limit != 0) planner->conflict_tree_limit = o.conflict_tree_limit;
-  planner->seed = o.seed;
-  planner->allow_wait = o.allow_wait;
-  // 0: the workspace's default; anything else (NaN included) is checked by
-  // check_request, which refuses a bound below 1 with invalid_option.
-  if (o.suboptimality != 0.0) planner->suboptimality = o.suboptimality;
-  if (o.low_level_suboptimality != 0.0)
-    planner->low_level_suboptimality = o.low_level_suboptimality;
-  // 0: the default; -1: none (on the wire 0 is taken for the default).
-  if (o.improve_rounds < -1) {
-    return WireError{"invalid_option",
-                     "improve_rounds must be -1 (none), 0 (the workspace's default) or a "
-                     "positive number of rounds, got " +
-                         std::to_string(o.improve_rounds),
+    return WireError{"roadmap_settings_mismatch",
+                     "planner." + key + " " + spec->get(*planner) +
+                         " differs from the workspace's " + spec->get(workspace) +
+                         ": roadmap settings belong to the workspace, whose roadmaps are "
+                         "shared and kept (apply the workspace with the settings, or leave "
+                         "them out of the request)",
                      ""};
   }
-  if (o.improve_rounds != 0)
-    planner->improve_rounds = o.improve_rounds == -1 ? 0 : o.improve_rounds;
-  if (o.split_interval < 0) {
-    return WireError{"invalid_option",
-                     "split_interval must be 0 (the workspace's default) or a positive "
-                     "number of steps, got " +
-                         std::to_string(o.split_interval),
-                     ""};
-  }
-  if (o.split_interval != 0) planner->split_interval = o.split_interval;
-  planner->lazy_edges = o.lazy_edges;
   return std::nullopt;
 }
 

@@ -12,6 +12,9 @@
 # `mrmp bench` runs, once it exists) binaries (copy them out
 # of a build before the change). Exit 0 when every output is equal.
 # QUICK=1 runs only the examples (a minute instead of about fifteen).
+# OLD_EXAMPLES=DIR gives the old side its own examples folder, for a change
+# of the scenario format (git archive OLD_COMMIT examples | tar -x -C DIR/..):
+# each side then reads the same explicit settings in its own format.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 old="$(cd "$1" && pwd)"
@@ -20,6 +23,8 @@ work="${3:-$(mktemp -d)}"
 mkdir -p "$work"
 export CYCLONEDDS_URI="file://$here/deploy/cyclonedds-loopback.xml"
 examples=(demo crossing-8 heterogeneous two-arms four-arms)
+old_examples="$(cd "${OLD_EXAMPLES:-$here/examples}" && pwd)"
+new_examples="$here/examples"
 
 strip_json() {  # a plan JSON without wall-clock fields, keys sorted
   python3 - "$1" <<'EOF'
@@ -58,24 +63,26 @@ same() {  # label, file a, file b
 }
 
 run_examples() {  # side (old|new)
-  local bin="${!1}" out="$work/$1/examples"
+  local bin="${!1}" out="$work/$1/examples" dir
+  dir="$([ "$1" = old ] && echo "$old_examples" || echo "$new_examples")"
   mkdir -p "$out"
   for e in "${examples[@]}"; do
-    "$bin/mrmp" plan "$here/examples/$e.yaml" --local --no-progress --out "$out/$e.json" \
+    "$bin/mrmp" plan "$dir/$e.yaml" --local --no-progress --out "$out/$e.json" \
       >/dev/null 2>&1 || true  # an unsolved plan is compared like any other
     strip_json "$out/$e.json" >"$out/$e.stripped"
   done
 }
 
 run_daemon_roadmaps() {  # side: plans the demo through mrmpd, exports its roadmaps
-  local bin="${!1}" out="$work/$1/daemon"
+  local bin="${!1}" out="$work/$1/daemon" dir
+  dir="$([ "$1" = old ] && echo "$old_examples" || echo "$new_examples")"
   rm -rf "$out" && mkdir -p "$out/state"
   export MRMP_DDS_DOMAIN=$((150 + RANDOM % 50)) MRMP_DDS_TAG="compare-$1-$$"
-  "$bin/mrmpd" --workspace "$here/examples/demo.yaml" --state-dir "$out/state" \
+  "$bin/mrmpd" --workspace "$dir/demo.yaml" --state-dir "$out/state" \
     --log-level warn --workers 1 &
   local pid=$!
   "$bin/mrmp" health --timeout 20 >/dev/null
-  "$bin/mrmp" plan "$here/examples/demo.yaml" --no-progress --out "$out/demo.json" >/dev/null
+  "$bin/mrmp" plan "$dir/demo.yaml" --no-progress --out "$out/demo.json" >/dev/null
   kill -TERM "$pid" && wait "$pid" || true
   strip_json "$out/demo.json" >"$out/demo.stripped"
   "$bin/mrmp" roadmap stats --state-dir "$out/state" | awk 'NR > 1 {print $1 "." $2}' >"$out/keys" || true

@@ -93,19 +93,32 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     a.goal = config(in);
     r.agents.push_back(std::move(a));
   }
+  // Options by key: each key of the option table (or an unknown or old
+  // one) with a value of its kind or arbitrary text, in any number and order.
   msg::RequestOptions& o = r.options;
-  o.algorithm = id(in, {"", "cbs-mp", "composite-prm", "decoupled-prm"});
-  o.objective = id(in, {"", "sum_of_costs", "makespan"});
-  o.time_step = in.ConsumeBool() ? 0.0 : value(in);
-  o.time_limit = in.ConsumeBool() ? 10.0 : value(in);
-  o.conflict_tree_limit = in.ConsumeIntegral<int32_t>();
-  o.seed = in.ConsumeIntegral<uint64_t>();
-  o.allow_wait = in.ConsumeBool();
-  o.suboptimality = in.ConsumeBool() ? 0.0 : value(in);
-  o.low_level_suboptimality = in.ConsumeBool() ? 0.0 : value(in);
-  o.improve_rounds = in.ConsumeIntegral<int32_t>();
-  o.split_interval = in.ConsumeIntegral<int32_t>();
-  o.lazy_edges = in.ConsumeBool();
+  const auto& table = planner_option_table();
+  const int n_options = in.ConsumeIntegralInRange<int>(0, 8);
+  for (int i = 0; i < n_options; ++i) {
+    const size_t pick = in.ConsumeIntegralInRange<size_t>(0, table.size() + 1);
+    const std::string key = pick < table.size()    ? std::string(table[pick].key)
+                            : pick == table.size() ? std::string("suboptimality")
+                                                   : in.ConsumeRandomLengthString(70);
+    switch (in.ConsumeIntegralInRange<int>(0, 3)) {
+      case 0:
+        o.values.emplace_back(key, std::to_string(value(in)));
+        break;
+      case 1:
+        o.values.emplace_back(key, std::to_string(in.ConsumeIntegral<int64_t>()));
+        break;
+      case 2:
+        o.values.emplace_back(key, id(in, {"true", "false", "focal", "exact", "cbs-mp", "makespan",
+                                           "nan", ".inf", "1e400"}));
+        break;
+      default:
+        o.values.emplace_back(key, in.ConsumeRandomLengthString(70));
+        break;
+    }
+  }
 
   try {
     if (auto e = server::check_request_ids(r)) {

@@ -15,9 +15,9 @@
 //
 // After every case the daemon must still be alive; after every class it
 // still solves a good request. One test per class, one daemon each.
-#include <regex>
-
 #include <yaml-cpp/yaml.h>
+
+#include <regex>
 
 #include "mrmp/io/workspace_bundle.h"
 #include "service_util.h"
@@ -117,7 +117,8 @@ Config raw_config(const YAML::Node& n) {
 Vec3 raw_vec3(const YAML::Node& n) {
   Vec3 v = Vec3::Zero();
   if (n && n.IsSequence()) {
-    for (size_t i = 0; i < 3 && i < n.size(); ++i) v[static_cast<Eigen::Index>(i)] = raw_number(n[i]);
+    for (size_t i = 0; i < 3 && i < n.size(); ++i)
+      v[static_cast<Eigen::Index>(i)] = raw_number(n[i]);
   }
   return v;
 }
@@ -149,13 +150,13 @@ std::optional<msg::TeamRequest> raw_request(const std::string& document,
       }
       r.agents.push_back(std::move(s));
     }
-    r.options.time_limit = 5.0;
+    r.options.set("time_limit", 5.0);
     const YAML::Node planner = root["planner"];
     if (planner && planner.IsMap()) {
-      if (planner["time_limit"]) r.options.time_limit = raw_number(planner["time_limit"]);
+      if (planner["time_limit"]) r.options.set("time_limit", raw_number(planner["time_limit"]));
       if (planner["seed"]) {
         try {
-          r.options.seed = planner["seed"].as<uint64_t>();
+          r.options.set("seed", planner["seed"].as<uint64_t>());
         } catch (...) {
         }
       }
@@ -220,11 +221,10 @@ TEST_P(HostileService, CasesAreRefusedAndTheDaemonKeepsServing) {
         outcome = "ws-refused";
         detail = *refused;
       } else if (auto request = raw_request(document, name)) {
-        const double tl = request->options.time_limit;
-        const auto wait =
-            std::chrono::milliseconds(std::isfinite(tl) && tl > 0 && tl <= 60
-                                          ? static_cast<long>((tl + 15) * 1000)
-                                          : 20000L);
+        const std::string* tl_text = request->options.find("time_limit");
+        const double tl = tl_text ? std::strtod(tl_text->c_str(), nullptr) : 0.0;
+        const auto wait = std::chrono::milliseconds(
+            std::isfinite(tl) && tl > 0 && tl <= 60 ? static_cast<long>((tl + 15) * 1000) : 20000L);
         std::string id;
         try {
           id = team->submit(*request);

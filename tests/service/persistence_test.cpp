@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "mrmp/core/team.h"
+#include "mrmp/io/scenario_writer.h"
 #include "service_util.h"
 
 namespace mrmp {
@@ -17,11 +18,17 @@ using Clock = std::chrono::steady_clock;
 class Persistence : public Service {
  protected:
   // The demo planned through the daemon; returns the final status.
-  std::optional<msg::RequestStatus> plan_demo(client::TeamClient& team, const Scenario& sc,
-                                              uint64_t seed = 1) {
-    msg::TeamRequest r = request_from(sc, 60);
-    r.options.seed = seed;
-    return team.wait(team.submit(r), 90s);
+  // The request repeats sc's roadmap settings, which must be the workspace's.
+  std::optional<msg::RequestStatus> plan_demo(client::TeamClient& team, const Scenario& sc) {
+    return team.wait(team.submit(request_from(sc, 60)), 90s);
+  }
+  // A daemon whose one workspace is `sc` (its roadmap settings included).
+  std::unique_ptr<Process> start_daemon_for(const Scenario& sc,
+                                            std::vector<std::string> extra = {}) {
+    const std::string file = (dir_ / (sc.workspace.name + "-workspace.yaml")).string();
+    io::save_scenario(sc, file);
+    extra.insert(extra.begin(), {"--workspace", file});
+    return start_daemon(extra, false);
   }
   // Roadmap sizes the live daemon reports for `workspace`, by key.
   std::map<std::string, std::pair<long, long>> sizes(client::TeamClient& team,
@@ -77,15 +84,15 @@ class Persistence : public Service {
 // and with the plan memo the daemon answers it without a search.
 TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
   // The bundled Scenario I crossing of 16 robots (one growth cold with seed 4).
-  const Scenario sc = io::load_scenario(example("crossing-16.yaml"));
-  constexpr uint64_t kSeed = 4;
+  Scenario sc = io::load_scenario(example("crossing-16.yaml"));
+  sc.planner.seed = 4;
   std::map<std::string, std::pair<long, long>> before;
   Plan cold;
   {
-    auto daemon = start_daemon();
+    auto daemon = start_daemon_for(sc);
     client::TeamClient team;
     ASSERT_TRUE(team.wait_for_server(10s));
-    auto status = plan_demo(team, sc, kSeed);
+    auto status = plan_demo(team, sc);
     ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
     ASSERT_GE(status->roadmap_growths, 1);
     cold = msg::assemble_plan(team.plans(*status, 10s));
@@ -97,12 +104,12 @@ TEST_F(Persistence, RestartLoadsTheRoadmapsWithTheSameSizes) {
   ASSERT_EQ(files(".memo").size(), 1u);  // the plan memo of the one workspace planned in
   for (const bool reuse : {false, true}) {
     SCOPED_TRACE(reuse ? "with the plan memo" : "--no-plan-reuse");
-    auto daemon = start_daemon(reuse ? std::vector<std::string>{}
-                                     : std::vector<std::string>{"--no-plan-reuse"});
+    auto daemon = start_daemon_for(
+        sc, reuse ? std::vector<std::string>{} : std::vector<std::string>{"--no-plan-reuse"});
     client::TeamClient team;
     ASSERT_TRUE(team.wait_for_server(10s));
     EXPECT_EQ(sizes(team, sc.workspace.name), before) << daemon->log();
-    auto status = plan_demo(team, sc, kSeed);
+    auto status = plan_demo(team, sc);
     ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED);
     EXPECT_EQ(status->roadmap_growths, 0);
     const Plan warm = msg::assemble_plan(team.plans(*status, 10s));
@@ -202,7 +209,9 @@ TEST_F(Persistence, FullDiskKeepsThePreviousSnapshotAndPlanningGoesOn) {
     auto status = team.wait(team.submit(request_from(other, 60)), 90s);
     ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
     expect_valid(other, msg::assemble_plan(team.plans(*status, 10s)));
-    auto again = plan_demo(team, sc, 2);
+    Scenario back = sc;  // the way back: more roadmap changes to save
+    for (Agent& a : back.agents) std::swap(a.start, a.goal);
+    auto again = plan_demo(team, back);
     ASSERT_TRUE(again && again->state == mrmp_msg_STATE_SOLVED);
     daemon->signal(SIGTERM);
     ASSERT_EQ(daemon->wait_for(10s), 0);
@@ -239,7 +248,6 @@ TEST_F(Persistence, SigkillAtRandomMomentsLeavesAValidStore) {
       for (Agent& a : s.agents) std::swap(a.start, a.goal);
     }
     msg::TeamRequest r = request_from(s, 60);
-    r.options.seed = static_cast<uint64_t>(k + 1);
     const std::string id = team.submit(r);
     // Wait until the request finished (a save is under way) or a random moment.
     std::uniform_int_distribution<int> delay(0, 40);
@@ -446,7 +454,8 @@ TEST_F(Persistence, LazyEdgesAreStoredUncheckedAndCheckedOnLoad) {
     client::TeamClient team;
     ASSERT_TRUE(team.wait_for_server(10s));
     const msg::TeamRequest r = request_from(sc, 60);
-    ASSERT_TRUE(r.options.lazy_edges);
+    ASSERT_TRUE(r.options.find("lazy_edges"));
+    ASSERT_EQ(*r.options.find("lazy_edges"), "true");
     auto status = team.wait(team.submit(r), 90s);
     ASSERT_TRUE(status && status->state == mrmp_msg_STATE_SOLVED) << daemon->log();
     expect_valid(sc, msg::assemble_plan(team.plans(*status, 10s)));

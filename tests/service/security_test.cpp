@@ -323,8 +323,8 @@ class SecureService : public Service {
   // A request the daemon works on for long: CompositePRM on the 16-robot crossing.
   static msg::TeamRequest long_request(double time_limit) {
     msg::TeamRequest r = msg::team_request_for(io::load_scenario(example("crossing-16.yaml")));
-    r.options.algorithm = "composite-prm";
-    r.options.time_limit = time_limit;
+    r.options.set("algorithm", "composite-prm");
+    r.options.set("time_limit", time_limit);
     return r;
   }
 
@@ -440,8 +440,8 @@ TEST_F(SecureService, OperatorAppliesAWorkspaceAndRobotsReceiveValidPlans) {
     msg::TeamRequest r;
     r.workspace = sc.workspace.name;
     r.team_id = "t-sec";
-    r.options.time_limit = 60;
-    r.options.seed = 1;
+    r.options.set("time_limit", 60);
+    r.options.set("seed", 1);
     status = team.wait(team.submit(r), 60s);
     ASSERT_TRUE(status) << daemon->log();
     if (status->state == mrmp_msg_STATE_SOLVED && status->robots.size() == sc.agents.size()) break;

@@ -53,8 +53,7 @@ TEST_F(Service, TeamRequestIsAnsweredWithValidPlans) {
 // A bundled example in ECBS mode, both focal bounds at w.
 Scenario with_focal_bounds(const std::string& file, double w) {
   Scenario sc = io::load_scenario(example(file));
-  sc.planner.suboptimality = w;
-  sc.planner.low_level_suboptimality = w;
+  sc.planner.set_focal(w);
   return sc;
 }
 
@@ -84,13 +83,15 @@ TEST_F(Service, FocalBoundsReachThePlanner) {
   // On this seed the phase shortens a path: the two plans tell the field apart.
   ASSERT_GT(local_off.cost, local.cost + 1e-9);
   const msg::TeamRequest off_request = request_from(off);
-  ASSERT_EQ(off_request.options.improve_rounds, -1);
+  ASSERT_TRUE(off_request.options.find("focal.improve_rounds"));
+  ASSERT_EQ(*off_request.options.find("focal.improve_rounds"), "0");
   auto off_status = team.wait(team.submit(off_request), 90s);
   ASSERT_TRUE(off_status) << daemon->log();
   ASSERT_EQ(off_status->state, mrmp_msg_STATE_SOLVED) << off_status->error_code;
   Plan plan_off = msg::assemble_plan(team.plans(*off_status, 10s));
   expect_valid(off, plan_off);
   expect_same_plan(local_off, plan_off);
+  sc.planner.mode = PlannerMode::kExact;
   sc.planner.suboptimality = 1.0;
   sc.planner.low_level_suboptimality = 1.0;
   const Plan exact = plan_team(sc);
@@ -114,17 +115,18 @@ TEST_F(Service, SplitIntervalReachesThePlanner) {
   // On this seed the interval changes the plan: the two tell the field apart.
   ASSERT_GT(std::abs(local.cost - local_default.cost), 1e-9);
   const msg::TeamRequest request = request_from(sc);
-  ASSERT_EQ(request.options.split_interval, 1);
+  ASSERT_TRUE(request.options.find("experimental.split_interval"));
+  ASSERT_EQ(*request.options.find("experimental.split_interval"), "1");
   expect_answer_is(team, *daemon, request, sc, local);
 }
 
-// planner.portfolio is the workspace's setting, not the request's (as
+// planner.experimental.portfolio is the workspace's setting, not the request's (as
 // threads): a daemon whose workspace asks for two members answers the plan
 // that in-process planning with two members gives, on this seed member 1's,
 // which differs from the one-member search's.
 TEST_F(Service, WorkspacePortfolioReachesThePlanner) {
   Scenario sc = io::load_scenario(example("two-arms.yaml"));
-  sc.planner.suboptimality = 1.2;
+  sc.planner.set_focal(1.2, 1.0);
   sc.planner.seed = 2;
   sc.planner.portfolio = 2;
   CbsMpStats stats;
@@ -188,8 +190,8 @@ TEST_F(Service, RobotsPublishGoalsAndReceiveTheirOwnPlans) {
     msg::TeamRequest r;
     r.workspace = sc.workspace.name;
     r.team_id = "t-1";
-    r.options.time_limit = 60;
-    r.options.seed = 1;
+    r.options.set("time_limit", 60);
+    r.options.set("seed", 1);
     status = team.wait(team.submit(r), 90s);
     ASSERT_TRUE(status);
     if (status->state == mrmp_msg_STATE_SOLVED && status->robots.size() == 3) break;
@@ -287,19 +289,45 @@ TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
       r.agents.push_back(a);
     }
   });
-  add("time limit 0", "invalid_time_limit", "", [](auto& r) { r.options.time_limit = 0; });
-  add("negative time limit", "invalid_time_limit", "", [](auto& r) { r.options.time_limit = -5; });
-  add("focal bound below 1", "invalid_option", "", [](auto& r) { r.options.suboptimality = 0.5; });
+  add("time limit 0", "invalid_time_limit", "", [](auto& r) { r.options.set("time_limit", 0); });
+  add("negative time limit", "invalid_time_limit", "",
+      [](auto& r) { r.options.set("time_limit", -5); });
+  // In focal mode, so that each is refused for its value, not its mode.
+  auto focal = [](auto set) {
+    return [set](auto& r) {
+      r.options.set("mode", "focal");
+      set(r);
+    };
+  };
+  add("focal bound below 1", "invalid_option", "",
+      focal([](auto& r) { r.options.set("focal.suboptimality", 0.5); }));
   add("NaN low-level focal bound", "invalid_option", "",
-      [](auto& r) { r.options.low_level_suboptimality = std::nan(""); });
+      focal([](auto& r) { r.options.set("focal.low_level_suboptimality", std::nan("")); }));
+  add("low-level bound above the bound", "invalid_option", "", focal([](auto& r) {
+        r.options.set("focal.suboptimality", 1.2);
+        r.options.set("focal.low_level_suboptimality", 1.5);
+      }));
   add("negative improvement rounds", "invalid_option", "",
-      [](auto& r) { r.options.improve_rounds = -2; });
+      focal([](auto& r) { r.options.set("focal.improve_rounds", -2); }));
   add("negative split interval", "invalid_option", "",
-      [](auto& r) { r.options.split_interval = -1; });
+      focal([](auto& r) { r.options.set("experimental.split_interval", -1); }));
   add("split interval over the bound", "invalid_option", "",
-      [](auto& r) { r.options.split_interval = kMaxSplitInterval + 1; });
-  add("unknown algorithm", "unknown_algorithm", "", [](auto& r) { r.options.algorithm = "rrt"; });
-  add("unknown objective", "unknown_objective", "", [](auto& r) { r.options.objective = "speed"; });
+      focal([](auto& r) { r.options.set("experimental.split_interval", kMaxSplitInterval + 1); }));
+  add("a focal option in exact mode", "invalid_option", "",
+      [](auto& r) { r.options.set("focal.suboptimality", 1.2); });
+  add("an unknown option", "invalid_option", "",
+      [](auto& r) { r.options.set("max_iterations", 10); });
+  add("an option of the old flat format", "invalid_option", "",
+      [](auto& r) { r.options.set("suboptimality", 1.2); });
+  add("an unknown mode", "invalid_option", "", [](auto& r) { r.options.set("mode", "fast"); });
+  add("a seed other than the workspace's", "roadmap_settings_mismatch", "",
+      [](auto& r) { r.options.set("seed", 99); });
+  add("neighbors other than the workspace's", "roadmap_settings_mismatch", "",
+      [](auto& r) { r.options.set("roadmap.neighbors", 3); });
+  add("unknown algorithm", "unknown_algorithm", "",
+      [](auto& r) { r.options.set("algorithm", "rrt"); });
+  add("unknown objective", "unknown_objective", "",
+      [](auto& r) { r.options.set("objective", "speed"); });
   add("unknown team", "unknown_team", "", [](auto& r) {
     r.agents.clear();
     r.team_id = "no-such-team";
@@ -335,8 +363,8 @@ TEST_F(Service, BadRequestsGetTypedStatusesAndTheDaemonKeepsServing) {
 // 16-robot crossing (it does not solve it within minutes).
 msg::TeamRequest long_request(double time_limit) {
   msg::TeamRequest r = msg::team_request_for(io::load_scenario(example("crossing-16.yaml")));
-  r.options.algorithm = "composite-prm";
-  r.options.time_limit = time_limit;
+  r.options.set("algorithm", "composite-prm");
+  r.options.set("time_limit", time_limit);
   return r;
 }
 
@@ -449,7 +477,7 @@ TEST_F(Service, ConcurrentRequestsGetAPlanOrBusyAndNoneIsLost) {
     senders.emplace_back([&, c] {
       for (int k = 0; k < 5; ++k) {
         msg::TeamRequest q = r;
-        q.options.seed = static_cast<uint64_t>(c * 5 + k + 1);
+        q.options.set("time_limit", 60 + c * 5 + k);  // twenty different requests
         const std::string id = clients[c]->submit(q);
         std::lock_guard<std::mutex> lock(m);
         ids.emplace_back(c, id);

@@ -201,7 +201,7 @@ class Service : public ::testing::Test {
 
   static msg::TeamRequest request_from(const Scenario& sc, double time_limit = 60.0) {
     msg::TeamRequest r = msg::team_request_for(sc);
-    r.options.time_limit = time_limit;
+    r.options.set("time_limit", time_limit);
     return r;
   }
 

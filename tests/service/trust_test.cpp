@@ -224,12 +224,14 @@ TEST_F(Trust, OversizeWorkspacesAndOutOfRangeOptionsGetTheirCodes) {
   };
   const std::vector<Case> cases = {
       {"conflict_tree_limit",
-       [](msg::TeamRequest& r) { r.options.conflict_tree_limit = 2000000000; }, "invalid_option"},
-      {"improve_rounds", [](msg::TeamRequest& r) { r.options.improve_rounds = 100000; },
+       [](msg::TeamRequest& r) { r.options.set("conflict_tree_limit", 2000000000); },
        "invalid_option"},
-      {"split_interval", [](msg::TeamRequest& r) { r.options.split_interval = 1 << 30; },
+      {"improve_rounds", [](msg::TeamRequest& r) { r.options.set("focal.improve_rounds", 100000); },
        "invalid_option"},
-      {"time_limit", [](msg::TeamRequest& r) { r.options.time_limit = 1e9; },
+      {"split_interval",
+       [](msg::TeamRequest& r) { r.options.set("experimental.split_interval", 1 << 30); },
+       "invalid_option"},
+      {"time_limit", [](msg::TeamRequest& r) { r.options.set("time_limit", 1e9); },
        "time_limit_exceeded"},
       {"request_id", [](msg::TeamRequest& r) { r.request_id = "../evil"; }, "invalid_identifier"},
       {"agent id", [](msg::TeamRequest& r) { r.agents[0].id = "a/b"; }, "invalid_identifier"},
@@ -248,15 +250,17 @@ TEST_F(Trust, OversizeWorkspacesAndOutOfRangeOptionsGetTheirCodes) {
   msg::WorkspaceSpec greedy = demo_named("greedy");
   const size_t planner = greedy.document.find("\nplanner:\n");
   ASSERT_NE(planner, std::string::npos);
-  greedy.document.insert(planner + 10, "  roadmap_samples: 1000000000\n");
+  greedy.document.insert(planner + 10, "  roadmap: {samples: 1000000000}\n");
   set_revision(&greedy);
   ASSERT_FALSE(team.apply_workspace(greedy, 10s));
   msg::TeamRequest r = request_from(sc);
   r.workspace = "greedy";
+  for (const char* key : {"seed", "roadmap.samples", "roadmap.growth_samples", "roadmap.neighbors"})
+    r.options.erase(key);  // the workspace's, which are refused
   auto status = team.wait(team.submit(r), 30s);
   ASSERT_TRUE(status);
   EXPECT_EQ(status->error_code, "invalid_option") << status->message;
-  EXPECT_NE(status->message.find("roadmap_samples"), std::string::npos) << status->message;
+  EXPECT_NE(status->message.find("roadmap.samples"), std::string::npos) << status->message;
   expect_serves_demo(team);
   EXPECT_TRUE(daemon->running());
 }
@@ -384,8 +388,8 @@ TEST_F(Trust, ACancelFromAnotherParticipantIsRefused) {
   ASSERT_TRUE(owner.wait_for_server(10s));
   ASSERT_TRUE(other.wait_for_server(10s));
   msg::TeamRequest r = msg::team_request_for(io::load_scenario(example("crossing-16.yaml")));
-  r.options.algorithm = "composite-prm";
-  r.options.time_limit = 60;
+  r.options.set("algorithm", "composite-prm");
+  r.options.set("time_limit", 60);
   const std::string id = owner.submit(r);
   bool planning = false;
   owner.wait(id, 5s, [&](const msg::RequestStatus& s) {

@@ -171,7 +171,7 @@ agents:
   - {id: a, model: box, start: [0.4, 1.5], goal: [2.6, 1.5]}
   - {id: b, model: box, start: [1.5, 0.4], goal: [1.5, 2.6]}
   - {id: c, model: box, start: [2.6, 2.6], goal: [0.4, 0.4]}
-planner: {time_step: 0.5, neighbors: 5}
+planner: {time_step: 0.5, roadmap: {neighbors: 5}}
 )";
   Scenario sc = io::parse_scenario(text, "small-room.yaml", ".");
   sc.agents.resize(static_cast<size_t>(agents));

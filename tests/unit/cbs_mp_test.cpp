@@ -142,6 +142,7 @@ TEST(CbsMpThreads, FourArmsExamplePlansAlike) {
 
 TEST(CbsMpThreads, FocalModeScenarioIIPlansAlike) {
   Scenario sc = test::paper_fixture("arms-4");
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 20;
   sc.planner.low_level_suboptimality = 10;
   sc.planner.split_interval = 1000;
@@ -196,6 +197,7 @@ TEST(TeamThreads, RoadmapsBuiltAndGrownSideBySideAreTheOneThreadOnes) {
 TEST(CbsMpThreads, EdgesADiscardedChildRemovedArePutBack) {
   Scenario sc = io::load_scenario(example("demo.yaml"));
   sc.planner.lazy_edges = true;
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 1.5;
   sc.planner.low_level_suboptimality = 1.5;
   for (uint64_t seed : {1, 2, 3, 4, 5, 6}) {
@@ -225,6 +227,7 @@ TEST(CbsMpThreads, EdgesADiscardedChildRemovedArePutBack) {
 TEST(CbsMpThreads, EdgesAChildRunToItsEndRemovedArePutBack) {
   Scenario sc = io::load_scenario(example("demo.yaml"));
   sc.planner.lazy_edges = true;
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 1.5;
   sc.planner.low_level_suboptimality = 1.5;
   long restored = 0, discarded = 0;
@@ -378,6 +381,7 @@ TEST(CbsMp, DeadlineGivesTimeout) {
   // A deadline that has passed by the planner's first check: a timeout, and
   // at once, whatever the machine's speed.
   Scenario sc = test::paper_fixture("arms-8");
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 1.5;
   sc.planner.time_limit = 1e-6;
   const Plan plan = plan_cbs_mp(sc);
@@ -391,6 +395,7 @@ TEST(CbsMp, DeadlineGivesTimeout) {
 // the same work on every machine: the same status and the same counts twice.
 TEST(CbsMp, WorkBudgetGivesTimeoutAfterTheSameWork) {
   Scenario sc = test::paper_fixture("arms-8");
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 1.5;
   sc.planner.time_limit = 3600;
   PlanContext context;
@@ -415,6 +420,7 @@ TEST(CbsMp, ADeadIntervalSplitIsWeakenedNotGrownAround) {
   Scenario sc = test::paper_fixture("arms-8");
   sc.planner.roadmap_samples = 1000;
   sc.planner.seed = 1;
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 1.5;
   sc.planner.low_level_suboptimality = 1.5;
   sc.planner.time_limit = 3600;
@@ -451,8 +457,8 @@ workspace:
 )" + std::string(kBoxModel) + R"(agents:
   - {id: through, model: box, start: [0.5, 1.5], goal: [9.5, 1.5]}
   - {id: parker, model: box, start: [5, 3.2], goal: [5, 1.5]}
-planner: {time_limit: 30, seed: 4, allow_wait: false, suboptimality: 1.5,
-          low_level_suboptimality: 1.5}
+planner: {time_limit: 30, seed: 4, allow_wait: false, mode: focal, focal: {suboptimality: 1.5,
+          low_level_suboptimality: 1.5}}
 )",
                                          "corridor.yaml", ".");
   CbsMpStats stats;
@@ -482,6 +488,7 @@ TEST(CbsMp, ImprovementPhaseLowersTheFocalPlansCost) {
   sc.planner.seed = 3;
   sc.planner.roadmap_samples = 10;
   sc.planner.conflict_tree_limit = 1 << 20;
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 1.1;
   sc.planner.low_level_suboptimality = 1.1;
   Team team(sc);
@@ -544,6 +551,7 @@ TEST(CbsMp, RepeatOnGrownRoadmapsNeedsNoGrowth) {
 // plan validates, its bound is positive and at most its cost, and the same
 // seed plans it again.
 Plan expect_focal_plan_repeats(Scenario& sc, double w, const PlanContext& ctx) {
+  sc.planner.mode = w > 1.0 ? PlannerMode::kFocal : PlannerMode::kExact;
   sc.planner.suboptimality = w;
   sc.planner.low_level_suboptimality = w;
   const Plan plan = plan_cbs_mp(sc, ctx);
@@ -570,6 +578,7 @@ TEST(CbsMp, FocalLowLevelPlansValidateWithTheirBound) {
   const Plan plan = expect_focal_plan_repeats(sc, 1.1, ctx);
   // The exact search on the same (kept) roadmaps.
   Scenario exact = sc;
+  exact.planner.mode = PlannerMode::kExact;
   exact.planner.suboptimality = 1.0;
   exact.planner.low_level_suboptimality = 1.0;
   const Plan best = plan_cbs_mp(exact, ctx);
@@ -597,6 +606,7 @@ TEST(CbsMp, FocalLowLevelOnArmsValidates) {
 // (a timeout), not with the machine's memory exhausted; with room it solves.
 TEST(CbsMp, MemoryLimitEndsTheSearch) {
   Scenario sc = io::load_scenario(example("crossing-8.yaml"));
+  sc.planner.mode = PlannerMode::kExact;
   sc.planner.suboptimality = 1.0;
   PlanContext tight;
   tight.limits.max_tree_memory_mb = 0.05;  // a few nodes' paths

@@ -78,7 +78,7 @@ robot_models:
 agents:
   - {id: stays-left, model: shuttle, start: [1, 1], goal: [2, 3]}
   - {id: crosses, model: shuttle, start: [1, 3], goal: [9, 2]}
-planner: {time_limit: 30, roadmap_samples: 100, growth_samples: 100}
+planner: {time_limit: 30, roadmap: {samples: 100, growth_samples: 100}}
 )";
   return io::parse_scenario(text, "walled.yaml", ".");
 }

@@ -1,4 +1,4 @@
-// planner.portfolio: the lockstep's rules (PortfolioGate, on scripted
+// planner.experimental.portfolio: the lockstep's rules (PortfolioGate, on scripted
 // members), and the CBS-MP portfolio's answer checked against each member
 // searched alone.
 #include "mrmp/core/portfolio.h"
@@ -111,6 +111,7 @@ TEST(PortfolioGate, AStopWhileWaitingEndsTheWait) {
 // adds the certificate's, the improvement phase its own).
 TEST(CbsMpPortfolio, ThePlanIsTheMemberWithTheLeastWorkSearchedAlone) {
   Scenario sc = io::load_scenario(example("two-arms.yaml"));
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 1.2;
   sc.planner.improve_rounds = 0;
   int answers_not_member_0 = 0;
@@ -160,6 +161,7 @@ TEST(CbsMpPortfolio, ThePlanIsTheMemberWithTheLeastWorkSearchedAlone) {
 // is the same.
 TEST(CbsMpPortfolio, TheRequestsRoadmapsEndTheSameOnEveryRun) {
   Scenario sc = io::load_scenario(example("two-arms.yaml"));
+  sc.planner.mode = PlannerMode::kFocal;
   sc.planner.suboptimality = 1.2;
   sc.planner.lazy_edges = true;
   sc.planner.portfolio = 2;
@@ -198,7 +200,7 @@ TEST(CbsMpPortfolio, MembersOutOfRangeAreAnInvalidOption) {
     const auto err = Team::check_request(sc);
     ASSERT_TRUE(err.has_value()) << members;
     EXPECT_EQ(err->code, "invalid_option");
-    EXPECT_NE(err->message.find("planner.portfolio"), std::string::npos) << err->message;
+    EXPECT_NE(err->message.find("planner.experimental.portfolio"), std::string::npos) << err->message;
   }
 }
 

@@ -20,12 +20,12 @@ TEST(RequestLimits, OptionsPastTheirBoundsAreInvalid) {
     void (*set)(PlannerOptions&);
   };
   const Case cases[] = {
-      {"roadmap_samples", [](PlannerOptions& o) { o.roadmap_samples = 100001; }},
-      {"growth_samples", [](PlannerOptions& o) { o.growth_samples = 100001; }},
-      {"neighbors", [](PlannerOptions& o) { o.neighbors = 65; }},
+      {"roadmap.samples", [](PlannerOptions& o) { o.roadmap_samples = 100001; }},
+      {"roadmap.growth_samples", [](PlannerOptions& o) { o.growth_samples = 100001; }},
+      {"roadmap.neighbors", [](PlannerOptions& o) { o.neighbors = 65; }},
       {"conflict_tree_limit", [](PlannerOptions& o) { o.conflict_tree_limit = (1 << 20) + 1; }},
-      {"certify_limit", [](PlannerOptions& o) { o.certify_limit = (1 << 20) + 1; }},
-      {"improve_rounds", [](PlannerOptions& o) { o.improve_rounds = 1001; }},
+      {"experimental.certify_limit", [](PlannerOptions& o) { o.certify_limit = (1 << 20) + 1; }},
+      {"focal.improve_rounds", [](PlannerOptions& o) { o.improve_rounds = 1001; }},
   };
   Scenario sc = demo();
   EXPECT_FALSE(Team::check_request(sc, limits));

@@ -153,13 +153,15 @@ TEST(ScenarioLoader, PlannerSectionIsOptional) {
 
 TEST(ScenarioLoader, ImproveRoundsDefaultsToOneAndParses) {
   EXPECT_EQ(parse(kBase).planner.improve_rounds, 1);
-  const Scenario off = parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  improve_rounds: 0\n"));
+  const Scenario off =
+      parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  mode: focal\n  focal: {improve_rounds: 0}\n"));
   EXPECT_EQ(off.planner.improve_rounds, 0);
 }
 
 TEST(ScenarioLoader, SplitIntervalDefaultsToTenAndParses) {
   EXPECT_EQ(parse(kBase).planner.split_interval, 10);
-  const Scenario arms = parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  split_interval: 40\n"));
+  const Scenario arms = parse(edit(
+      kBase, "  seed: 5\n", "  seed: 5\n  mode: focal\n  experimental: {split_interval: 40}\n"));
   EXPECT_EQ(arms.planner.split_interval, 40);
 }
 
@@ -173,7 +175,9 @@ TEST(ScenarioLoader, ThreadsDefaultToOneAndParse) {
   EXPECT_EQ(parse(kBase).planner.threads, 1);
   EXPECT_EQ(parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  threads: 2\n")).planner.threads, 2);
   EXPECT_EQ(parse(kBase).planner.portfolio, 1);
-  EXPECT_EQ(parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  portfolio: 2\n")).planner.portfolio, 2);
+  EXPECT_EQ(parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  experimental: {portfolio: 2}\n"))
+                .planner.portfolio,
+            2);
 }
 
 TEST(ScenarioLoader, EveryBundledExampleLoads) {
@@ -480,15 +484,23 @@ TEST(ScenarioErrors, UnknownAlgorithm) {
   expect_error(text, "planner.algorithm", "unknown algorithm 'a-star'", line_of(text, "a-star"));
 }
 
-// A planner option `key: value` added to kBase is refused, at its line.
+// A planner option `key: value` added to kBase (a dotted key in its block,
+// `focal.improve_rounds` as `focal: {improve_rounds: ...}`) is refused, at
+// its line, with the mode `mode` when given.
 void expect_planner_error(const std::string& key, const std::string& value,
-                          const std::string& problem) {
-  const std::string text = edit(kBase, "  seed: 5\n", "  seed: 5\n  " + key + ": " + value + "\n");
-  expect_error(text, "planner." + key, problem, line_of(text, key + ": "));
+                          const std::string& problem, const std::string& mode = "") {
+  const size_t dot = key.find('.');
+  const std::string leaf = dot == std::string::npos ? key : key.substr(dot + 1);
+  const std::string line = dot == std::string::npos
+                               ? "  " + key + ": " + value + "\n"
+                               : "  " + key.substr(0, dot) + ": {" + leaf + ": " + value + "}\n";
+  const std::string text = edit(
+      kBase, "  seed: 5\n", "  seed: 5\n" + (mode.empty() ? "" : "  mode: " + mode + "\n") + line);
+  expect_error(text, "planner." + key, problem, line_of(text, leaf + ": "));
 }
 
 TEST(ScenarioErrors, NegativeImproveRounds) {
-  expect_planner_error("improve_rounds", "-1", "must be at least 0");
+  expect_planner_error("focal.improve_rounds", "-1", "must be at least 0", "focal");
 }
 
 TEST(ScenarioErrors, LazyEdgesNotABoolean) {
@@ -498,19 +510,53 @@ TEST(ScenarioErrors, LazyEdgesNotABoolean) {
 TEST(ScenarioErrors, ThreadsOutOfRange) {
   expect_planner_error("threads", "0", "must be at least 1");
   expect_planner_error("threads", "65", "must be at most 64");
-  expect_planner_error("portfolio", "0", "must be at least 1");
-  expect_planner_error("portfolio", "65", "must be at most 64");
+  expect_planner_error("experimental.portfolio", "0", "must be at least 1");
+  expect_planner_error("experimental.portfolio", "65", "must be at most 64");
 }
 
 TEST(ScenarioErrors, SplitIntervalOutOfRange) {
-  expect_planner_error("split_interval", "0", "must be at least 1");
-  expect_planner_error("split_interval", "3000000000", "must be at most 100000 steps");
+  expect_planner_error("experimental.split_interval", "0", "must be at least 1", "focal");
+  expect_planner_error("experimental.split_interval", "3000000000", "must be at most 100000",
+                       "focal");
 }
 
 TEST(ScenarioErrors, CountsPastIntMaxAreRefusedNotWrapped) {
   // 5e9 cast to int is 705032704: a huge roadmap instead of an error.
-  expect_planner_error("roadmap_samples", "5000000000", "must be at most 2147483647");
+  expect_planner_error("roadmap.samples", "5000000000", "must be at most 2147483647");
   expect_planner_error("conflict_tree_limit", "3000000000", "must be at most 2147483647");
+}
+
+// The option model: an option the mode ignores, an option of the earlier
+// flat layout, an unknown mode, and the focal mode's defaults.
+TEST(ScenarioErrors, AnOptionTheModeIgnoresIsRefused) {
+  expect_planner_error("focal.suboptimality", "1.2",
+                       "used only in focal mode (planner.mode is exact)");
+  expect_planner_error("experimental.split_interval", "5", "used only in focal mode");
+  expect_planner_error("experimental.certify_limit", "5",
+                       "used only in exact mode (planner.mode is focal)", "focal");
+  expect_planner_error("suboptimality", "1.2",
+                       "unknown field: it moved to planner.focal.suboptimality");
+  expect_planner_error("mode", "fast", "unknown mode 'fast' (expected exact or focal)");
+  expect_planner_error("focal.suboptimality", "1", "must be above 1", "focal");
+  expect_planner_error("focal.nonsense", "1", "unknown field", "focal");
+}
+
+TEST(ScenarioLoader, FocalModeDefaultsAndTheLowLevelFollowsTheBound) {
+  const Scenario focal = parse(edit(kBase, "  seed: 5\n", "  seed: 5\n  mode: focal\n"));
+  EXPECT_EQ(focal.planner.mode, PlannerMode::kFocal);
+  EXPECT_DOUBLE_EQ(focal.planner.suboptimality, kDefaultFocalBound);
+  EXPECT_DOUBLE_EQ(focal.planner.low_level_suboptimality, kDefaultFocalBound);
+  const Scenario w = parse(
+      edit(kBase, "  seed: 5\n", "  seed: 5\n  mode: focal\n  focal: {suboptimality: 1.3}\n"));
+  EXPECT_DOUBLE_EQ(w.planner.suboptimality, 1.3);
+  EXPECT_DOUBLE_EQ(w.planner.low_level_suboptimality, 1.3);
+  const Scenario both = parse(edit(
+      kBase, "  seed: 5\n",
+      "  seed: 5\n  mode: focal\n  focal: {suboptimality: 1.3, low_level_suboptimality: 1}\n"));
+  EXPECT_DOUBLE_EQ(both.planner.low_level_suboptimality, 1.0);
+  const Scenario exact = parse(kBase);
+  EXPECT_EQ(exact.planner.mode, PlannerMode::kExact);
+  EXPECT_DOUBLE_EQ(exact.planner.suboptimality, 1.0);
 }
 
 TEST(ScenarioErrors, NotANumber) {

@@ -13,25 +13,11 @@
 
 namespace mrmp::test {
 
+// The options that apply to the mode (what a document carries), through the
+// option table: the same keys, values the same to the bit.
 inline void expect_same_options(const PlannerOptions& a, const PlannerOptions& b) {
-  EXPECT_EQ(a.algorithm, b.algorithm);
-  EXPECT_EQ(a.objective, b.objective);
-  EXPECT_EQ(a.time_step, b.time_step);
-  EXPECT_EQ(a.conflict_tree_limit, b.conflict_tree_limit);
-  EXPECT_EQ(a.time_limit, b.time_limit);
-  EXPECT_EQ(a.allow_wait, b.allow_wait);
-  EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.roadmap_samples, b.roadmap_samples);
-  EXPECT_EQ(a.growth_samples, b.growth_samples);
-  EXPECT_EQ(a.neighbors, b.neighbors);
-  EXPECT_EQ(a.suboptimality, b.suboptimality);
-  EXPECT_EQ(a.low_level_suboptimality, b.low_level_suboptimality);
-  EXPECT_EQ(a.certify_limit, b.certify_limit);
-  EXPECT_EQ(a.improve_rounds, b.improve_rounds);
-  EXPECT_EQ(a.split_interval, b.split_interval);
-  EXPECT_EQ(a.lazy_edges, b.lazy_edges);
-  EXPECT_EQ(a.threads, b.threads);
-  EXPECT_EQ(a.portfolio, b.portfolio);
+  EXPECT_EQ(a.mode, b.mode);
+  EXPECT_EQ(planner_option_values(a), planner_option_values(b));
 }
 
 // Written, read back, and the same problem to the bit; written again, the

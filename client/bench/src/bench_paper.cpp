@@ -28,9 +28,9 @@
 #include <vector>
 
 #include "bench_commands.h"
+#include "mrmp/bench/paper_scenarios.h"
 #include "mrmp/core/cbs_mp.h"
 #include "mrmp/core/decoupled_prm.h"
-#include "mrmp/bench/paper_scenarios.h"
 #include "mrmp/core/plan_validator.h"
 #include "mrmp/core/planner.h"
 #include "mrmp/core/team.h"
@@ -241,6 +241,7 @@ void validate(Run& r, const Scenario& sc, const Plan& plan, const fs::path& out)
 void set_planner(const PaperArgs& a, uint64_t seed, PlannerOptions* o) {
   o->seed = seed;
   o->time_limit = a.time_limit;
+  o->mode = a.suboptimality > 1.0 ? PlannerMode::kFocal : PlannerMode::kExact;
   o->suboptimality = a.suboptimality;
   o->low_level_suboptimality = a.low_level_suboptimality;
   o->improve_rounds = a.improve_rounds;

@@ -10,8 +10,8 @@
 #include <iostream>
 #include <thread>
 
-#include "bench_stats.h"
 #include "bench_commands.h"
+#include "bench_stats.h"
 #include "daemon_link.h"
 #include "mrmp/io/scenario_loader.h"
 
@@ -50,7 +50,9 @@ int run_bench_service(const ServiceBenchArgs& a) {
   if (sc.agents.size() > 2) sc.agents.resize(2);
   client::TeamClient team;
   const milliseconds server_timeout(static_cast<long>(a.server_timeout * 1000));
-  if (int rc = ensure_workspace(team, bundle, server_timeout); rc != kExitOk) return rc;
+  const milliseconds owner_timeout(static_cast<long>(kDefaultOwnerTimeout * 1000));
+  if (int rc = ensure_workspace(team, bundle, server_timeout, owner_timeout); rc != kExitOk)
+    return rc;
 
   // Bare DDS round trips, on the client's own participant.
   const dds::Participant& p = team.participant();
@@ -97,7 +99,7 @@ int run_bench_service(const ServiceBenchArgs& a) {
 
   // Request -> plan latency: a trivial 2-agent request, sequentially.
   msg::TeamRequest req = msg::team_request_for(sc);
-  req.options.time_limit = 30;
+  req.options.set("time_limit", 30);
   std::vector<double> latency_ms, planning_ms;
   int failed = 0;
   for (int i = 0; i < a.requests + a.warmup; ++i) {

@@ -32,8 +32,8 @@
 #include <sstream>
 #include <thread>
 
-#include "bench_stats.h"
 #include "bench_commands.h"
+#include "bench_stats.h"
 #include "daemon_link.h"
 #include "mrmp/client/clients.h"
 #include "mrmp/core/plan_validator.h"
@@ -768,9 +768,8 @@ msg::TeamRequest Soak::good_request(std::mt19937_64& rng, int p, int* ws_index, 
   }
   sc.agents = agents;
   msg::TeamRequest r = msg::team_request_for(sc);
-  r.options.time_limit = a_.time_limit;
-  r.options.seed = 1 + rng() % 4;
-  if (rng() % 4 == 0) r.options.objective = "makespan";
+  r.options.set("time_limit", a_.time_limit);
+  if (rng() % 4 == 0) r.options.set("objective", "makespan");
   *vsc = sc;
   return r;
 }
@@ -831,7 +830,7 @@ msg::TeamRequest Soak::bad_request(BadKind kind, std::mt19937_64& rng, int p, in
       break;
   }
   msg::TeamRequest r = msg::team_request_for(sc);
-  r.options.time_limit = a_.time_limit;
+  r.options.set("time_limit", a_.time_limit);
   r.request_id = "soak-bad-" + tag;
   switch (kind) {
     case kBadRequestId:
@@ -844,31 +843,34 @@ msg::TeamRequest Soak::bad_request(BadKind kind, std::mt19937_64& rng, int p, in
       r.workspace = "no-such-workspace-" + tag;
       break;
     case kTreeLimit:
-      r.options.conflict_tree_limit = 2000000000;
+      r.options.set("conflict_tree_limit", 2000000000);
       break;
     case kImproveRounds:
-      r.options.improve_rounds = 100000;
+      r.options.set("mode", "focal");
+      r.options.set("focal.improve_rounds", 100000);
       break;
     case kSplitInterval:
-      r.options.split_interval = 1 << 30;
+      r.options.set("mode", "focal");
+      r.options.set("experimental.split_interval", 1 << 30);
       break;
     case kSuboptimality:
-      r.options.suboptimality = 0.5;
+      r.options.set("mode", "focal");
+      r.options.set("focal.suboptimality", 0.5);
       break;
     case kTimeLimitHuge:
-      r.options.time_limit = 1e9;
+      r.options.set("time_limit", 1e9);
       break;
     case kTimeLimitNegative:
-      r.options.time_limit = -5;
+      r.options.set("time_limit", -5);
       break;
     case kUnknownModel:
       r.agents[0].model = "no-such-model";
       break;
     case kUnknownAlgorithm:
-      r.options.algorithm = "no-such-algorithm";
+      r.options.set("algorithm", "no-such-algorithm");
       break;
     case kUnknownObjective:
-      r.options.objective = "no-such-objective";
+      r.options.set("objective", "no-such-objective");
       break;
     case kEmptyTeam:
       r.agents.clear();

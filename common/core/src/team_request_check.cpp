@@ -16,73 +16,22 @@ namespace {
 
 using team_detail::invalid;
 
-// The team's size, the time step and the time limit.
-std::optional<PlanError> check_team_and_times(const Scenario& sc, const RequestLimits& limits) {
-  const PlannerOptions& o = sc.planner;
+// The team's size.
+std::optional<PlanError> check_team(const Scenario& sc, const RequestLimits& limits) {
   if (sc.agents.empty()) return invalid("empty_team", "the team has no agents");
   if (static_cast<int>(sc.agents.size()) > limits.max_agents) {
     return invalid("team_too_large", "team of " + std::to_string(sc.agents.size()) +
                                          " agents exceeds the limit of " +
                                          std::to_string(limits.max_agents));
   }
-  if (!std::isfinite(o.time_step) || o.time_step < limits.min_time_step) {
-    return invalid("invalid_option",
-                   "planner.time_step must be at least " + std::to_string(limits.min_time_step));
-  }
-  if (!std::isfinite(o.time_limit) || o.time_limit <= 0) {
-    return invalid("invalid_time_limit", "planner.time_limit must be a positive number of seconds");
-  }
-  if (o.time_limit > limits.max_time_limit) {
-    return invalid("time_limit_exceeded", "planner.time_limit must be in (0, " +
-                                              std::to_string(limits.max_time_limit) + "] seconds");
-  }
   return std::nullopt;
 }
 
-// The planner's counts, factors and thread options, and their bounds.
-std::optional<PlanError> check_planner_options(const PlannerOptions& o,
-                                               const RequestLimits& limits) {
-  if (o.conflict_tree_limit < 1 || o.neighbors < 1 || o.roadmap_samples < 1 ||
-      o.growth_samples < 1) {
-    return invalid("invalid_option",
-                   "conflict_tree_limit, neighbors and sample counts must be positive");
-  }
-  // Upper bounds: the daemon's, so that one request cannot ask for unbounded work.
-  for (const auto& [name, value, bound] :
-       {std::tuple<const char*, long, long>{"roadmap_samples", o.roadmap_samples,
-                                            limits.max_roadmap_samples},
-        {"growth_samples", o.growth_samples, limits.max_growth_samples},
-        {"neighbors", o.neighbors, limits.max_neighbors},
-        {"conflict_tree_limit", o.conflict_tree_limit, limits.max_conflict_tree_limit},
-        {"certify_limit", o.certify_limit, limits.max_certify_limit},
-        {"improve_rounds", o.improve_rounds, limits.max_improve_rounds}}) {
-    if (value > bound) {
-      return invalid("invalid_option", std::string("planner.") + name + " must be at most " +
-                                           std::to_string(bound) + ", got " +
-                                           std::to_string(value));
-    }
-  }
-  if (!std::isfinite(o.suboptimality) || o.suboptimality < 1.0 ||
-      !std::isfinite(o.low_level_suboptimality) || o.low_level_suboptimality < 1.0 ||
-      o.certify_limit < 0 || o.improve_rounds < 0) {
-    return invalid("invalid_option",
-                   "planner.suboptimality and low_level_suboptimality must be at least 1, and "
-                   "certify_limit and improve_rounds not negative");
-  }
-  if (o.split_interval < 1 || o.split_interval > kMaxSplitInterval) {
-    return invalid("invalid_option", "planner.split_interval must be 1 to " +
-                                         std::to_string(kMaxSplitInterval) + " steps, got " +
-                                         std::to_string(o.split_interval));
-  }
-  // Options counted in threads: 1 to kMaxPlannerThreads.
-  for (const auto& [name, value] : {std::pair<const char*, int>{"threads", o.threads},
-                                    std::pair<const char*, int>{"portfolio", o.portfolio}}) {
-    if (value < 1 || value > kMaxPlannerThreads) {
-      return invalid("invalid_option", std::string("planner.") + name + " must be 1 to " +
-                                           std::to_string(kMaxPlannerThreads) + ", got " +
-                                           std::to_string(value));
-    }
-  }
+// Every planner option in its request-time range (the daemon's limits),
+// from the option table, and the mode's invariants.
+std::optional<PlanError> check_options(const PlannerOptions& o, const RequestLimits& limits) {
+  if (auto e = check_planner_options(o, limits))
+    return invalid(e->problem.code, e->problem.message);
   return std::nullopt;
 }
 
@@ -197,8 +146,8 @@ std::optional<PlanError> Team::check_request(const Scenario& sc, const RequestLi
     return invalid(to_string(st), std::string("stopped while ") + what + " (planner.time_limit " +
                                       std::to_string(o.time_limit) + " s)");
   };
-  if (auto e = check_team_and_times(sc, limits)) return e;
-  if (auto e = check_planner_options(o, limits)) return e;
+  if (auto e = check_team(sc, limits)) return e;
+  if (auto e = check_options(o, limits)) return e;
   const Workspace& ws = sc.workspace;
   if (auto e = check_workspace(ws)) return e;
   // Models and agents before the collision world, the heavy part: a request

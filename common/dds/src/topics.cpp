@@ -1,5 +1,7 @@
 #include "mrmp/dds/topics.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cstring>
 
 namespace mrmp::dds {
@@ -157,19 +159,10 @@ TeamRequest from_msg(const mrmp_msg_TeamRequest& m) {
     s.goal = to_config(a.goal);
     r.agents.push_back(std::move(s));
   }
-  const mrmp_msg_PlannerOptions& o = m.options;
-  r.options.algorithm = o.algorithm;
-  r.options.objective = o.objective;
-  r.options.time_step = o.time_step;
-  r.options.time_limit = o.time_limit;
-  r.options.conflict_tree_limit = o.conflict_tree_limit;
-  r.options.seed = o.seed;
-  r.options.allow_wait = o.allow_wait;
-  r.options.suboptimality = o.suboptimality;
-  r.options.low_level_suboptimality = o.low_level_suboptimality;
-  r.options.improve_rounds = o.improve_rounds;
-  r.options.split_interval = o.split_interval;
-  r.options.lazy_edges = o.lazy_edges;
+  for (uint32_t i = 0; i < m.options._length; ++i) {
+    const mrmp_msg_PlannerOption& o = m.options._buffer[i];
+    r.options.values.emplace_back(get(o.key), get(o.value));
+  }
   return r;
 }
 
@@ -237,7 +230,6 @@ ServerStatus from_msg(const mrmp_msg_ServerStatus& m) {
     info.name = w.name;
     info.revision = w.revision;
     info.models = to_ids(w.models);
-  s.owns = to_ids(m.owns);
     for (uint32_t j = 0; j < w.roadmaps._length; ++j) {
       const mrmp_msg_RoadmapInfo& r = w.roadmaps._buffer[j];
       info.roadmaps.push_back(RoadmapInfo{r.key, static_cast<long>(r.vertices),
@@ -245,6 +237,7 @@ ServerStatus from_msg(const mrmp_msg_ServerStatus& m) {
     }
     s.workspaces.push_back(std::move(info));
   }
+  s.owns = to_ids(m.owns);
   return s;
 }
 
@@ -294,6 +287,35 @@ void check_bound(size_t n, size_t bound, const char* field) {
     (seq)._release = false;                                    \
   } while (0)
 
+const std::string* RequestOptions::find(const std::string& key) const {
+  for (const auto& [k, v] : values) {
+    if (k == key) return &v;
+  }
+  return nullptr;
+}
+
+void RequestOptions::erase(const std::string& key) {
+  values.erase(std::remove_if(values.begin(), values.end(),
+                              [&](const auto& kv) { return kv.first == key; }),
+               values.end());
+}
+
+void RequestOptions::put(const std::string& key, std::string value) {
+  for (auto& [k, v] : values) {
+    if (k == key) {
+      v = std::move(value);
+      return;
+    }
+  }
+  values.emplace_back(key, std::move(value));
+}
+
+std::string RequestOptions::number_text(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 Message<mrmp_msg_RobotGoal> to_msg(const RobotGoal& v) {
   Message<mrmp_msg_RobotGoal> out;
   mrmp_msg_RobotGoal& m = out.get();
@@ -334,19 +356,12 @@ Message<mrmp_msg_TeamRequest> to_msg(const TeamRequest& v) {
              "agents.goal");
     for (Eigen::Index k = 0; k < a.goal.size(); ++k) s.goal._buffer[k] = a.goal[k];
   }
-  const RequestOptions& o = v.options;
-  set(m.options.algorithm, o.algorithm, "options.algorithm");
-  set(m.options.objective, o.objective, "options.objective");
-  m.options.time_step = o.time_step;
-  m.options.time_limit = o.time_limit;
-  m.options.conflict_tree_limit = o.conflict_tree_limit;
-  m.options.seed = o.seed;
-  m.options.allow_wait = o.allow_wait;
-  m.options.suboptimality = o.suboptimality;
-  m.options.low_level_suboptimality = o.low_level_suboptimality;
-  m.options.improve_rounds = o.improve_rounds;
-  m.options.split_interval = o.split_interval;
-  m.options.lazy_edges = o.lazy_edges;
+  const OptionValues& options = v.options.values;
+  MRMP_SEQ(out, m.options, mrmp_msg_PlannerOption, options.size(), 32, "options");
+  for (size_t i = 0; i < options.size(); ++i) {
+    set(m.options._buffer[i].key, options[i].first, "options.key");
+    set(m.options._buffer[i].value, options[i].second, "options.value");
+  }
   return out;
 }
 
@@ -436,6 +451,8 @@ Message<mrmp_msg_ServerStatus> to_msg(const ServerStatus& v) {
       r.components = w.roadmaps[k].components;
     }
   }
+  MRMP_SEQ(out, m.owns, mrmp_msg_Ident, v.owns.size(), 64, "owns");
+  for (size_t i = 0; i < v.owns.size(); ++i) set(m.owns._buffer[i], v.owns[i], "owns");
   return out;
 }
 
@@ -451,8 +468,6 @@ Message<mrmp_msg_WorkspaceSpec> to_msg(const WorkspaceSpec& v) {
     set(f.path, v.files[i].path, "files.path");
     MRMP_SEQ(out, f.data, uint8_t, v.files[i].data.size(), 16777216, "files.data");
     if (!v.files[i].data.empty())
-  MRMP_SEQ(out, m.owns, mrmp_msg_Ident, v.owns.size(), 64, "owns");
-  for (size_t i = 0; i < v.owns.size(); ++i) set(m.owns._buffer[i], v.owns[i], "owns");
       std::memcpy(f.data._buffer, v.files[i].data.data(), v.files[i].data.size());
   }
   return out;
@@ -473,19 +488,10 @@ TeamRequest team_request_for(const Scenario& sc) {
     s.goal = a.goal;
     req.agents.push_back(std::move(s));
   }
-  req.options.algorithm = to_string(sc.planner.algorithm);
-  req.options.objective = to_string(sc.planner.objective);
-  req.options.time_step = sc.planner.time_step;
-  req.options.time_limit = sc.planner.time_limit;
-  req.options.conflict_tree_limit = sc.planner.conflict_tree_limit;
-  req.options.seed = sc.planner.seed;
-  req.options.allow_wait = sc.planner.allow_wait;
-  req.options.suboptimality = sc.planner.suboptimality;
-  req.options.low_level_suboptimality = sc.planner.low_level_suboptimality;
-  // On the wire 0 means the workspace's default, so no rounds travel as -1.
-  req.options.improve_rounds = sc.planner.improve_rounds == 0 ? -1 : sc.planner.improve_rounds;
-  req.options.split_interval = sc.planner.split_interval;
-  req.options.lazy_edges = sc.planner.lazy_edges;
+  // Every option that applies to the scenario's mode, as its file (with the
+  // defaults) gives them; the roadmap settings equal the workspace's when
+  // the scenario is the workspace.
+  req.options.values = planner_option_values(sc.planner);
   return req;
 }
 

@@ -453,85 +453,44 @@ Agent read_agent(const Reader& r, const YAML::Node& n, size_t i,
   return a;
 }
 
-// planner.algorithm, by its name.
-Algorithm read_algorithm(const Reader& r, const YAML::Node& n) {
-  const std::string a = r.text(n, "planner.algorithm");
-  for (Algorithm alg : {Algorithm::kCbsMp, Algorithm::kCompositePrm, Algorithm::kDecoupledPrm}) {
-    if (a == to_string(alg)) return alg;
+// The `planner` block's values by key below `planner` ("focal.suboptimality"),
+// with their nodes for the line of an error. Its sub-blocks are the option
+// table's (planner_options.h): focal, roadmap and experimental.
+void collect_planner(const Reader& r, const YAML::Node& n, const std::string& prefix,
+                     OptionValues* values, std::map<std::string, YAML::Node>* nodes) {
+  const std::string path =
+      prefix.empty() ? "planner" : "planner." + prefix.substr(0, prefix.size() - 1);
+  if (!n.IsMap()) r.fail(n, path, "expected a mapping");
+  for (const auto& kv : n) {
+    const std::string key = prefix + r.key(kv.first, path);
+    const bool block =
+        prefix.empty() && (key == "focal" || key == "roadmap" || key == "experimental");
+    if (block) {
+      collect_planner(r, kv.second, key + ".", values, nodes);
+      continue;
+    }
+    if (!find_planner_option(key)) {
+      auto moved = moved_planner_option(key);
+      r.fail(kv.first, "planner." + key,
+             moved ? "unknown field: it moved to planner." + std::string(*moved)
+                   : std::string("unknown field"));
+    }
+    if (!kv.second.IsScalar()) r.fail(kv.second, "planner." + key, "expected a single value");
+    values->emplace_back(key, kv.second.Scalar());
+    (*nodes)[key] = kv.second;
   }
-  r.fail(n, "planner.algorithm",
-         "unknown algorithm '" + a + "' (expected cbs-mp, composite-prm or decoupled-prm)");
-}
-
-// planner.objective, by its name.
-Objective read_objective(const Reader& r, const YAML::Node& n) {
-  const std::string ob = r.text(n, "planner.objective");
-  if (ob == "sum_of_costs") return Objective::kSumOfCosts;
-  if (ob == "makespan") return Objective::kMakespan;
-  r.fail(n, "planner.objective",
-         "unknown objective '" + ob + "' (expected sum_of_costs or makespan)");
 }
 
 PlannerOptions read_planner(const Reader& r, const YAML::Node& n) {
   PlannerOptions o;
   if (!n.IsDefined() || n.IsNull()) return o;
-  const std::string p = "planner";
-  r.only_keys(n,
-              {"algorithm", "objective", "time_step", "conflict_tree_limit", "time_limit",
-               "allow_wait", "seed", "roadmap_samples", "growth_samples", "neighbors",
-               "certify_limit", "suboptimality", "low_level_suboptimality", "improve_rounds",
-               "split_interval", "lazy_edges", "threads", "portfolio"},
-              p);
-  if (n["algorithm"]) o.algorithm = read_algorithm(r, n["algorithm"]);
-  if (n["objective"]) o.objective = read_objective(r, n["objective"]);
-  if (n["time_step"]) {
-    o.time_step = r.positive(n["time_step"], "planner.time_step");
-    if (o.time_step < kMinTimeStep)
-      r.fail(n["time_step"], "planner.time_step",
-             "got " + n["time_step"].Scalar() + ", below the floor of " + kMinTimeStepText);
+  OptionValues values;
+  std::map<std::string, YAML::Node> nodes;
+  collect_planner(r, n, "", &values, &nodes);
+  if (auto e = apply_planner_options(values, &o)) {
+    auto at = nodes.find(e->key);
+    r.fail(at != nodes.end() ? at->second : n, "planner." + e->key, e->problem.message);
   }
-  if (n["time_limit"]) o.time_limit = r.positive(n["time_limit"], "planner.time_limit");
-  if (n["conflict_tree_limit"])
-    o.conflict_tree_limit = r.count(n["conflict_tree_limit"], "planner.conflict_tree_limit", 1);
-  if (n["allow_wait"]) o.allow_wait = r.boolean(n["allow_wait"], "planner.allow_wait");
-  if (n["seed"]) o.seed = static_cast<uint64_t>(r.integer(n["seed"], "planner.seed", 0));
-  if (n["roadmap_samples"])
-    o.roadmap_samples = r.count(n["roadmap_samples"], "planner.roadmap_samples", 1);
-  if (n["growth_samples"])
-    o.growth_samples = r.count(n["growth_samples"], "planner.growth_samples", 1);
-  if (n["suboptimality"]) {
-    o.suboptimality = r.number(n["suboptimality"], "planner.suboptimality");
-    if (o.suboptimality < 1.0)
-      r.fail(n["suboptimality"], "planner.suboptimality", "must be at least 1");
-  }
-  if (n["low_level_suboptimality"]) {
-    o.low_level_suboptimality =
-        r.number(n["low_level_suboptimality"], "planner.low_level_suboptimality");
-    if (o.low_level_suboptimality < 1.0)
-      r.fail(n["low_level_suboptimality"], "planner.low_level_suboptimality", "must be at least 1");
-  }
-  if (n["certify_limit"]) o.certify_limit = r.count(n["certify_limit"], "planner.certify_limit", 0);
-  if (n["neighbors"]) o.neighbors = r.count(n["neighbors"], "planner.neighbors", 1);
-  if (n["improve_rounds"])
-    o.improve_rounds = r.count(n["improve_rounds"], "planner.improve_rounds", 0);
-  if (n["split_interval"]) {
-    const long steps = r.integer(n["split_interval"], "planner.split_interval", 1);
-    if (steps > kMaxSplitInterval)
-      r.fail(n["split_interval"], "planner.split_interval",
-             "must be at most " + std::to_string(kMaxSplitInterval) + " steps");
-    o.split_interval = static_cast<int>(steps);
-  }
-  if (n["lazy_edges"]) o.lazy_edges = r.boolean(n["lazy_edges"], "planner.lazy_edges");
-  // Options counted in threads: 1 to kMaxPlannerThreads.
-  auto threads_option = [&](const char* key) {
-    const std::string path = std::string("planner.") + key;
-    const long value = r.integer(n[key], path, 1);
-    if (value > kMaxPlannerThreads)
-      r.fail(n[key], path, "must be at most " + std::to_string(kMaxPlannerThreads));
-    return static_cast<int>(value);
-  };
-  if (n["threads"]) o.threads = threads_option("threads");
-  if (n["portfolio"]) o.portfolio = threads_option("portfolio");
   return o;
 }
 

@@ -107,26 +107,37 @@ void model(YAML::Emitter& out, const RobotModel& m) {
   out << YAML::EndMap;
 }
 
+// The options that apply to the planner's mode (planner_option_values), in
+// the option table's blocks: planner, then planner.focal, planner.roadmap and
+// planner.experimental. Scalars are written as the table gives them, and
+// booleans and numbers load back as such.
 void planner(YAML::Emitter& out, const PlannerOptions& o) {
+  const OptionValues values = planner_option_values(o);
+  auto emit = [&](const std::string& text) {
+    if (text == "true" || text == "false") {
+      out << (text == "true");
+    } else {
+      out << text;
+    }
+  };
   out << YAML::BeginMap;
-  out << YAML::Key << "algorithm" << YAML::Value << to_string(o.algorithm);
-  out << YAML::Key << "objective" << YAML::Value << to_string(o.objective);
-  out << YAML::Key << "time_step" << YAML::Value << num(o.time_step);
-  out << YAML::Key << "conflict_tree_limit" << YAML::Value << o.conflict_tree_limit;
-  out << YAML::Key << "time_limit" << YAML::Value << num(o.time_limit);
-  out << YAML::Key << "allow_wait" << YAML::Value << o.allow_wait;
-  out << YAML::Key << "seed" << YAML::Value << o.seed;
-  out << YAML::Key << "roadmap_samples" << YAML::Value << o.roadmap_samples;
-  out << YAML::Key << "growth_samples" << YAML::Value << o.growth_samples;
-  out << YAML::Key << "neighbors" << YAML::Value << o.neighbors;
-  out << YAML::Key << "suboptimality" << YAML::Value << num(o.suboptimality);
-  out << YAML::Key << "low_level_suboptimality" << YAML::Value << num(o.low_level_suboptimality);
-  out << YAML::Key << "certify_limit" << YAML::Value << o.certify_limit;
-  out << YAML::Key << "improve_rounds" << YAML::Value << o.improve_rounds;
-  out << YAML::Key << "split_interval" << YAML::Value << o.split_interval;
-  out << YAML::Key << "lazy_edges" << YAML::Value << o.lazy_edges;
-  out << YAML::Key << "threads" << YAML::Value << o.threads;
-  out << YAML::Key << "portfolio" << YAML::Value << o.portfolio;
+  for (const auto& [key, text] : values) {
+    if (key.find('.') != std::string::npos) continue;
+    out << YAML::Key << key << YAML::Value;
+    emit(text);
+  }
+  for (const char* block : {"focal", "roadmap", "experimental"}) {
+    const std::string prefix = std::string(block) + ".";
+    bool open = false;
+    for (const auto& [key, text] : values) {
+      if (key.rfind(prefix, 0) != 0) continue;
+      if (!open) out << YAML::Key << block << YAML::Value << YAML::BeginMap;
+      open = true;
+      out << YAML::Key << key.substr(prefix.size()) << YAML::Value;
+      emit(text);
+    }
+    if (open) out << YAML::EndMap;
+  }
   out << YAML::EndMap;
 }
 

@@ -29,6 +29,7 @@ agents:
   - {id: arm-2, model: arm, base: {xyz: [4.6, 2.9999999999999996, 0], rpy: [0, 0, -3.141592653589793]}, start: [-0.47, 0.95], goal: [0.47, -0.95]}
   - {id: arm-3, model: arm, base: {xyz: [3.0000000000000004, 4.6, 0], rpy: [0, 0, -1.5707963267948966]}, start: [-0.47, 0.95], goal: [0.47, -0.95]}
 planner:
+  mode: exact
   algorithm: cbs-mp
   objective: sum_of_costs
   time_step: 0.1
@@ -36,14 +37,12 @@ planner:
   time_limit: 60
   allow_wait: false
   seed: 1
-  roadmap_samples: 200
-  growth_samples: 200
-  neighbors: 10
-  suboptimality: 1
-  low_level_suboptimality: 1
-  certify_limit: 256
-  improve_rounds: 1
-  split_interval: 10
   lazy_edges: false
   threads: 1
-  portfolio: 1
+  roadmap:
+    samples: 200
+    growth_samples: 200
+    neighbors: 10
+  experimental:
+    certify_limit: 256
+    portfolio: 1

@@ -33,6 +33,7 @@ agents:
   - {id: arm-6, model: arm, base: {xyz: [3.0000000000000004, 4.6, 0], rpy: [0, 0, -1.5707963267948966]}, start: [-0.63, 1.18], goal: [0.63, -1.18]}
   - {id: arm-7, model: arm, base: {xyz: [1.8686291501015253, 4.131370849898477, 0], rpy: [0, 0, -0.7853981633974492]}, start: [-0.63, 1.18], goal: [0.63, -1.18]}
 planner:
+  mode: exact
   algorithm: cbs-mp
   objective: sum_of_costs
   time_step: 0.1
@@ -40,14 +41,12 @@ planner:
   time_limit: 60
   allow_wait: false
   seed: 1
-  roadmap_samples: 200
-  growth_samples: 200
-  neighbors: 10
-  suboptimality: 1
-  low_level_suboptimality: 1
-  certify_limit: 256
-  improve_rounds: 1
-  split_interval: 10
   lazy_edges: false
   threads: 1
-  portfolio: 1
+  roadmap:
+    samples: 200
+    growth_samples: 200
+    neighbors: 10
+  experimental:
+    certify_limit: 256
+    portfolio: 1

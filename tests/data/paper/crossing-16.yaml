@@ -27,6 +27,7 @@ agents:
   - {id: bt-6, model: box, start: [10.193259106055102, 0.5], goal: [10.193259106055102, 13.642135623730951]}
   - {id: bt-7, model: box, start: [11.642135623730951, 0.5], goal: [11.642135623730951, 13.642135623730951]}
 planner:
+  mode: exact
   algorithm: cbs-mp
   objective: sum_of_costs
   time_step: 0.1
@@ -34,14 +35,12 @@ planner:
   time_limit: 60
   allow_wait: false
   seed: 1
-  roadmap_samples: 200
-  growth_samples: 200
-  neighbors: 10
-  suboptimality: 1
-  low_level_suboptimality: 1
-  certify_limit: 256
-  improve_rounds: 1
-  split_interval: 10
   lazy_edges: false
   threads: 1
-  portfolio: 1
+  roadmap:
+    samples: 200
+    growth_samples: 200
+    neighbors: 10
+  experimental:
+    certify_limit: 256
+    portfolio: 1

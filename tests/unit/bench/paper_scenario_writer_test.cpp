@@ -20,6 +20,7 @@ TEST(ScenarioWriter, EveryPaperScenarioReadsBackTheSame) {
   for (int n : {2, 4, 6, 8}) {
     Scenario sc = paper::arms(n);
     // Options off their defaults are written too.
+    sc.planner.mode = PlannerMode::kFocal;
     sc.planner.suboptimality = 20;
     sc.planner.low_level_suboptimality = 10;
     sc.planner.split_interval = 1000;

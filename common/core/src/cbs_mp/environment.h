@@ -170,7 +170,7 @@ class RoadmapEnvironment {
   // The earliest conflict. For the two-way split, also both agents'
   // configurations at every sub-step of the time step holding it or, in
   // focal mode, at the whole steps from it on while the two keep colliding
-  // (up to planner.split_interval more) and at the conflict's sub-step: robots that
+  // (up to planner.experimental.split_interval more) and at the conflict's sub-step: robots that
   // cross collide for several steps, and a constraint on one step only moves
   // the collision to the next, one tree level per step. Each child still
   // excludes the conflict found, so the search progresses, and focal mode's

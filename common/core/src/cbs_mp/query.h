@@ -29,7 +29,7 @@ void improve_plan(Team& team, const Termination& stop, int rounds,
                   std::vector<std::vector<TimedState>>& paths,
                   const std::vector<RoadmapEnvironment::Path>& planned, CbsMpStats& stats);
 
-// planner.portfolio > 1: the members of portfolio.h, member 0 on `team` (the
+// planner.experimental.portfolio > 1: the members of portfolio.h, member 0 on `team` (the
 // request's roadmaps, prepared, planning on one thread) on this thread, the
 // others on their own.
 Plan query_portfolio(const Scenario& scenario, Team& team, const Termination& stop,

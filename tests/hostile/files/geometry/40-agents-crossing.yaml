@@ -52,4 +52,6 @@ agents:
   - {id: r39, model: dot, start: [5.76, 0.5], goal: [0.30, 3.5]}
 planner:
   time_limit: 3
-  suboptimality: 1.5
+  mode: focal
+  focal:
+    suboptimality: 1.5

@@ -12,4 +12,6 @@ robot_models:
 agents:
   - {id: shuttle-1, model: shuttle, start: [0.5, 0.5], goal: [5.5, 0.5]}
 planner:
-  low_level_suboptimality: 0.5
+  mode: focal
+  focal:
+    low_level_suboptimality: 0.5

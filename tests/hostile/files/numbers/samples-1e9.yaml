@@ -12,4 +12,5 @@ robot_models:
 agents:
   - {id: shuttle-1, model: shuttle, start: [0.5, 0.5], goal: [5.5, 0.5]}
 planner:
-  roadmap_samples: 1000000000
+  roadmap:
+    samples: 1000000000

@@ -12,4 +12,6 @@ robot_models:
 agents:
   - {id: shuttle-1, model: shuttle, start: [0.5, 0.5], goal: [5.5, 0.5]}
 planner:
-  suboptimality: .nan
+  mode: focal
+  focal:
+    suboptimality: .nan

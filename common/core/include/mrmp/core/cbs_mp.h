@@ -61,7 +61,7 @@ struct CbsMpStats {
   long side_by_side_discarded = 0;  // those thrown away (their sibling was kept alone)
   long edges_restored = 0;          // lazy edges the discarded ones had removed, put back
   double improve_s = 0;
-  // planner.portfolio: the member whose plan this is, and the seconds it
+  // planner.experimental.portfolio: the member whose plan this is, and the seconds it
   // waited for the others in the lockstep.
   int portfolio_member = 0;
   double portfolio_wait_s = 0;

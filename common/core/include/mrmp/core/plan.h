@@ -47,7 +47,7 @@ struct PlanStats {
   double roadmap_growth_s = 0.0;
   // CBS-MP focal mode: the improvement phase after the search (improve_rounds).
   double improve_s = 0.0;
-  // CBS-MP with planner.portfolio > 1: the member whose plan this is (0: the
+  // CBS-MP with planner.experimental.portfolio > 1: the member whose plan this is (0: the
   // request's roadmaps; see portfolio.h). -1 without a portfolio, or not
   // known (a plan memo read back from disk keeps no statistics).
   int portfolio_member = -1;

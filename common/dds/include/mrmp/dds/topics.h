@@ -10,12 +10,13 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "mrmp.h"  // idlc-generated
-#include "mrmp/dds/dds.h"
 #include "mrmp/core/plan.h"
 #include "mrmp/core/scenario.h"
+#include "mrmp/dds/dds.h"
 
 namespace mrmp::dds {
 
@@ -97,18 +98,33 @@ struct AgentSpec {
   Config start, goal;
 };
 
+// A request's planner options by key below `planner` (planner_options.h's
+// table: "time_limit", "mode", "focal.suboptimality"), values as text. What
+// it leaves out is the workspace's.
 struct RequestOptions {
-  std::string algorithm, objective;  // empty: the workspace's default
-  double time_step = 0.0;            // 0: default
-  double time_limit = 0.0;           // 0: default; negative is refused
-  int conflict_tree_limit = 0;       // 0: default
-  uint64_t seed = 1;
-  bool allow_wait = false;
-  double suboptimality = 0.0;            // 0: default (1, plain CBS)
-  double low_level_suboptimality = 0.0;  // 0: default (1, exact A*)
-  int improve_rounds = 0;                // 0: default (1); -1: none (0 rounds)
-  int split_interval = 0;                // 0: default (10 steps); else >= 1
-  bool lazy_edges = false;               // Lazy PRM roadmap growth (as allow_wait: always as given)
+  OptionValues values;
+
+  // Sets `key` (replacing an earlier value): text as given, numbers in
+  // their shortest exact form, booleans as true/false.
+  template <class T>
+  void set(const std::string& key, const T& v) {
+    if constexpr (std::is_same_v<T, bool>) {
+      put(key, v ? "true" : "false");
+    } else if constexpr (std::is_integral_v<T>) {
+      put(key, std::to_string(v));
+    } else if constexpr (std::is_floating_point_v<T>) {
+      put(key, number_text(static_cast<double>(v)));
+    } else {
+      put(key, std::string(v));
+    }
+  }
+  // The value of `key`, or nullptr.
+  const std::string* find(const std::string& key) const;
+  void erase(const std::string& key);
+
+ private:
+  void put(const std::string& key, std::string value);
+  static std::string number_text(double v);
 };
 
 struct TeamRequest {
@@ -168,6 +184,7 @@ struct ServerStatus {
   int queue_depth = 0, queue_capacity = 0, workers = 0, busy_workers = 0;
   uint64_t requests_served = 0;
   std::vector<WorkspaceInfo> workspaces;
+  std::vector<std::string> owns;  // ["*"]: every workspace
 };
 
 struct WorkspaceFile {
@@ -184,7 +201,6 @@ struct WorkspaceSpec {
 // From the wire (a loaned sample) to C++.
 RobotGoal from_msg(const mrmp_msg_RobotGoal& m);
 TeamRequest from_msg(const mrmp_msg_TeamRequest& m);
-  std::vector<std::string> owns;  // ["*"]: every workspace
 RobotPlan from_msg(const mrmp_msg_RobotPlan& m);
 RequestStatus from_msg(const mrmp_msg_RequestStatus& m);
 ServerStatus from_msg(const mrmp_msg_ServerStatus& m);
