@@ -164,7 +164,6 @@ GridMapfOptions options_of(Mode mode) {
   o.weighted = false;
   o.target = false;
   o.rectangle = false;
-  o.corridor = false;
   return o;
 }
 

@@ -286,6 +286,8 @@ class ConflictTable {
 
 }  // namespace
 
+// One space-time A* kept in one piece (about 110 lines): its scratch arrays,
+// state encoding and goal test are shared by the loop and read best together.
 bool GridMapfEnv::low_level(size_t agent, const std::vector<Constraint>& own,
                             const std::vector<Path>& paths, Path* path) {
   Timer timer(&stats_.low_level_s);
@@ -974,7 +976,6 @@ std::optional<GridConflict> GridMapfEnv::choose_conflict(
   }
   if (best->kind == GridConflictKind::kTarget) ++stats_.target_splits;
   if (best->kind == GridConflictKind::kRectangle) ++stats_.rectangle_splits;
-  if (best->kind == GridConflictKind::kCorridor) ++stats_.corridor_splits;
   *heuristic_out = heuristic(pairs, cardinal_pairs, paths, constraints);
   return best;
 }

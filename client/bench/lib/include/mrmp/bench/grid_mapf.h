@@ -17,6 +17,14 @@
 // cover of the graph of agent pairs that cannot both keep their costs (a
 // cardinal conflict, or, with `dependency`, MDDs that admit no conflict-free
 // joint path: the DG heuristic). h is admissible, so the answer stays optimal.
+// With `weighted` (WDG, as in CBSH2) each such pair weighs what its two-agent
+// optimum costs above its current costs, and h is a minimum weighted vertex
+// cover. The symmetry reasoning of CBSH2-RTC replaces a conflict's two
+// children where it applies: target conflicts (an arrival constraint against
+// a range constraint) and rectangle conflicts (two barriers); see
+// GridConflict. (CBSH2-RTC's corridor reasoning is not implemented.)
+// All of it goes through the hooks cbs.h already has (choose_conflict and
+// constraints_from_conflict), so the roadmap environment is untouched.
 #pragma once
 
 #include <chrono>
@@ -92,7 +100,7 @@ struct GridConstraint {
 };
 
 // The kinds of split (see GridConflict).
-enum class GridConflictKind : uint8_t { kStandard, kTarget, kRectangle, kCorridor };
+enum class GridConflictKind : uint8_t { kStandard, kTarget, kRectangle };
 
 // Agents a and b in one cell at `step` (to < 0), or a moving cell -> to while
 // b moves to -> cell between `step` and step + 1. A standard conflict splits
@@ -102,11 +110,9 @@ enum class GridConflictKind : uint8_t { kStandard, kTarget, kRectangle, kCorrido
 // together keeping every conflict-free pair of paths:
 //   kTarget: b passes a's goal at `step`, after a's arrival. Either a arrives
 //     later than `step`, or b is never at that cell from `step` on.
-//   kRectangle: a and b cross a rectangle of cells on shortest paths, so
-//     that every pair of their shortest paths collides; each child bars one
-//     agent from a side of the rectangle at the steps it would be there.
-//   kCorridor: a and b meet head on in a corridor; either a reaches its far
-//     end no earlier than b could leave it, or the converse.
+//   kRectangle: a and b, moving straight on from their starts, cross a
+//     rectangle of cells; each child bars one agent from a side of it at the
+//     steps it would be there (the proof is at make_rectangle).
 struct GridConflict {
   size_t a = 0;
   size_t b = 0;
@@ -129,7 +135,6 @@ struct GridMapfStats {
   long non_cardinal_splits = 0;
   long target_splits = 0;
   long rectangle_splits = 0;
-  long corridor_splits = 0;
   long pair_searches = 0;  // two-agent searches for the WDG weights
 };
 
@@ -148,10 +153,9 @@ struct GridMapfOptions {
   // their current costs (a two-agent CBS), and h is a minimum weighted vertex
   // cover. Admissible like DG, and at least DG's h.
   bool weighted = true;
-  // Symmetry reasoning (CBSH2-RTC): target conflicts, rectangles, corridors.
+  // Symmetry reasoning (CBSH2-RTC): target conflicts, rectangles.
   bool target = true;
   bool rectangle = true;
-  bool corridor = true;
   // The high level's focal bound w >= 1 (the low level stays optimal).
   double suboptimality = 1.0;
   // Conflict-tree expansions per WDG pair search; past it the pair's edge
@@ -212,7 +216,7 @@ class GridMapfEnv {
   bool dependent(size_t a, const Mdd& ma, const std::vector<Constraint>& ca, size_t b,
                  const Mdd& mb, const std::vector<Constraint>& cb);
   // The conflict's class (0: non-cardinal, 1: semi, 2: cardinal), after
-  // turning it into a target, corridor or rectangle conflict where one applies.
+  // turning it into a target or rectangle conflict where one applies.
   int classify(Conflict* c, const std::vector<Path>& paths,
                const std::vector<std::vector<Constraint>>& constraints);
   bool make_target(Conflict* c, const std::vector<Path>& paths);
