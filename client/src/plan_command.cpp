@@ -107,6 +107,15 @@ int run_remote(const PlanArgs& args, const Scenario& sc, Plan* out) {
                    filled, "##############################", width - filled, "",
                    msg::to_string(st.state), st.elapsed_s, st.conflict_tree_nodes,
                    st.roadmap_vertices, st.roadmap_growths);
+      // The incumbent and its gap (anytime mode reports both as they improve).
+      if (st.best_cost > 0) {
+        const double gap = st.lower_bound > 0 ? st.best_cost / st.lower_bound - 1.0 : -1.0;
+        if (gap >= 0) {
+          std::fprintf(stderr, "  cost %.2f  gap %.1f %%", st.best_cost, 100.0 * gap);
+        } else {
+          std::fprintf(stderr, "  cost %.2f", st.best_cost);
+        }
+      }
       if (st.final()) std::fprintf(stderr, "\n");
     };
     const auto wait_for =

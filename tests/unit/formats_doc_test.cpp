@@ -239,7 +239,7 @@ agents: [{id: a, model: box, start: [0.5, 0.5], goal: [3.5, 3.5]}]
 )";
   for (const OptionSpec& spec : planner_option_table()) {
     SCOPED_TRACE(std::string(spec.key));
-    for (PlannerMode mode : {PlannerMode::kExact, PlannerMode::kFocal}) {
+    for (PlannerMode mode : {PlannerMode::kExact, PlannerMode::kFocal, PlannerMode::kAnytime}) {
       PlannerOptions d;
       if (mode == PlannerMode::kFocal) d.set_focal(kDefaultFocalBound);
       const std::string key(spec.key);

@@ -27,9 +27,11 @@ std::string refused(const OptionValues& values, PlannerOptions base = {}) {
 
 TEST(PlannerOptions, EveryKeyIsUniqueAndEveryValueReadsBack) {
   std::set<std::string> keys;
-  for (PlannerMode mode : {PlannerMode::kExact, PlannerMode::kFocal}) {
+  for (PlannerMode mode : {PlannerMode::kExact, PlannerMode::kFocal, PlannerMode::kAnytime}) {
     PlannerOptions o;
+    o.mode = mode;
     if (mode == PlannerMode::kFocal) o.set_focal(1.3, 1.2);
+    if (mode == PlannerMode::kAnytime) o.gap = 0.05;
     o.seed = 9223372036854775807ULL;
     o.time_step = 0.025;
     o.neighbors = 12;

@@ -536,7 +536,7 @@ TEST(ScenarioErrors, AnOptionTheModeIgnoresIsRefused) {
                        "used only in exact mode (planner.mode is focal)", "focal");
   expect_planner_error("suboptimality", "1.2",
                        "unknown field: it moved to planner.focal.suboptimality");
-  expect_planner_error("mode", "fast", "unknown mode 'fast' (expected exact or focal)");
+  expect_planner_error("mode", "fast", "unknown mode 'fast' (expected exact, focal or anytime)");
   expect_planner_error("focal.suboptimality", "1", "must be above 1", "focal");
   expect_planner_error("focal.nonsense", "1", "unknown field", "focal");
 }

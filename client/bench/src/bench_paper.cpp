@@ -69,7 +69,9 @@ struct PaperArgs {
   std::string layout = "density";
   int team = 8;                  // Scenario IV: the Scenario I team
   int fixed_ct_limit = 1 << 20;  // Scenario IV: conflict-tree limit of the fixed-roadmap query
-  double suboptimality = 1.0;    // the paper's CBS: plain best-first
+  // CBS-MP's planner.mode; empty: focal with --suboptimality above 1, else exact.
+  std::string mode;
+  double suboptimality = 1.0;            // the paper's CBS: plain best-first
   double low_level_suboptimality = 1.0;  // CBS-MP's low level: exact A* (ECBS above 1)
   int improve_rounds = PlannerOptions{}.improve_rounds;  // CBS-MP focal mode's improvement phase
   int split_interval = PlannerOptions{}.split_interval;  // CBS-MP focal mode's split
@@ -104,6 +106,7 @@ struct Run {
   double low_level_s = 0, conflict_s = 0, growth_s = 0, improve_s = 0;
   double validate_s = 0;
   int portfolio_member = -1;  // CBS-MP with --portfolio > 1: whose plan it is
+  double first_plan_s = -1;   // CBS-MP anytime mode: seconds to the first plan
   bool late = false;          // solved, but after the time limit: counted as a timeout
   bool success() const { return solved && validated == 1 && !late; }
 };
@@ -204,6 +207,7 @@ void fill_stats(Run& r, const Plan& plan, const Scenario& sc) {
   r.growth_s = plan.stats.roadmap_growth_s;
   r.improve_s = plan.stats.improve_s;
   r.portfolio_member = plan.stats.portfolio_member;
+  r.first_plan_s = plan.stats.first_plan_s;
   double sum = 0;
   for (const auto& [id, v] : plan.stats.roadmap_vertices) sum += static_cast<double>(v);
   r.vertices_mean = plan.stats.roadmap_vertices.empty()
@@ -241,7 +245,11 @@ void validate(Run& r, const Scenario& sc, const Plan& plan, const fs::path& out)
 void set_planner(const PaperArgs& a, uint64_t seed, PlannerOptions* o) {
   o->seed = seed;
   o->time_limit = a.time_limit;
-  o->mode = a.suboptimality > 1.0 ? PlannerMode::kFocal : PlannerMode::kExact;
+  o->mode = a.mode == "anytime"     ? PlannerMode::kAnytime
+            : a.mode == "focal"     ? PlannerMode::kFocal
+            : a.mode == "exact"     ? PlannerMode::kExact
+            : a.suboptimality > 1.0 ? PlannerMode::kFocal
+                                    : PlannerMode::kExact;
   o->suboptimality = a.suboptimality;
   o->low_level_suboptimality = a.low_level_suboptimality;
   o->improve_rounds = a.improve_rounds;
@@ -531,7 +539,7 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
        "cpu_s,"
        "cost,lower_bound,conflict_tree_nodes,roadmap_growths,roadmap_vertices_mean,"
        "roadmap_vertices_total,roadmap_samples,low_level_s,conflict_detection_s,roadmap_growth_s,"
-       "validate_s,violation,late,improve_s,portfolio_member\n";
+       "validate_s,violation,late,improve_s,portfolio_member,first_plan_s\n";
   for (const Run& r : runs) {
     f << scenario << "," << r.size << "," << r.robots << "," << r.algorithm << "," << r.seed << ","
       << r.status << "," << csv_field(r.error) << "," << (r.solved ? 1 : 0) << ","
@@ -544,7 +552,8 @@ void write_runs_csv(const fs::path& file, int scenario, const std::vector<Run>& 
       << csv_num(r.low_level_s) << "," << csv_num(r.conflict_s) << "," << csv_num(r.growth_s) << ","
       << csv_num(r.validate_s) << "," << csv_field(r.violation) << "," << (r.late ? 1 : 0) << ","
       << csv_num(r.improve_s) << ","
-      << (r.portfolio_member < 0 ? "" : std::to_string(r.portfolio_member)) << "\n";
+      << (r.portfolio_member < 0 ? "" : std::to_string(r.portfolio_member)) << ","
+      << csv_num(r.first_plan_s < 0 ? std::nan("") : r.first_plan_s) << "\n";
   }
 }
 
@@ -581,6 +590,7 @@ std::string command_line(const PaperArgs& a) {
   for (size_t i = 0; i < a.algorithms.size(); ++i) s << (i ? "," : "") << a.algorithms[i];
   if (a.scenario == 1 || a.scenario == 4) s << " --layout " << a.layout;
   if (a.scenario == 4) s << " --team " << a.team << " --fixed-ct-limit " << a.fixed_ct_limit;
+  if (!a.mode.empty()) s << " --mode " << a.mode;
   if (a.suboptimality != 1.0) s << " --suboptimality " << a.suboptimality;
   if (a.low_level_suboptimality != 1.0)
     s << " --low-level-suboptimality " << a.low_level_suboptimality;
@@ -987,6 +997,10 @@ void add_bench_paper(CLI::App& bench, int* exit_code) {
                   "Scenario IV: conflict-tree limit of CBS-MP's query on fixed roadmaps")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--mode", args->mode,
+                  "CBS-MP planner.mode: exact, focal or anytime (default: focal when "
+                  "--suboptimality is above 1, else exact)")
+      ->check(CLI::IsMember({"exact", "focal", "anytime"}));
   cmd->add_option("--suboptimality", args->suboptimality,
                   "CBS-MP focal bound (1: the paper's plain CBS)")
       ->capture_default_str();

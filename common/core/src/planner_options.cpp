@@ -108,16 +108,19 @@ std::vector<OptionSpec> make_table() {
   constexpr auto kFocal = PlannerMode::kFocal;
   constexpr auto kExact = PlannerMode::kExact;
   std::vector<OptionSpec> t;
-  t.push_back({"mode", B::kPlanner, S::kRequest, kAll, "mrmp", "`exact`, `focal`",
+  t.push_back({"mode", B::kPlanner, S::kRequest, kAll, "mrmp", "`exact`, `focal`, `anytime`",
                "CBS-MP's search. `exact`: CBS over the roadmaps, the plan optimal on them (with "
                "a certificate, `lower_bound` = `cost`, when it ends within its budget). `focal`: "
                "a bounded-suboptimal search (focal high and low levels, as ECBS), at most "
                "`focal.suboptimality` times the optimum on the roadmaps, much faster on large "
-               "teams. The baselines plan the same in both.",
+               "teams. `anytime`: a focal plan first (bound 1.5), then better ones (1.2, 1.05, "
+               "then the exact search below the best cost) until the plan is proven optimal on "
+               "the roadmaps (within `anytime.gap`) or the deadline; the answer is the best plan "
+               "found, with its bound. The baselines plan the same in every mode.",
                [](const PlannerOptions& o) { return std::string(to_string(o.mode)); },
                [](const std::string& s, PlannerOptions* o) -> Problem {
                  auto m = mode_from_string(s);
-                 if (!m) return "unknown mode '" + s + "' (expected exact or focal)";
+                 if (!m) return "unknown mode '" + s + "' (expected exact, focal or anytime)";
                  o->mode = *m;
                  return std::nullopt;
                },
@@ -303,6 +306,19 @@ std::vector<OptionSpec> make_table() {
                [](const PlannerOptions& o, const RequestLimits& l) {
                  return whole_in("focal.improve_rounds", o.improve_rounds, 0, l.max_improve_rounds);
                }});
+  t.push_back({"anytime.gap", B::kAnytime, S::kRequest, PlannerMode::kAnytime, "mrmp", "number ≥ 0",
+               "the search ends once `cost` ≤ (1 + gap) · `lower_bound`. `0`: when the plan is "
+               "proven optimal on the roadmaps (or at the deadline).",
+               [](const PlannerOptions& o) { return number_text(o.gap); },
+               [](const std::string& s, PlannerOptions* o) -> Problem {
+                 std::string p;
+                 auto v = parse_number(s, &p);
+                 if (!v) return p;
+                 if (*v < 0) return "must be at least 0, got " + s;
+                 o->gap = *v;
+                 return std::nullopt;
+               },
+               nullptr});
   t.push_back({"experimental.certify_limit", B::kExperimental, S::kRequest, kExact, "mrmp",
                "whole number ≥ 0; *request*: at most 1048576",
                "once a plan is found, conflict-tree nodes spent looking for a cheaper one with a "
@@ -348,6 +364,7 @@ void reset_for_mode(PlannerMode mode, PlannerOptions* o) {
   o->improve_rounds = d.improve_rounds;
   o->split_interval = d.split_interval;
   o->certify_limit = d.certify_limit;
+  o->gap = d.gap;
   if (mode == PlannerMode::kFocal) {
     o->suboptimality = o->low_level_suboptimality = kDefaultFocalBound;
   } else {
@@ -363,12 +380,21 @@ std::string mode_note(const OptionSpec& spec, PlannerMode mode) {
 }  // namespace
 
 const char* to_string(PlannerMode m) {
-  return m == PlannerMode::kFocal ? "focal" : "exact";
+  switch (m) {
+    case PlannerMode::kFocal:
+      return "focal";
+    case PlannerMode::kAnytime:
+      return "anytime";
+    case PlannerMode::kExact:
+      break;
+  }
+  return "exact";
 }
 
 std::optional<PlannerMode> mode_from_string(const std::string& s) {
   if (s == "exact") return PlannerMode::kExact;
   if (s == "focal") return PlannerMode::kFocal;
+  if (s == "anytime") return PlannerMode::kAnytime;
   return std::nullopt;
 }
 
@@ -417,7 +443,8 @@ std::optional<OptionError> apply_planner_options(const OptionValues& values, Pla
     auto m = mode_from_string(text);
     if (!m)
       return OptionError{
-          key, {"invalid_option", "unknown mode '" + text + "' (expected exact or focal)"}};
+          key,
+          {"invalid_option", "unknown mode '" + text + "' (expected exact, focal or anytime)"}};
     if (*m != base->mode) reset_for_mode(*m, base);
   }
   std::set<std::string> seen;
@@ -464,11 +491,18 @@ std::optional<OptionError> check_planner_options(const PlannerOptions& o,
     if (auto p = s.check(o, limits)) return OptionError{std::string(s.key), *p};
   }
   const bool w_ok = std::isfinite(o.suboptimality) && std::isfinite(o.low_level_suboptimality);
-  if (o.mode == PlannerMode::kExact && (o.suboptimality != 1.0 || o.low_level_suboptimality != 1.0))
+  if (o.mode != PlannerMode::kFocal && (o.suboptimality != 1.0 || o.low_level_suboptimality != 1.0))
     return OptionError{"focal.suboptimality",
                        {"invalid_option",
                         "planner.focal.suboptimality and low_level_suboptimality are used only "
-                        "in focal mode (planner.mode is exact)"}};
+                        "in focal mode (planner.mode is " +
+                            std::string(to_string(o.mode)) + ")"}};
+  if (o.mode == PlannerMode::kAnytime && o.portfolio > 1)
+    return OptionError{
+        "experimental.portfolio",
+        {"invalid_option", "planner.experimental.portfolio is not used in anytime mode"}};
+  if (!std::isfinite(o.gap) || o.gap < 0)
+    return OptionError{"anytime.gap", {"invalid_option", "planner.anytime.gap must be at least 0"}};
   if (o.mode == PlannerMode::kFocal &&
       (!w_ok || o.suboptimality <= 1.0 || o.low_level_suboptimality < 1.0 ||
        o.low_level_suboptimality > o.suboptimality))

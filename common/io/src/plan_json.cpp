@@ -49,6 +49,7 @@ json plan_to_json(const Plan& plan) {
                 {"improve_s", plan.stats.improve_s}};
   if (plan.stats.portfolio_member >= 0)
     j["stats"]["portfolio_member"] = plan.stats.portfolio_member;
+  if (plan.stats.first_plan_s >= 0) j["stats"]["first_plan_s"] = plan.stats.first_plan_s;
   if (plan.stats.reused) j["stats"]["reused"] = true;
   return j;
 }
@@ -231,6 +232,7 @@ void read_stats(const json& s, PlanStats* stats) {
   stats->roadmap_growth_s = seconds(s, "roadmap_growth_s");
   stats->improve_s = seconds(s, "improve_s");
   stats->portfolio_member = count<int>(s, "portfolio_member", -1);
+  if (optional_field(s, "first_plan_s")) stats->first_plan_s = seconds(s, "first_plan_s");
   if (const json* r = optional_field(s, "reused")) stats->reused = boolean(*r, "stats.reused");
   if (const json* v = optional_field(s, "roadmap_vertices")) {
     expect_object(*v, "stats.roadmap_vertices");

@@ -463,8 +463,8 @@ void collect_planner(const Reader& r, const YAML::Node& n, const std::string& pr
   if (!n.IsMap()) r.fail(n, path, "expected a mapping");
   for (const auto& kv : n) {
     const std::string key = prefix + r.key(kv.first, path);
-    const bool block =
-        prefix.empty() && (key == "focal" || key == "roadmap" || key == "experimental");
+    const bool block = prefix.empty() && (key == "focal" || key == "anytime" || key == "roadmap" ||
+                                          key == "experimental");
     if (block) {
       collect_planner(r, kv.second, key + ".", values, nodes);
       continue;

@@ -126,7 +126,7 @@ void planner(YAML::Emitter& out, const PlannerOptions& o) {
     out << YAML::Key << key << YAML::Value;
     emit(text);
   }
-  for (const char* block : {"focal", "roadmap", "experimental"}) {
+  for (const char* block : {"focal", "anytime", "roadmap", "experimental"}) {
     const std::string prefix = std::string(block) + ".";
     bool open = false;
     for (const auto& [key, text] : values) {

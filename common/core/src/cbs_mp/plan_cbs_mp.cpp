@@ -18,6 +18,7 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
   const auto t0 = Clock::now();
   CbsMpStats local;
   CbsMpStats& stats = stats_out ? *stats_out : local;
+  double query_start_s = 0;  // the seconds before the query, for first_plan_s
   auto finish = [&](Plan p) {
     p.algorithm = Algorithm::kCbsMp;
     p.objective = scenario.planner.objective;
@@ -33,6 +34,7 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
     p.stats.improve_s = stats.improve_s;
     if (scenario.planner.portfolio > 1 && p.status == Status::kSolved)
       p.stats.portfolio_member = stats.portfolio_member;
+    if (stats.first_plan_s >= 0) p.stats.first_plan_s = query_start_s + stats.first_plan_s;
     return p;
   };
   // The deadline runs from here: the checks and the collision world count.
@@ -70,8 +72,11 @@ Plan plan_cbs_mp(const Scenario& scenario, const PlanContext& context, CbsMpStat
   }
   CbsMpQueryOptions query;
   query.max_tree_bytes = static_cast<size_t>(context.limits.max_tree_memory_mb * 1048576.0);
+  query_start_s = seconds_since(t0);
   Plan plan = finish(scenario.planner.portfolio > 1
                          ? cbs_mp_detail::query_portfolio(scenario, team, stop, &stats, query)
+                     : scenario.planner.mode == PlannerMode::kAnytime
+                         ? cbs_mp_detail::query_anytime(team, stop, true, &stats, query)
                          : query_cbs_mp(team, stop, true, &stats, query));
   remember_plan(team, context, plan);
   return plan;

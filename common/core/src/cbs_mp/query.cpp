@@ -20,13 +20,16 @@ long portfolio_work(const CbsMpStats& stats, long in_query) {
 CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& stop,
                                               CbsMpStats& stats, bool complete, long limit,
                                               long cutoff, const CbsMpQueryOptions& q,
-                                              double suboptimality, bool gated) {
+                                              double suboptimality, bool gated,
+                                              double low_level_bound) {
   const CbsCost cost = team.options().objective == Objective::kSumOfCosts ? CbsCost::kSumOfCosts
                                                                           : CbsCost::kMakespan;
   // The low level's focal bound: up to the search's own (a complete split,
   // the certificate, runs with none).
-  const double low_level =
-      complete ? 1.0 : std::min(suboptimality, team.options().low_level_suboptimality);
+  const double low_level = complete ? 1.0
+                           : low_level_bound > 0
+                               ? std::min(suboptimality, low_level_bound)
+                               : std::min(suboptimality, team.options().low_level_suboptimality);
   // Focal mode's two-way split constrains the pair's whole collision
   // interval (see first_conflict); the exact mode's search keeps the paper's
   // one step, and the complete split one sub-step.
@@ -195,11 +198,14 @@ std::optional<Plan> grow_roadmaps(Team& team, const Termination& stop, CbsMpStat
 // The search phase: the two-way split, the roadmaps growing between
 // queries, until a query finds a plan (in `found`: nothing is returned) or
 // the query must end (its plan is returned).
+// `w` > 0: the focal bound, of the high and the low level, instead of the
+// request's (anytime mode's first plan).
 std::optional<Plan> search_phase(Team& team, const Termination& stop, bool grow, CbsMpStats& stats,
-                                 const CbsMpQueryOptions& query, QueryPlan& out, Found& found) {
+                                 const CbsMpQueryOptions& query, QueryPlan& out, Found& found,
+                                 double w = 0.0) {
   for (long limit = first_tree_limit(team);; limit = std::min<long>(limit * 2, 1L << 24)) {
     found = run_query(team, stop, stats, false, limit, std::numeric_limits<long>::max(), query,
-                      team.options().suboptimality, true);
+                      w > 0 ? w : team.options().suboptimality, true, w);
     if (Progress* p = stop.progress()) {
       p->conflict_tree_nodes.store(stats.ct_expanded, std::memory_order_relaxed);
     }
@@ -242,6 +248,79 @@ long certify(Team& team, const Termination& stop, CbsMpStats& stats, const CbsMp
     lower_bound = 0;  // nothing certified
   }
   return lower_bound;
+}
+
+// The bound every plan on these roadmaps obeys: each agent's fewest steps
+// from start to goal alone (summed, or the largest).
+long agents_alone_bound(const Team& team) {
+  long bound = 0;
+  for (const TeamAgent& ta : team.agents()) {
+    const long alone = ta.prm->steps_to(ta.goal)->steps[static_cast<size_t>(ta.start)];
+    bound = add_to_team_cost(team.options().objective, bound, alone);
+  }
+  return bound;
+}
+
+// Anytime mode's best plan so far and the bound, in steps.
+struct Incumbent {
+  std::vector<std::vector<TimedState>> paths;
+  long cost = 0;
+  long lower_bound = 0;
+
+  // Takes `found` (cheaper than the incumbent, or the first), improved.
+  void take(Team& team, const Termination& stop, CbsMpStats& stats, const Found& found) {
+    paths.clear();
+    for (const RoadmapEnvironment::Path& p : found.paths) paths.push_back(p->states);
+    improve_plan(team, stop, kAnytimeImproveRounds, paths, found.paths, stats);
+    cost = 0;
+    for (const std::vector<TimedState>& p : paths)
+      cost = add_to_team_cost<long>(team.options().objective, cost, p.back().step);
+  }
+  void raise_bound(long bound) { lower_bound = std::max(lower_bound, std::min(bound, cost)); }
+  bool within_gap(double gap) const {
+    return static_cast<double>(cost) <= (1.0 + gap) * static_cast<double>(lower_bound) + 1e-9;
+  }
+  void report(const Termination& stop, double time_step) const {
+    if (Progress* p = stop.progress()) {
+      p->best_cost.store(static_cast<double>(cost) * time_step, std::memory_order_relaxed);
+      p->lower_bound.store(static_cast<double>(lower_bound) * time_step, std::memory_order_relaxed);
+    }
+  }
+  static constexpr int kAnytimeImproveRounds = 1;
+};
+
+// Anytime mode after its first plan: the focal search again at the tighter
+// bounds, then the exact search (the complete split), each below the
+// incumbent's cost, on the same roadmaps, until the gap is closed, the
+// exact search proves the incumbent optimal, or the deadline.
+void tighten(Team& team, const Termination& stop, CbsMpStats& stats, const CbsMpQueryOptions& query,
+             Incumbent& best) {
+  const PlannerOptions& o = team.options();
+  const long focal_limit = static_cast<long>(o.conflict_tree_limit) * 16;
+  for (double w : {kAnytimeBounds[1], kAnytimeBounds[2]}) {
+    if (stop.stop() || best.within_gap(o.gap)) return;
+    Found r = run_query(team, stop, stats, false, focal_limit, best.cost, query, w, false, w);
+    if (r.outcome == CbsOutcome::kSolved) {
+      best.take(team, stop, stats, r);
+      best.report(stop, o.time_step);
+    }
+  }
+  for (long limit = std::max<long>(o.conflict_tree_limit, 256);;
+       limit = std::min<long>(limit * 2, 1L << 24)) {
+    if (stop.stop() || best.within_gap(o.gap)) return;
+    Found r = run_query(team, stop, stats, true, limit, best.cost, query, 1.0, false);
+    if (r.outcome == CbsOutcome::kSolved) {
+      best.take(team, stop, stats, r);
+    } else if (r.outcome == CbsOutcome::kNoSolution) {
+      best.raise_bound(best.cost);  // nothing cheaper on these roadmaps: optimal
+    } else {
+      best.raise_bound(r.lower_bound);
+    }
+    best.report(stop, o.time_step);
+    if (r.outcome == CbsOutcome::kNoSolution || r.outcome == CbsOutcome::kStopped ||
+        r.outcome == CbsOutcome::kMemoryLimit)
+      return;
+  }
 }
 
 }  // namespace
@@ -292,5 +371,38 @@ Plan query_cbs_mp(Team& team, const Termination& stop, bool grow, CbsMpStats* st
   }
   return out.solved(paths, cost, lower_bound);
 }
+
+namespace cbs_mp_detail {
+
+// Anytime mode: a first plan from the focal search at the loosest bound
+// (with the roadmaps growing as in the other modes), then better plans and
+// a rising bound from tighten(); the answer is the best plan found, solved
+// even when the deadline ended the search, with its bound.
+Plan query_anytime(Team& team, const Termination& stop, bool grow, CbsMpStats* stats_out,
+                   const CbsMpQueryOptions& query) {
+  CbsMpStats local;
+  CbsMpStats& stats = stats_out ? *stats_out : local;
+  QueryPlan out(team, stop, stats, query.max_tree_bytes);
+  Found found;
+  const auto t0 = Clock::now();
+  if (std::optional<Plan> ended =
+          search_phase(team, stop, grow, stats, query, out, found, kAnytimeBounds[0]))
+    return *std::move(ended);
+  stats.first_plan_s = seconds_since(t0);
+  Incumbent best;
+  best.take(team, stop, stats, found);
+  best.raise_bound(agents_alone_bound(team));
+  best.report(stop, team.options().time_step);
+  // The improvement ends a margin before the deadline (a second, or a tenth
+  // of the time left), since one expansion of the complete split on a large
+  // team takes a while: the answer must leave by the deadline.
+  const auto left = stop.deadline() - Clock::now();
+  const auto margin = std::min<Clock::duration>(std::chrono::seconds(1), left / 10);
+  const Termination improving(stop, stop.deadline() - margin);
+  tighten(team, improving, stats, query, best);
+  return out.solved(best.paths, best.cost, best.lower_bound);
+}
+
+}  // namespace cbs_mp_detail
 
 }  // namespace mrmp

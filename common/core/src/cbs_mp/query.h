@@ -18,16 +18,27 @@ long portfolio_work(const CbsMpStats& stats, long in_query);
 // One search of the conflict tree on the current roadmaps: the two-way
 // split, or the complete one (`complete`), within `limit` nodes and below
 // `cutoff`. `gated`: the search phase of a portfolio member waits at its gate.
+// The low level's bound is `low_level` when given, else the request's (up
+// to `suboptimality`).
 CbsResult<RoadmapEnvironment::Path> run_query(Team& team, const Termination& stop,
                                               CbsMpStats& stats, bool complete, long limit,
                                               long cutoff, const CbsMpQueryOptions& q,
-                                              double suboptimality, bool gated);
+                                              double suboptimality, bool gated,
+                                              double low_level = 0.0);
 
 // The improvement phase of focal mode (improve.cpp): `paths`, planned as
 // `planned`, made cheaper one agent at a time within `rounds` rounds.
 void improve_plan(Team& team, const Termination& stop, int rounds,
                   std::vector<std::vector<TimedState>>& paths,
                   const std::vector<RoadmapEnvironment::Path>& planned, CbsMpStats& stats);
+
+// Anytime mode's focal bounds: the first plan at the first, then tighter.
+constexpr double kAnytimeBounds[] = {1.5, 1.2, 1.05};
+
+// Anytime mode (query.cpp): the best plan found by the deadline, or proven
+// optimal on the roadmaps (or within planner.anytime.gap) before it.
+Plan query_anytime(Team& team, const Termination& stop, bool grow, CbsMpStats* stats_out,
+                   const CbsMpQueryOptions& query);
 
 // planner.experimental.portfolio > 1: the members of portfolio.h, member 0 on `team` (the
 // request's roadmaps, prepared, planning on one thread) on this thread, the

@@ -65,6 +65,8 @@ struct CbsMpStats {
   // waited for the others in the lockstep.
   int portfolio_member = 0;
   double portfolio_wait_s = 0;
+  // Anytime mode: seconds from the query's start to its first plan (-1: none).
+  double first_plan_s = -1;
 };
 
 Plan plan_cbs_mp(const Scenario& scenario, const std::atomic<bool>* cancel = nullptr,

@@ -51,6 +51,9 @@ struct PlanStats {
   // request's roadmaps; see portfolio.h). -1 without a portfolio, or not
   // known (a plan memo read back from disk keeps no statistics).
   int portfolio_member = -1;
+  // CBS-MP anytime mode: seconds from the request's start to its first plan
+  // (-1: not anytime, or none).
+  double first_plan_s = -1.0;
   // The plan came from the plan memo (plan_memo.h): a repeated request on
   // unchanged roadmaps, answered without a search.
   bool reused = false;

@@ -31,7 +31,9 @@ enum class Objective { kSumOfCosts, kMakespan };
 // CBS-MP's search: exact (plain CBS, a certificate of optimality) or focal
 // (bounded-suboptimal: focal high level and low level, interval and target
 // splits, the improvement phase). The baselines plan the same in both.
-enum class PlannerMode { kExact, kFocal };
+// anytime: a focal plan first, then better plans and a rising bound until the
+// deadline or the proof (the gap closed).
+enum class PlannerMode { kExact, kFocal, kAnytime };
 
 const char* to_string(Algorithm a);
 const char* to_string(Objective o);
@@ -73,6 +75,9 @@ struct PlannerOptions {
   double low_level_suboptimality = 1.0;
   // Focal mode: rounds of the improvement phase after the search (0: none).
   int improve_rounds = 1;
+  // Anytime mode: the search ends once cost <= (1 + gap) * lower_bound (0:
+  // when the plan is proven optimal on the roadmaps), or at the deadline.
+  double gap = 0.0;
   // Exact mode, experimental: conflict-tree nodes spent proving optimality
   // once a plan is found (0: none).
   int certify_limit = 256;
@@ -107,8 +112,8 @@ struct PlannerOptions {
 };
 
 // Where an option sits in the document: `planner`, `planner.focal`,
-// `planner.roadmap` or `planner.experimental`.
-enum class OptionBlock { kPlanner, kFocal, kRoadmap, kExperimental };
+// `planner.anytime`, `planner.roadmap` or `planner.experimental`.
+enum class OptionBlock { kPlanner, kFocal, kAnytime, kRoadmap, kExperimental };
 
 // Per request; a setting of the roadmaps a workspace keeps (which a request
 // cannot change once they exist); or the workspace's share of the daemon

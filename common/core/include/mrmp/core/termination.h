@@ -41,6 +41,16 @@ class Termination {
         progress_(progress),
         work_budget_(outer.work_budget_),
         checks_(outer.checks_) {}
+  // The outer one with its deadline moved to `by` when that is earlier:
+  // anytime mode improves its plan until shortly before the request's
+  // deadline, so that the answer leaves by the deadline.
+  Termination(const Termination& outer, std::chrono::steady_clock::time_point by)
+      : deadline_(std::min(outer.deadline_, by)),
+        cancel_(outer.cancel_),
+        abort_(outer.abort_),
+        progress_(outer.progress_),
+        work_budget_(outer.work_budget_),
+        checks_(outer.checks_) {}
   // Where planners report progress; null when nobody listens.
   Progress* progress() const { return progress_; }
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
