@@ -100,14 +100,15 @@ std::optional<OptionProblem> whole_in(const char* key, long value, long lo, long
   return std::nullopt;
 }
 
-// The rows. Lambdas without captures, so that each row is plain data.
-std::vector<OptionSpec> make_table() {
-  using B = OptionBlock;
-  using S = OptionScope;
-  constexpr auto kAll = std::nullopt;
-  constexpr auto kFocal = PlannerMode::kFocal;
-  constexpr auto kExact = PlannerMode::kExact;
-  std::vector<OptionSpec> t;
+// Shorthands of the rows below.
+using B = OptionBlock;
+using S = OptionScope;
+constexpr auto kAll = std::nullopt;
+constexpr auto kFocal = PlannerMode::kFocal;
+constexpr auto kExact = PlannerMode::kExact;
+
+// The choices: mode, algorithm and objective.
+void add_choice_rows(std::vector<OptionSpec>& t) {
   t.push_back({"mode", B::kPlanner, S::kRequest, kAll, "mrmp", "`exact`, `focal`, `anytime`",
                "CBS-MP's search. `exact`: CBS over the roadmaps, the plan optimal on them (with "
                "a certificate, `lower_bound` = `cost`, when it ends within its budget). `focal`: "
@@ -151,6 +152,10 @@ std::vector<OptionSpec> make_table() {
                  return std::nullopt;
                },
                nullptr, "unknown_objective"});
+}
+
+// Time and the tree: time_step, conflict_tree_limit and time_limit.
+void add_time_rows(std::vector<OptionSpec>& t) {
   static_assert(kMinTimeStep == 1e-3, "the floor's message names the value");
   t.push_back({"time_step", B::kPlanner, S::kRequest, kAll, "paper",
                "at least 0.001 (*request*: the daemon's `min_time_step`)",
@@ -207,6 +212,10 @@ std::vector<OptionSpec> make_table() {
                  return std::nullopt;
                },
                "invalid_time_limit"});
+}
+
+// The rest of `planner`: allow_wait, seed, lazy_edges and threads.
+void add_planner_rows(std::vector<OptionSpec>& t) {
   t.push_back({"allow_wait", B::kPlanner, S::kRequest, kAll, "paper", "`true`, `false`",
                "`false` is the paper's setting: robots keep moving along roadmap edges until they "
                "rest at their goals. `true` lets them wait in place on the way.",
@@ -235,6 +244,10 @@ std::vector<OptionSpec> make_table() {
                [](const PlannerOptions& o, const RequestLimits&) {
                  return whole_in("threads", o.threads, 1, kMaxPlannerThreads);
                }});
+}
+
+// planner.roadmap.
+void add_roadmap_rows(std::vector<OptionSpec>& t) {
   t.push_back({"roadmap.samples", B::kRoadmap, S::kRoadmap, kAll, "mrmp",
                "whole number ≥ 1; *request*: at most 100000",
                "samples in each agent's first roadmap",
@@ -266,6 +279,10 @@ std::vector<OptionSpec> make_table() {
                [](const PlannerOptions& o, const RequestLimits& l) {
                  return whole_in("roadmap.neighbors", o.neighbors, 1, l.max_neighbors);
                }});
+}
+
+// The modes' own: planner.focal and planner.anytime.
+void add_mode_rows(std::vector<OptionSpec>& t) {
   t.push_back({"focal.suboptimality", B::kFocal, S::kRequest, kFocal, "mrmp",
                "number > 1 (default 1.1)",
                "the focal bound w: the high level takes the node with the fewest conflicts among "
@@ -319,6 +336,10 @@ std::vector<OptionSpec> make_table() {
                  return std::nullopt;
                },
                nullptr});
+}
+
+// planner.experimental.
+void add_experimental_rows(std::vector<OptionSpec>& t) {
   t.push_back({"experimental.certify_limit", B::kExperimental, S::kRequest, kExact, "mrmp",
                "whole number ≥ 0; *request*: at most 1048576",
                "once a plan is found, conflict-tree nodes spent looking for a cheaper one with a "
@@ -354,6 +375,18 @@ std::vector<OptionSpec> make_table() {
                [](const PlannerOptions& o, const RequestLimits&) {
                  return whole_in("experimental.portfolio", o.portfolio, 1, kMaxPlannerThreads);
                }});
+}
+
+// The rows, one group of options per function. Lambdas without captures,
+// so that each row is plain data.
+std::vector<OptionSpec> make_table() {
+  std::vector<OptionSpec> t;
+  add_choice_rows(t);
+  add_time_rows(t);
+  add_planner_rows(t);
+  add_roadmap_rows(t);
+  add_mode_rows(t);
+  add_experimental_rows(t);
   return t;
 }
 
