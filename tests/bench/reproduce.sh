@@ -50,6 +50,7 @@ ecbs=(--suboptimality 1.1 --low-level-suboptimality 1.1)
 declare -A paper
 paper[s1]="--scenario 1 --sizes 2,4,8,16,32,64 --seeds 3 --time-limit 60 ${ecbs[*]} --save-plans"
 paper[s1-exact]="--scenario 1 --sizes 16 --seeds 3 --time-limit 60 --algorithms cbs-mp"
+paper[s1-anytime]="--scenario 1 --sizes 32,64 --seeds 5 --time-limit 60 --algorithms cbs-mp --mode anytime --save-plans"
 paper[s2-n8-portfolio]="--scenario 2 --sizes 8 --seeds 32 --time-limit 30 --algorithms cbs-mp ${arms[*]} --portfolio 2 --save-plans"
 paper[s2-n8-portfolio-lazy]="--scenario 2 --sizes 8 --seeds 32 --time-limit 30 --algorithms cbs-mp ${arms[*]} --portfolio 2 --save-plans --lazy-edges"
 paper[s2-n8-threads]="--scenario 2 --sizes 8 --seeds 32 --time-limit 30 --algorithms cbs-mp ${arms[*]} --lazy-edges --threads 2"
@@ -62,7 +63,7 @@ paper[s2]="--scenario 2 --sizes 2,4,6,8 --seeds 8 --time-limit 30 ${arms[*]} --l
 paper[s3]="--scenario 3 --seeds 20 --time-limit 60 --save-plans"
 paper[s4]="--scenario 4 --sizes 10,20,40,80,160,320 --seeds 3 --time-limit 20 --algorithms cbs-mp,decoupled-prm --team 16 --fixed-ct-limit 1048576 ${ecbs[*]} --no-skip --save-plans"
 paper[s4-exact]="--scenario 4 --sizes 10,20,40,80,160,320 --seeds 3 --time-limit 20 --team 16 --fixed-ct-limit 1048576"
-order=(s1 s1-exact s2-n8-portfolio s2-n8-portfolio-lazy s2-n8-threads s2-n6-1000s s2-n6-1000s-lazy
+order=(s1 s1-exact s1-anytime s2-n8-portfolio s2-n8-portfolio-lazy s2-n8-threads s2-n6-1000s s2-n6-1000s-lazy
        s2-n8-1000s s2-n24 s2-n24-lazy s2 s3 s4 s4-exact mapf prm conflict service warm)
 
 mapf_maps=(random-32-32-10 empty-32-32 room-32-32-4 maze-32-32-2)
