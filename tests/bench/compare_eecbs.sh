@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # mrmp's grid CBS side by side with EECBS (Li et al.) on MovingAI instances:
-# the same map, scen and K, the same time limit, one at a time. EECBS is not
-# part of mrmp: build it from its public source outside the checkout and pass
-# its binary.
+# the same map, scen and K, the same time limit (EECBS counts its CPU time,
+# mrmp wall-clock time). EECBS is not part of mrmp: build it from its public
+# source outside the checkout and pass its binary.
 #
 #   tests/bench/compare_eecbs.sh EECBS_BIN MRMP_BIN OUT_DIR
 #
@@ -14,7 +14,8 @@
 # ONLY (eecbs or mrmp: run one side only). Per map the sweep stops after the
 # first K at which every side that ran solved fewer than half of the scens.
 # Results are appended to OUT_DIR/runs.csv (solver,map,scen,k,solved,soc,
-# runtime_s); an instance already there is not run again, so a run can be
+# runtime_s; a crash or a kill by the outer timeout counts as unsolved); an
+# instance already there is not run again, so a run can be
 # resumed or the other side added later. Then a summary per map and K:
 # solved counts, and whether every SOC agrees where both solved (in optimal
 # mode they must be equal).
@@ -40,11 +41,11 @@ solved_of() { grep -c "^$1,$2,[^,]*,$3,1," "$runs" || true; }
 run_eecbs() {  # map scen k
   local tmp="$out/eecbs-tmp.csv"
   rm -f "$tmp"
-  timeout $((TL * 2 + 30)) "$eecbs" -m "$DATA/$1.map" -a "$DATA/$1-random-$2.scen" -k "$3" \
+  timeout $((TL * 5 + 30)) "$eecbs" -m "$DATA/$1.map" -a "$DATA/$1-random-$2.scen" -k "$3" \
     -t "$TL" --suboptimality="$W" -o "$tmp" -s 0 >/dev/null 2>&1 || true
   # runtime is the first column, solution cost the sixth (negative: none).
   local row
-  row="$(tail -n +2 "$tmp" 2>/dev/null | tail -1)"
+  row="$(tail -n +2 "$tmp" 2>/dev/null | tail -1 || true)"
   local rt soc
   rt="$(echo "$row" | cut -d, -f1)"
   soc="$(echo "$row" | cut -d, -f6)"
@@ -62,7 +63,7 @@ run_mrmp() {  # map scen k
     --time-limit "$TL" --suboptimality "$W" --csv "$tmp" >/dev/null 2>&1 || true
   # map,scen,agents,solved,outcome,soc,lower_bound,runtime_s,...
   local row
-  row="$(tail -n +2 "$tmp" 2>/dev/null | tail -1)"
+  row="$(tail -n +2 "$tmp" 2>/dev/null | tail -1 || true)"
   if [ "$(echo "$row" | cut -d, -f4)" = 1 ]; then
     echo "mrmp,$1,$2,$3,1,$(echo "$row" | cut -d, -f6),$(echo "$row" | cut -d, -f8)" >>"$runs"
   else
