@@ -225,8 +225,15 @@ const dds::Writer<mrmp_msg_WorkspaceSpec>& TeamClient::workspace_writer(Link& l)
 
 void TeamClient::take_status(const mrmp_msg_RequestStatus& m) {
   msg::RequestStatus s = msg::from_msg(m);
-  // One daemon's answer per request: another daemon's statuses are ignored.
-  if (!answers_.accept(s.request_id, s.server_id)) return;
+  // One daemon's answer per request: the first final status (or plan)
+  // decides whose; until then progress from any daemon is shown, so that a
+  // request re-sent after its daemon died is answered by the next one.
+  if (s.final()) {
+    if (!answers_.accept(s.request_id, s.server_id)) return;
+  } else {
+    const std::string owner = answers_.server_of(s.request_id);
+    if (!owner.empty() && owner != s.server_id) return;
+  }
   auto it = statuses_.find(s.request_id);
   // A final status is never replaced by an older progress update.
   if (it != statuses_.end() && it->second.final() && !s.final()) return;
